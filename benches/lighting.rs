@@ -1,6 +1,8 @@
-//! Lit vertices per second of the two lighting evaluators: `lighting::shade` (the f32 path
-//! of the default `exact` quality) and `lighting::reference::shade_reference` (the f64 oracle
-//! that `SOFTGL_QUALITY=reference` renders with), over batches of 4096 vertices.
+//! Lit vertices per second of the lighting evaluators, over batches of 4096 vertices:
+//! `shade` (the default `exact` quality: the specialized lane kernel where the state has a
+//! plan), `shade_general` (the general path `exact` falls back to — the specialized vs general
+//! comparison), `shade_fast` (the `fast` quality) and `shade_reference` (the f64 oracle that
+//! `SOFTGL_QUALITY=reference` renders with).
 //!
 //! Light configurations:
 //! - `1_directional`: GL_LIGHT0 as a directional light, infinite viewer, a specular material;
@@ -18,6 +20,8 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use glam::{DMat4, Vec3, Vec4};
+use softgl::lighting::eval::{shade_general, shade_with};
+use softgl::lighting::kernel::Accuracy;
 use softgl::lighting::params::{LightModelParam, LightParam, MaterialParam};
 use softgl::lighting::reference::shade_reference;
 use softgl::lighting::{shade, LightingState};
@@ -166,6 +170,11 @@ fn eight_spots() -> LightingState {
 
 type Shade = fn(&LightingState, &[Vec4], &[Vec3], &[Vec4], &mut ShadedVertices);
 
+/// The `fast` quality's evaluator.
+fn shade_fast(s: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], out: &mut ShadedVertices) {
+    shade_with(s, Accuracy::Fast, e, n, c, out);
+}
+
 fn bench_lighting(c: &mut Criterion) {
     let (eye, normal, color) = vertices();
     let configs = [
@@ -174,7 +183,12 @@ fn bench_lighting(c: &mut Criterion) {
         ("8_positional", eight_positional()),
         ("8_spot_local_two_side", eight_spots()),
     ];
-    let evaluators: [(&str, Shade); 2] = [("shade", shade), ("shade_reference", shade_reference)];
+    let evaluators: [(&str, Shade); 4] = [
+        ("shade", shade),
+        ("shade_general", shade_general),
+        ("shade_fast", shade_fast),
+        ("shade_reference", shade_reference),
+    ];
     let mut group = c.benchmark_group("lighting");
     group
         .throughput(Throughput::Elements(BATCH as u64))

@@ -2,11 +2,14 @@
 """Whole-frame benchmarks: each benches/frames program built once against Mesa's OSMesa and once
 against softgl, timed in the same run, reported as ms per frame, ratios and peak memory.
 
-    python3 scripts/bench_frames.py [--frames N] [--only NAME] [--modes exact,fast,...]
-                                    [--markdown] [--plot out.png]
+    python3 scripts/bench_frames.py [--frames N] [--repeat R] [--only NAME]
+                                    [--modes reference,exact,fast,pixel] [--markdown]
+                                    [--plot out.png]
 
 Rows: softgl in each quality mode (SOFTGL_QUALITY), Mesa llvmpipe (both threads) and Mesa
-softpipe (fewer frames: it is slow). Error columns compare each image with softgl's
+softpipe (fewer frames: it is slow); with --repeat R every renderer runs R times, the rounds
+interleaved, and each row shows the median time. "vs ref" is the speedup over softgl
+`reference`. Error columns compare each image with softgl's
 `reference` mode: max and mean channel error and the share of pixels off by more than one
 level. "peak MiB" is the run's maximum resident set size, measured by GNU time
 (/usr/bin/time -f %M) when it is installed (see GNU_TIME below for why not by wait4 alone).
@@ -18,6 +21,7 @@ used. Needs `cargo build --release` and Mesa (apt-get install libosmesa6-dev).
 import argparse
 import math
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -336,14 +340,14 @@ def plot(path, results, title, against):
 
 
 def markdown(results, against):
-    lines = ["| scene | renderer | ms/frame | vs llvmpipe | max err | mean err | > 1 level"
-             " | peak MiB |",
-             "|---|---|---:|---:|---:|---:|---:|---:|"]
+    lines = ["| scene | renderer | ms/frame | vs llvmpipe | speedup over reference | max err"
+             " | mean err | > 1 level | peak MiB |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for scene, rows in results:
         for r in rows:
-            lines.append("| %s | %s | %.3f | %.2f× | %d | %.4f | %.3f %% | %.1f |" % (
-                scene, r["label"], r["ms"], r["ratio"], r["max"], r["mean"], r["off"],
-                r["rss"] / 1024.0))
+            lines.append("| %s | %s | %.3f | %.2f× | %.2f× | %d | %.4f | %.3f %% | %.1f |" % (
+                scene, r["label"], r["ms"], r["ratio"], r["speedup"], r["max"], r["mean"],
+                r["off"], r["rss"] / 1024.0))
     lines.append("")
     lines.append("Error columns: 8-bit channel levels against %s." % against)
     return "\n".join(lines)
@@ -355,8 +359,10 @@ def main():
                     " error against softgl reference, peak memory.")
     ap.add_argument("--frames", type=int, default=20)
     ap.add_argument("--only", action="append", help="a benches/frames program name (repeatable)")
-    ap.add_argument("--modes", default="reference,exact,fast",
+    ap.add_argument("--modes", default="reference,exact,fast,pixel",
                     help="comma-separated SOFTGL_QUALITY values")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="rounds of every renderer (interleaved); rows show the median")
     ap.add_argument("--markdown", action="store_true", help="also print a Markdown table")
     ap.add_argument("--plot", metavar="PNG", help="write error against time as a PNG")
     args = ap.parse_args()
@@ -382,8 +388,9 @@ def main():
         programs = [p for p in programs if p in args.only]
     modes = [m for m in args.modes.split(",") if m]
     against = "softgl reference" if "reference" in modes else "mesa llvmpipe"
-    print("%-16s %-17s %10s %8s %5s %8s %8s %9s" % (
-        "scene", "renderer", "ms/frame", "vs llvm", "max", "mean", ">1 lvl", "peak MiB"))
+    print("%-16s %-17s %10s %8s %8s %5s %8s %8s %9s" % (
+        "scene", "renderer", "ms/frame", "vs llvm", "vs ref", "max", "mean", ">1 lvl",
+        "peak MiB"))
     results = []
     rss_exact = True
     for prog in programs:
@@ -393,29 +400,38 @@ def main():
         sh(["cc", "-O2", "-I", os.path.join(ROOT, "include"), src, "-L", libdir,
             "-Wl,-rpath," + libdir, "-lOSMesa", "-lGL", "-lm", "-o", soft])
         sh(["cc", "-O2", src, "-lOSMesa", "-lm", "-o", mesa])
-        runs = []
-        for mode in modes:
-            env = dict(os.environ, SOFTGL_QUALITY=mode)
-            out = os.path.join(tmp, "%s_%s.ppm" % (prog, mode))
-            text, rss, exact = run_measured([soft, str(args.frames), out], env, tmp)
-            rss_exact = rss_exact and exact
-            runs.append(("softgl " + mode, float(text.split()[1]), rss, out))
-        for driver, frames in (("llvmpipe", args.frames), ("softpipe", max(2, args.frames // 10))):
-            env = dict(os.environ, GALLIUM_DRIVER=driver)
-            out = os.path.join(tmp, "%s_%s.ppm" % (prog, driver))
-            text, rss, exact = run_measured([mesa, str(frames), out], env, tmp)
-            rss_exact = rss_exact and exact
-            runs.append(("mesa " + driver, float(text.split()[1]), rss, out))
+        # Every renderer once per round, rounds interleaved (so a noisy moment hits them all
+        # alike); each row reports the median of its rounds and the largest peak memory.
+        renderers = [("softgl " + m, [soft], dict(os.environ, SOFTGL_QUALITY=m), args.frames)
+                     for m in modes]
+        renderers += [("mesa " + d, [mesa], dict(os.environ, GALLIUM_DRIVER=d), frames)
+                      for d, frames in (("llvmpipe", args.frames),
+                                        ("softpipe", max(2, args.frames // 10)))]
+        times = {label: [] for label, _, _, _ in renderers}
+        peak = {label: 0 for label, _, _, _ in renderers}
+        images = {}
+        for _ in range(args.repeat):
+            for label, cmd, env, frames in renderers:
+                out = os.path.join(tmp, "%s_%s.ppm" % (prog, label.replace(" ", "_")))
+                text, rss, exact = run_measured(cmd + [str(frames), out], env, tmp)
+                rss_exact = rss_exact and exact
+                times[label].append(float(text.split()[1]))
+                peak[label] = max(peak[label], rss)
+                images[label] = out
+        runs = [(label, statistics.median(times[label]), peak[label], images[label])
+                for label, _, _, _ in renderers]
         llvm = [r[1] for r in runs if r[0] == "mesa llvmpipe"][0]
+        ref_ms = [r[1] for r in runs if r[0] == "softgl reference"]
         ref_label = "softgl reference" if against == "softgl reference" else "mesa llvmpipe"
         ref_img = read_ppm([r[3] for r in runs if r[0] == ref_label][0])
         rows = []
         for label, ms, rss, out in runs:
             mx, mean, off = error(read_ppm(out), ref_img)
-            rows.append(dict(label=label, ms=ms, ratio=ms / llvm, max=mx, mean=mean, off=off,
-                             rss=rss))
-            print("%-16s %-17s %10.3f %7.2fx %5d %8.4f %7.3f%% %9.1f" % (
-                prog, label, ms, ms / llvm, mx, mean, off, rss / 1024.0), flush=True)
+            speedup = ref_ms[0] / ms if ref_ms else float("nan")
+            rows.append(dict(label=label, ms=ms, ratio=ms / llvm, speedup=speedup, max=mx,
+                             mean=mean, off=off, rss=rss))
+            print("%-16s %-17s %10.3f %7.2fx %7.2fx %5d %8.4f %7.3f%% %9.1f" % (
+                prog, label, ms, ms / llvm, speedup, mx, mean, off, rss / 1024.0), flush=True)
         results.append((prog, rows))
     print("(error columns: against %s)" % against)
     if not rss_exact:

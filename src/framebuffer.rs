@@ -295,6 +295,22 @@ impl ColorBand<'_> {
         }
     }
 
+    /// For a 4-byte format, the bit shift of R, G, B and A in the little-endian u32 of a
+    /// pixel: span loops pack a pixel in a register and store it at once (building the bytes
+    /// one by one in memory and reloading them stalls on store forwarding).
+    pub fn packing(&self) -> Option<[u32; 4]> {
+        (self.bpp == 4).then(|| {
+            let [r, g, b] = self.rgb.map(|i| 8 * i as u32);
+            [r, g, b, 8 * self.alpha.unwrap_or(3) as u32]
+        })
+    }
+
+    /// The bytes of `n` pixels from offset `o` (a run of one row).
+    #[inline(always)]
+    pub fn span_mut(&mut self, o: usize, n: usize) -> &mut [u8] {
+        &mut self.bytes[o..o + n * self.bpp]
+    }
+
     /// RGBA as the 4 bytes of a 4-byte format, in memory order.
     #[inline(always)]
     fn memory_order(&self, rgba: [u8; 4]) -> [u8; 4] {
@@ -352,6 +368,11 @@ impl DepthBand<'_> {
     #[inline(always)]
     pub fn set(&mut self, i: usize, v: u32) {
         self.data[i] = v;
+    }
+    /// The `n` depth values from index `i` (a run of one row).
+    #[inline(always)]
+    pub fn span_mut(&mut self, i: usize, n: usize) -> &mut [u32] {
+        &mut self.data[i..i + n]
     }
     pub fn fill(&mut self, i: usize, n: usize, v: u32) {
         self.data[i..i + n].fill(v);

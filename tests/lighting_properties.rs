@@ -12,6 +12,8 @@ use glam::{DMat4, DVec3, DVec4, Vec3, Vec4};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
+use softgl::lighting::eval::{shade_general, shade_with};
+use softgl::lighting::kernel::Accuracy;
 use softgl::lighting::params::{
     ColorControl, ColorMaterialMode, LightModelParam, LightParam, MaterialParam,
 };
@@ -350,7 +352,8 @@ fn scene(mix: Mix) -> impl Strategy<Value = Scene> {
         color(mix),
         (any::<bool>(), any::<bool>(), any::<bool>()),
         color_material,
-        prop::collection::vec(vertex(mix), 1..=6),
+        // Up to 12: more than one lane group of the specialized kernel.
+        prop::collection::vec(vertex(mix), 1..=12),
     )
         .prop_map(
             |(
@@ -529,11 +532,26 @@ fn compare(what: &str, i: usize, got: Vec4, want: DVec4) -> Result<(), TestCaseE
     Ok(())
 }
 
+/// Both evaluators against the oracle: `shade` (the specialized kernel when the state has a
+/// plan) and the general path alone.
 fn check(scene: &Scene) -> Result<(), TestCaseError> {
     let state = scene.state();
     let (eye, normal, color) = scene.vertices(&state);
     let mut out = ShadedVertices::default();
     shade(&state, &eye, &normal, &color, &mut out);
+    check_against_oracle(&state, &eye, &normal, &color, &out)?;
+    out.clear();
+    shade_general(&state, &eye, &normal, &color, &mut out);
+    check_against_oracle(&state, &eye, &normal, &color, &out)
+}
+
+fn check_against_oracle(
+    state: &LightingState,
+    eye: &[Vec4],
+    normal: &[Vec3],
+    color: &[Vec4],
+    out: &ShadedVertices,
+) -> Result<(), TestCaseError> {
     let sep = state.separate_specular();
     let two = state.two_sided();
     prop_assert_eq!(out.front.len(), eye.len());
@@ -544,7 +562,7 @@ fn check(scene: &Scene) -> Result<(), TestCaseError> {
         if two && sep { eye.len() } else { 0 }
     );
     for i in 0..eye.len() {
-        let r = reference::light_vertex(&state, eye[i], normal[i], color[i]);
+        let r = reference::light_vertex(state, eye[i], normal[i], color[i]);
         compare("front", i, out.front[i], r.front)?;
         if sep {
             compare(
@@ -562,6 +580,85 @@ fn check(scene: &Scene) -> Result<(), TestCaseError> {
         }
     }
     Ok(())
+}
+
+/// The specialized kernel must really be exercised: most everyday states (and a good share
+/// of the extreme ones) have a plan.
+#[test]
+fn most_generated_states_take_the_specialized_kernel() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    for (mix, name, at_least) in [(EVERYDAY, "everyday", 0.6), (EXTREME, "extreme", 0.15)] {
+        let mut runner = TestRunner::deterministic();
+        let strategy = scene(mix);
+        let n = 2000;
+        let planned = (0..n)
+            .filter(|_| {
+                let s = strategy.new_tree(&mut runner).unwrap().current().state();
+                let planned = s.setup().plan.is_some();
+                planned
+            })
+            .count();
+        let share = planned as f64 / n as f64;
+        println!("{name}: {planned} of {n} states take the kernel");
+        assert!(
+            share >= at_least,
+            "{name}: only {share:.2} of the states have a plan"
+        );
+    }
+}
+
+/// The `fast` quality's measured bound: on everyday states, every channel within
+/// `FAST_MAX_LEVELS` of the oracle. The figures are printed (`--nocapture`) for the docs.
+const FAST_MAX_LEVELS: f64 = 1.0;
+
+#[test]
+fn fast_lighting_stays_within_its_measured_bound() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let mut runner = TestRunner::deterministic();
+    let strategy = scene(EVERYDAY);
+    let (mut worst, mut sum, mut channels, mut over_one) = (0f64, 0f64, 0usize, 0usize);
+    let mut worst_case = None;
+    for _ in 0..cases(20_000) {
+        let scene = strategy.new_tree(&mut runner).unwrap().current();
+        let state = scene.state();
+        let (eye, normal, color) = scene.vertices(&state);
+        let mut out = ShadedVertices::default();
+        shade_with(&state, Accuracy::Fast, &eye, &normal, &color, &mut out);
+        for i in 0..eye.len() {
+            let r = reference::light_vertex(&state, eye[i], normal[i], color[i]);
+            let mut pairs = vec![(out.front[i], r.front)];
+            if state.separate_specular() {
+                pairs.push((out.front_secondary[i], r.front_secondary));
+            }
+            if state.two_sided() {
+                pairs.push((out.back[i], r.back));
+            }
+            for (got, want) in pairs {
+                for ch in 0..4 {
+                    assert!(got[ch].is_finite() && (0.0..=1.0).contains(&got[ch]));
+                    let d = (level(got[ch] as f64) - level(want[ch])).abs();
+                    sum += d;
+                    channels += 1;
+                    over_one += (d > 1.0) as usize;
+                    if d > worst {
+                        worst = d;
+                        worst_case = Some((scene.vertices[i].clone(), got, want, scene.clone()));
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "fast vs oracle: {channels} channels, max {worst} levels, mean {:.5}, {:.4} % over one level",
+        sum / channels as f64,
+        100.0 * over_one as f64 / channels as f64
+    );
+    assert!(
+        worst <= FAST_MAX_LEVELS,
+        "fast is {worst} levels off the oracle on {worst_case:#?}"
+    );
 }
 
 /// `n` cases, times `SOFTGL_LIGHTING_CASES_SCALE` (default 1) for longer stress runs.

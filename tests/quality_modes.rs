@@ -1,6 +1,7 @@
 //! softgl's speed/accuracy modes and its threads, measured on every course program of
 //! c_tests/: the default `exact` mode must be within one level of the f64 `reference` mode on
-//! every pixel, and the picture must not depend on the number of rasterizer threads.
+//! every pixel, `fast` within its measured bound, and the picture must not depend on the
+//! number of rasterizer threads. (`pixel` has its own oracle: tests/pixel_mode.rs.)
 
 #[path = "common/c_harness.rs"]
 mod c_harness;
@@ -63,14 +64,20 @@ fn max_and_share_over_1(a: &Rgb, b: &Rgb) -> (u8, f64) {
     (max, over as f64 / (a.data.len() / 3) as f64)
 }
 
+/// `fast`'s measured bound on whole pictures: every pixel of every c_tests scene within this
+/// many levels of `reference` (docs/performance.md lists the approximations behind it).
+const FAST_MAX_LEVELS: u8 = 2;
+
 #[test]
-fn exact_is_within_one_level_of_reference_on_every_pixel() {
+fn exact_and_fast_stay_within_their_bounds_of_reference_on_every_pixel() {
     if c_harness::harness().against_mesa {
         return; // the modes are softgl's; the Mesa self-check has nothing to compare here
     }
-    let mut report =
-        String::from("program                     max  >1 level (exact vs reference)\n");
+    let mut report = String::from(
+        "program                     exact: max >1 level   fast: max >1 level  (vs reference)\n",
+    );
     let mut failures = Vec::new();
+    let (mut exact_worst, mut fast_worst) = (0u8, 0u8);
     for file in programs() {
         let imgs = render_variants(
             "quality",
@@ -78,17 +85,32 @@ fn exact_is_within_one_level_of_reference_on_every_pixel() {
             &[
                 &[("SOFTGL_QUALITY", "reference")],
                 &[("SOFTGL_QUALITY", "exact")],
+                &[("SOFTGL_QUALITY", "fast")],
             ],
         );
         let (max, share) = max_and_share_over_1(&imgs[0], &imgs[1]);
-        report += &format!("{file:<27} {max:>3}  {:.3}%\n", share * 100.0);
+        let (fmax, fshare) = max_and_share_over_1(&imgs[0], &imgs[2]);
+        exact_worst = exact_worst.max(max);
+        fast_worst = fast_worst.max(fmax);
+        report += &format!(
+            "{file:<27} {max:>10} {:>8.3}% {fmax:>10} {:>8.3}%\n",
+            share * 100.0,
+            fshare * 100.0
+        );
         if max > 1 {
             failures.push(format!(
-                "{file}: max {max}, {:.3}% of pixels off by more than 1",
+                "{file}: exact max {max}, {:.3}% of pixels off by more than 1",
                 share * 100.0
             ));
         }
+        if fmax > FAST_MAX_LEVELS {
+            failures.push(format!(
+                "{file}: fast max {fmax} (bound {FAST_MAX_LEVELS}), {:.3}% off by more than 1",
+                fshare * 100.0
+            ));
+        }
     }
+    report += &format!("worst: exact {exact_worst}, fast {fast_worst}\n");
     println!("{report}");
     let _ = std::fs::write(
         c_harness::harness()
@@ -98,7 +120,7 @@ fn exact_is_within_one_level_of_reference_on_every_pixel() {
     );
     assert!(
         failures.is_empty(),
-        "exact strays from reference:\n{}",
+        "a mode strays from reference:\n{}",
         failures.join("\n")
     );
 }

@@ -8,6 +8,7 @@
 use glam::{DVec3, Vec3, Vec4};
 
 use super::geometry::{careful, fast, Factors, FastVertex, Specular};
+use super::kernel::{self, Accuracy};
 use super::setup::{FaceSetup, LightingSetup, Products};
 use super::state::LightingState;
 use crate::vertex::batch::ShadedVertices;
@@ -18,9 +19,23 @@ use crate::vertex::batch::ShadedVertices;
 /// Lighting off: `out.front` gets the colour clamped to [0, 1] and nothing else is appended.
 ///
 /// The precomputed setup lives inside `state` and is rebuilt here, once, if the state changed
-/// since the last call (generation counter), so `&LightingState` is enough.
+/// since the last call (generation counter), so `&LightingState` is enough. This is the
+/// `exact` quality: the specialized kernel where the state has a plan, the general path
+/// otherwise.
 pub fn shade(
     state: &LightingState,
+    eye: &[Vec4],
+    eye_normal: &[Vec3],
+    color: &[Vec4],
+    out: &mut ShadedVertices,
+) {
+    shade_with(state, Accuracy::Exact, eye, eye_normal, color, out);
+}
+
+/// `shade` at the given accuracy (`Fast` for the `fast` quality).
+pub fn shade_with(
+    state: &LightingState,
+    accuracy: Accuracy,
     eye: &[Vec4],
     eye_normal: &[Vec3],
     color: &[Vec4],
@@ -31,19 +46,65 @@ pub fn shade(
         return;
     }
     let setup = state.setup();
-    let mut tracked = TrackedFaces::new(&setup);
+    match &setup.plan {
+        Some(plan) => kernel::shade_plan(plan, &setup, accuracy, eye, eye_normal, color, out),
+        None => shade_general_setup(&setup, eye, eye_normal, color, out),
+    }
+}
+
+/// `shade` by the general path alone, whatever the state (for benchmarks and tests of the
+/// specialization).
+pub fn shade_general(
+    state: &LightingState,
+    eye: &[Vec4],
+    eye_normal: &[Vec3],
+    color: &[Vec4],
+    out: &mut ShadedVertices,
+) {
+    if !state.enabled {
+        out.front.extend(color.iter().map(|&c| clamp01(c)));
+        return;
+    }
+    shade_general_setup(&state.setup(), eye, eye_normal, color, out);
+}
+
+fn shade_general_setup(
+    setup: &LightingSetup,
+    eye: &[Vec4],
+    eye_normal: &[Vec3],
+    color: &[Vec4],
+    out: &mut ShadedVertices,
+) {
+    let mut tracked = TrackedFaces::new(setup);
     for ((&e, &n), &c) in eye.iter().zip(eye_normal).zip(color) {
-        let faces = tracked.faces(&setup, c);
-        let lit = light_vertex(&setup, faces, e, n);
-        out.front.push(lit[0].primary);
+        let faces = tracked.faces(setup, c);
+        push_lit(setup, light_vertex(setup, faces, e, n), out);
+    }
+}
+
+/// The general path over vertices that share `faces` (one colour under colour material).
+pub(super) fn shade_general_faces(
+    setup: &LightingSetup,
+    faces: [&FaceSetup; 2],
+    eye: &[Vec4],
+    eye_normal: &[Vec3],
+    out: &mut ShadedVertices,
+) {
+    for (&e, &n) in eye.iter().zip(eye_normal) {
+        push_lit(setup, light_vertex(setup, faces, e, n), out);
+    }
+}
+
+/// Appends one vertex's colours to the arrays the state fills.
+pub(super) fn push_lit(setup: &LightingSetup, lit: [SideColor; 2], out: &mut ShadedVertices) {
+    out.front.push(lit[0].primary);
+    if setup.separate_specular {
+        out.front_secondary.push(lit[0].secondary);
+    }
+    if setup.two_side {
+        out.back.push(lit[1].primary);
         if setup.separate_specular {
-            out.front_secondary.push(lit[0].secondary);
-        }
-        if setup.two_side {
-            out.back.push(lit[1].primary);
-            if setup.separate_specular {
-                out.back_secondary.push(lit[1].secondary);
-            }
+            out.back_secondary.push(lit[1].secondary);
         }
     }
 }
@@ -181,13 +242,13 @@ impl Sum {
 /// Colour material: the tracked material components are each vertex's colour, so the
 /// faces they belong to are rebuilt per colour (only when the colour changes between
 /// consecutive vertices — one glColor per object costs one rebuild per batch).
-struct TrackedFaces {
+pub(super) struct TrackedFaces {
     faces: [FaceSetup; 2],
     last: Option<Vec4>,
 }
 
 impl TrackedFaces {
-    fn new(setup: &LightingSetup) -> Self {
+    pub(super) fn new(setup: &LightingSetup) -> Self {
         let any = setup.tracked.iter().any(Option::is_some);
         TrackedFaces {
             faces: if any {
@@ -199,7 +260,11 @@ impl TrackedFaces {
         }
     }
 
-    fn faces<'a>(&'a mut self, setup: &'a LightingSetup, color: Vec4) -> [&'a FaceSetup; 2] {
+    pub(super) fn faces<'a>(
+        &'a mut self,
+        setup: &'a LightingSetup,
+        color: Vec4,
+    ) -> [&'a FaceSetup; 2] {
         if setup.tracked == [None, None] {
             return [&setup.faces[0], &setup.faces[1]];
         }

@@ -6,7 +6,8 @@
 //!   `LightingState` behind a generation counter.
 //! - `geometry`: att·spot, n·VP and n·ĥ of one light at one vertex: f32, with an f64 path
 //!   wherever f32 could decide a discontinuity wrongly.
-//! - `eval`: `shade`, the per-vertex evaluation used for rendering.
+//! - `eval`: `shade`, the per-vertex evaluation used for rendering: the specialized lane
+//!   kernel (`kernel`) where the state allows it, the general path otherwise.
 //! - `reference`: the f64 oracle, a line-by-line transcription of the spec's equation.
 //!
 //! Degenerate inputs (light at the vertex, zero attenuation, NaN, overflow) have documented
@@ -14,7 +15,9 @@
 
 pub mod eval;
 pub mod geometry;
+pub mod kernel;
 pub mod params;
+pub mod per_fragment;
 pub mod reference;
 pub mod setup;
 pub mod state;

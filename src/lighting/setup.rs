@@ -5,6 +5,7 @@
 use glam::{DVec3, Vec3, Vec4};
 
 use super::geometry::{cos_degrees, spot_factor64, unit64};
+use super::kernel::Plan;
 use super::params::ColorControl;
 use super::state::{Component, LightingState, Material, Side};
 use super::SATURATION;
@@ -166,6 +167,8 @@ pub struct LightingSetup {
     /// The band around n·ĥ = 0 where f32 cannot be trusted: wide when a shininess below 1
     /// makes (n·ĥ)^s steep there.
     pub half_tolerance: f32,
+    /// The specialized kernel's form of this setup, when the state allows one.
+    pub plan: Option<Plan>,
 }
 
 impl LightingSetup {
@@ -195,8 +198,13 @@ impl LightingSetup {
             .map(|c| cm.tracks(side, c));
             mask.contains(&true).then_some(mask)
         });
-        let min_shininess = materials[0].shininess.min(materials[1].shininess);
-        LightingSetup {
+        // Only a side that can have a specular term needs the band (its products, or colour
+        // material tracking its specular colour).
+        let min_shininess = (0..2)
+            .filter(|&side| faces[side].any_specular || tracked[side].is_some_and(|m| m[3]))
+            .map(|side| materials[side].shininess)
+            .fold(f32::INFINITY, f32::min);
+        let mut setup = LightingSetup {
             lights,
             global_ambient,
             local_viewer: state.model().local_viewer,
@@ -206,7 +214,10 @@ impl LightingSetup {
             materials,
             tracked,
             half_tolerance: if min_shininess < 1.0 { 1e-3 } else { 0.0 },
-        }
+            plan: None,
+        };
+        setup.plan = Plan::build(&setup);
+        setup
     }
 }
 

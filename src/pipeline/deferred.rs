@@ -17,7 +17,7 @@ use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
 use super::threads::configured_threads;
 use super::transform::{transform_and_shade, DrawTransform};
-use super::{rasterize, Projected, RasterInputs};
+use super::{rasterize_with, PixelInputs, Projected, RasterInputs};
 
 /// Vertices below which the recorded draws are processed on the calling thread.
 const MIN_PARALLEL_VERTICES: usize = 4096;
@@ -49,7 +49,11 @@ impl PendingDraw {
             viewport: &self.viewport,
             clip_planes: self.clip_planes,
         };
-        rasterize(
+        let pixel = (self.transform.pixel && self.lighting.enabled).then_some(PixelInputs {
+            lighting: &self.lighting,
+            colors: &self.batch.color,
+        });
+        rasterize_with(
             self.mode,
             &self.batch,
             shaded,
@@ -58,6 +62,7 @@ impl PendingDraw {
             queue,
             self.depth_bits,
             None,
+            pixel,
         );
     }
 }

@@ -9,8 +9,13 @@ pub mod transform;
 use glam::Vec4;
 
 use crate::framebuffer::DepthBuffer;
-use crate::raster::clip::{clip_line, clip_triangle, outcode, Outcode, UserPlanes, MAX_CLIPPED};
+use crate::lighting::per_fragment::PixelLighting;
+use crate::lighting::LightingState;
+use crate::raster::clip::{
+    clip_line, clip_polygon, clip_triangle, outcode, Outcode, UserPlanes, MAX_CLIPPED,
+};
 use crate::raster::line::LineShading;
+use crate::raster::phong::{PhongClipVertex, PhongPrim, PhongVertex};
 use crate::raster::queue::{RasterPrim, RasterQueue};
 use crate::raster::triangle::{
     depth_offset, signed_area, sum_colors, DepthOffset, TriangleShading,
@@ -79,6 +84,15 @@ struct Source {
     clipped: bool,
 }
 
+/// Pixel mode (`Quality::Pixel` with GL_LIGHTING on): what per-fragment lighting needs of a
+/// draw beyond its shaded vertices (which must hold `eye` and `eye_normal`).
+#[derive(Clone, Copy)]
+pub struct PixelInputs<'a> {
+    pub lighting: &'a LightingState,
+    /// The vertex colours (`VertexBatch::color`), for GL_COLOR_MATERIAL.
+    pub colors: &'a [Vec4],
+}
+
 /// Assembles `mode` over the shaded vertices and rasterizes every primitive into `fb`.
 /// With `explain`, notes where each primitive that may touch its pixel came from.
 #[allow(clippy::too_many_arguments)]
@@ -92,10 +106,31 @@ pub fn rasterize(
     depth_bits: u32,
     explain: Option<ExplainSink<'_>>,
 ) {
+    rasterize_with(
+        mode, batch, sh, inputs, projected, queue, depth_bits, explain, None,
+    );
+}
+
+/// `rasterize`, in pixel mode when `pixel` is given: filled, smooth-shaded triangles are then
+/// lit per fragment (lines, points and flat shading stay per-vertex; docs/pixel-mode.md).
+#[allow(clippy::too_many_arguments)]
+pub fn rasterize_with(
+    mode: PrimitiveMode,
+    batch: &VertexBatch,
+    sh: &ShadedVertices,
+    inputs: &RasterInputs,
+    projected: &mut Projected,
+    queue: &mut RasterQueue,
+    depth_bits: u32,
+    explain: Option<ExplainSink<'_>>,
+    pixel: Option<PixelInputs<'_>>,
+) {
     let n = sh.clip.len();
     if n == 0 {
         return;
     }
+    // Explain mode describes per-vertex shading: it keeps it.
+    let pixel = pixel.filter(|_| explain.is_none());
     let vt = ViewportTransform::new(inputs.viewport);
     projected.outcode.clear();
     projected.user_planes = inputs.clip_planes;
@@ -147,6 +182,17 @@ pub fn rasterize(
         two_sided: !sh.back.is_empty(),
         fog: inputs.fragment.fog.enabled.then_some(inputs.fragment.fog),
         explain,
+        pixel: pixel
+            .filter(|p| {
+                inputs.raster.shade_model == ShadeModel::Smooth
+                    && sh.eye.len() == n
+                    && sh.eye_normal.len() == n
+                    && p.colors.len() >= n
+            })
+            .map(|p| PixelDraw {
+                inputs: p,
+                lighting: None,
+            }),
     };
     prims.queue.set_state(inputs.fragment);
     assemble(mode, n, &batch.edge, split, |p| prims.primitive(p));
@@ -167,6 +213,15 @@ struct PrimitiveRasterizer<'a, 'e> {
     /// lines fog each fragment in the rasterizer.
     fog: Option<crate::state::fog::Fog>,
     explain: Option<ExplainSink<'e>>,
+    /// Pixel mode: filled triangles are lit per fragment.
+    pixel: Option<PixelDraw<'a>>,
+}
+
+/// A pixel-mode draw: its inputs, and its lighting's index in the queue once a triangle
+/// needed it.
+struct PixelDraw<'a> {
+    inputs: PixelInputs<'a>,
+    lighting: Option<u32>,
 }
 
 impl PrimitiveRasterizer<'_, '_> {
@@ -359,6 +414,9 @@ impl PrimitiveRasterizer<'_, '_> {
     }
 
     fn triangle(&mut self, v: [u32; 3], provoking: u32, edges: [bool; 3]) {
+        if self.pixel.is_some() && self.phong_triangle(v, edges) {
+            return;
+        }
         let codes = v.map(|i| self.projected.outcode[i as usize]);
         if codes[0] & codes[1] & codes[2] != 0 {
             return;
@@ -404,6 +462,111 @@ impl PrimitiveRasterizer<'_, '_> {
             clipped: true,
         };
         self.polygon(&p.win[..p.n], &p.flags[..p.n], front, src);
+    }
+
+    /// The polygon mode of a facing.
+    fn mode_of(&self, front: bool) -> PolygonMode {
+        if front {
+            self.raster.polygon_mode_front
+        } else {
+            self.raster.polygon_mode_back
+        }
+    }
+
+    /// Pixel mode's inputs of vertex `i`.
+    #[inline]
+    fn phong_vertex(&self, i: u32) -> PhongVertex {
+        let i = i as usize;
+        let p = self.pixel.as_ref().expect("pixel mode");
+        PhongVertex::new(self.sh.eye[i], self.sh.eye_normal[i], p.inputs.colors[i])
+    }
+
+    /// Pixel mode: queues triangle `v` (clipped as `triangle` clips) to be lit per fragment.
+    /// False when its facing's polygon mode is not GL_FILL: then the ordinary path draws it.
+    /// (Not inlined: it would make the ordinary path's `triangle` bigger.)
+    #[inline(never)]
+    fn phong_triangle(&mut self, v: [u32; 3], edges: [bool; 3]) -> bool {
+        let codes = v.map(|i| self.projected.outcode[i as usize]);
+        if codes[0] & codes[1] & codes[2] != 0 {
+            return true;
+        }
+        let mask = codes[0] | codes[1] | codes[2];
+        let attr = v.map(|i| self.phong_vertex(i));
+        if mask == 0 {
+            let w = v.map(|i| &self.projected.window[i as usize]);
+            let (front, culled) = self.facing(signed_area(w[0], w[1], w[2]));
+            if culled {
+                return true;
+            }
+            if self.mode_of(front) != PolygonMode::Fill {
+                return false;
+            }
+            let win = v.map(|i| self.window_vertex(i, !front));
+            self.phong_fan(&win, &attr, front);
+            return true;
+        }
+        let tri = [0, 1, 2].map(|k| PhongClipVertex {
+            base: self.clip_vertex(v[k], false, edges[k]),
+            attr: attr[k],
+        });
+        let Some(poly) = clip_polygon(tri, mask, &self.projected.user_planes) else {
+            return true;
+        };
+        let n = poly.len;
+        let mut win = [self.projected.window[0]; MAX_CLIPPED];
+        let mut attrs = [attr[0]; MAX_CLIPPED];
+        for (k, cv) in poly.vertices().iter().enumerate() {
+            win[k] = self.vt.to_window(&cv.base);
+            attrs[k] = cv.attr;
+        }
+        let (front, culled) = self.facing(polygon_area(&win[..n]));
+        if culled {
+            return true;
+        }
+        if self.mode_of(front) != PolygonMode::Fill {
+            return false;
+        }
+        self.phong_fan(&win[..n], &attrs[..n], front);
+        true
+    }
+
+    /// Queues a convex window-space polygon as a fan of pixel-mode triangles (the split the
+    /// ordinary path makes). Explain mode draws through `rasterize`, never here.
+    fn phong_fan(&mut self, win: &[WinVertex], attr: &[PhongVertex], front: bool) {
+        let r = self.raster;
+        let offset = r.offset_fill.then_some(DepthOffset {
+            factor: r.offset_factor,
+            units: r.offset_units,
+        });
+        let Some(p) = self.pixel.as_mut() else {
+            return;
+        };
+        let lighting = match p.lighting {
+            Some(i) => i,
+            None => {
+                let i = self
+                    .queue
+                    .push_lighting(PixelLighting::new(p.inputs.lighting));
+                p.lighting = Some(i);
+                i
+            }
+        };
+        let shading = TriangleShading::Smooth {
+            secondary: self.secondary,
+        };
+        for k in 1..win.len() - 1 {
+            let prim = RasterPrim::Triangle {
+                v: [win[0], win[k], win[k + 1]],
+                shading,
+                offset,
+            };
+            let attrs = PhongPrim {
+                v: [attr[0], attr[k], attr[k + 1]],
+                lighting,
+                front,
+            };
+            self.queue.push_phong(prim, attrs);
+        }
     }
 
     /// Rasterizes a convex window-space polygon (a triangle, or what clipping left of one)

@@ -3,11 +3,13 @@
 
 use std::ops::Range;
 
-use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
+use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4};
 
 use crate::context::Quality;
+use crate::lighting::eval::shade_with;
+use crate::lighting::kernel::Accuracy;
 use crate::lighting::reference::shade_reference;
-use crate::lighting::{shade, LightingState};
+use crate::lighting::LightingState;
 use crate::state::TransformState;
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
@@ -20,10 +22,16 @@ pub struct DrawTransform {
     pub mvp64: DMat4,
     /// `reference`: positions transformed in f64 and lit by the f64 oracle.
     pub reference: bool,
+    /// `fast`: the lighting kernel's approximations (`kernel::Accuracy::Fast`).
+    pub fast: bool,
+    /// `pixel`: filled triangles are lit per fragment (when lighting is on).
+    pub pixel: bool,
     /// GL_FOG: each vertex needs its fog coordinate, the eye distance |z_e|.
     pub fog: bool,
     /// Maps object normals to eye normals (already including the rescale factor).
     pub normal: DMat3,
+    /// The same in f32, for normals of ordinary size (see `eye_normal`).
+    pub normal32: Mat3,
     pub normalize: bool,
 }
 
@@ -47,8 +55,11 @@ impl DrawTransform {
             modelview64: mv,
             mvp64: mvp,
             reference: false,
+            fast: false,
+            pixel: false,
             fog: false,
             normal: rescaled,
+            normal32: rescaled.as_mat3(),
             normalize: t.normalize,
         }
     }
@@ -62,11 +73,29 @@ impl DrawTransform {
     /// The transform of a draw in quality mode `q`.
     pub fn with_quality(mut self, q: Quality) -> Self {
         self.reference = q == Quality::Reference;
+        self.fast = q == Quality::Fast;
+        self.pixel = q == Quality::Pixel;
         self
     }
 
     #[inline]
     pub fn eye_normal(&self, n: Vec3) -> Vec3 {
+        // f32 where it is as good as f64 rounded to f32 within a few ulps (far below what a
+        // colour level needs): finite results of ordinary length; f64 for the rest.
+        let e = self.normal32 * n;
+        let len2 = e.length_squared();
+        if !self.reference && (1e-30..=1e30).contains(&len2) {
+            return if self.normalize {
+                e * (1.0 / len2.sqrt())
+            } else {
+                e
+            };
+        }
+        self.eye_normal64(n)
+    }
+
+    /// `eye_normal` in f64 throughout: any size, NaN and infinities included.
+    pub fn eye_normal64(&self, n: Vec3) -> Vec3 {
         let e = self.normal * n.as_dvec3();
         if self.normalize {
             let len = robust_length(e);
@@ -121,14 +150,26 @@ pub fn transform_and_shade(
 ) {
     let positions = &batch.position[range.clone()];
     // `reference`: f64 products, rounded once to the f32 the rest of the pipeline stores.
-    let apply = |m: &Mat4, m64: &DMat4, p: glam::Vec4| {
+    let apply = |m: &Mat4, m64: &DMat4, p: Vec4| {
         if t.reference {
             (*m64 * p.as_dvec4()).as_vec4()
         } else {
             *m * p
         }
     };
-    let shade_fn = if t.reference { shade_reference } else { shade };
+    let accuracy = if t.fast {
+        Accuracy::Fast
+    } else {
+        Accuracy::Exact
+    };
+    let shade_fn =
+        |l: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], o: &mut ShadedVertices| {
+            if t.reference {
+                shade_reference(l, e, n, c, o)
+            } else {
+                shade_with(l, accuracy, e, n, c, o)
+            }
+        };
     out.clip
         .extend(positions.iter().map(|&p| apply(&t.mvp, &t.mvp64, p)));
     if t.fog {

@@ -104,15 +104,46 @@ pub fn outcode(p: Vec4, user: &UserPlanes) -> Outcode {
     code
 }
 
-/// A small fixed-capacity polygon (no heap allocation per clipped triangle).
-#[derive(Clone, Copy)]
-pub struct ClipPolygon {
-    pub len: usize,
-    pub v: [ClipVertex; MAX_CLIPPED],
+/// What the polygon clipper needs of a vertex: its clip position, its edge flag, and the
+/// point a fraction of the way to another vertex. `ClipVertex` is the ordinary one; pixel
+/// mode clips a wider vertex (`raster::phong::PhongClipVertex`) with the same positions.
+pub trait Clippable: Copy {
+    fn pos(&self) -> Vec4;
+    fn edge(&self) -> bool;
+    fn set_edge(&mut self, edge: bool);
+    fn lerp(&self, other: &Self, t: f32) -> Self;
 }
 
-impl ClipPolygon {
-    pub fn vertices(&self) -> &[ClipVertex] {
+impl Clippable for ClipVertex {
+    #[inline]
+    fn pos(&self) -> Vec4 {
+        self.pos
+    }
+    #[inline]
+    fn edge(&self) -> bool {
+        self.edge
+    }
+    #[inline]
+    fn set_edge(&mut self, edge: bool) {
+        self.edge = edge;
+    }
+    #[inline]
+    fn lerp(&self, other: &Self, t: f32) -> Self {
+        ClipVertex::lerp(self, other, t)
+    }
+}
+
+/// A small fixed-capacity polygon (no heap allocation per clipped triangle).
+#[derive(Clone, Copy)]
+pub struct ClipPolygonOf<V> {
+    pub len: usize,
+    pub v: [V; MAX_CLIPPED],
+}
+
+pub type ClipPolygon = ClipPolygonOf<ClipVertex>;
+
+impl<V> ClipPolygonOf<V> {
+    pub fn vertices(&self) -> &[V] {
         &self.v[..self.len]
     }
 }
@@ -125,7 +156,16 @@ pub fn clip_triangle(
     mask: Outcode,
     user: &UserPlanes,
 ) -> Option<ClipPolygon> {
-    let mut poly = ClipPolygon {
+    clip_polygon(tri, mask, user)
+}
+
+/// `clip_triangle` for any `Clippable` vertex: the same cuts for the same positions.
+pub fn clip_polygon<V: Clippable>(
+    tri: [V; 3],
+    mask: Outcode,
+    user: &UserPlanes,
+) -> Option<ClipPolygonOf<V>> {
+    let mut poly = ClipPolygonOf {
         len: 3,
         v: [tri[0]; MAX_CLIPPED],
     };
@@ -140,22 +180,22 @@ pub fn clip_triangle(
             let prev = poly.v[(i + poly.len - 1) % poly.len];
             let cur = poly.v[i];
             let (dp, dc) = (
-                plane_distance(prev.pos, plane, user),
-                plane_distance(cur.pos, plane, user),
+                plane_distance(prev.pos(), plane, user),
+                plane_distance(cur.pos(), plane, user),
             );
             let (prev_in, cur_in) = (dp >= 0.0, dc >= 0.0);
             if cur_in {
                 if !prev_in {
                     // Entering: the new vertex starts the remaining part of edge prev→cur.
                     let mut v = intersect(&cur, dc, &prev, dp);
-                    v.edge = prev.edge;
+                    v.set_edge(prev.edge());
                     push(&mut scratch, v);
                 }
                 push(&mut scratch, cur);
             } else if prev_in {
                 // Leaving: the new vertex starts an edge along the clip plane.
                 let mut v = intersect(&prev, dp, &cur, dc);
-                v.edge = false;
+                v.set_edge(false);
                 push(&mut scratch, v);
             }
         }
@@ -168,7 +208,7 @@ pub fn clip_triangle(
 }
 
 #[inline]
-fn push(p: &mut ClipPolygon, v: ClipVertex) {
+fn push<V>(p: &mut ClipPolygonOf<V>, v: V) {
     // Convex input against one plane adds at most one vertex; the bound is never hit.
     if p.len < MAX_CLIPPED {
         p.v[p.len] = v;
@@ -179,7 +219,7 @@ fn push(p: &mut ClipPolygon, v: ClipVertex) {
 /// The point on segment inside→outside where the distance is zero. Always computed from the
 /// inside vertex, so two triangles sharing an edge get the very same new vertex (no cracks).
 #[inline]
-fn intersect(inside: &ClipVertex, d_in: f32, outside: &ClipVertex, d_out: f32) -> ClipVertex {
+fn intersect<V: Clippable>(inside: &V, d_in: f32, outside: &V, d_out: f32) -> V {
     let t = d_in / (d_in - d_out);
     inside.lerp(outside, t)
 }

@@ -3,7 +3,7 @@
 
 use glam::Vec4;
 
-use crate::framebuffer::{Band, ColorBand, DepthBand};
+use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand};
 use crate::gl::GL_NONE;
 use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc};
 use crate::state::fog::Fog;
@@ -105,6 +105,71 @@ pub struct FragmentOps<'a, P = NoProbe> {
     pub fog: Option<Fog>,
     /// What watches the written fragments (`NoProbe` when rendering).
     pub probe: P,
+    /// The state's fast span path, when it has one (see `FastSpans`).
+    fast: Option<FastSpans>,
+}
+
+/// The common per-fragment state — no alpha test, blending, fog or probe; every channel of a
+/// 4-byte colour buffer written — for which rasterizers fill whole spans with `fill_span`,
+/// its depth test and pixel layout decided once per primitive instead of per fragment.
+#[derive(Clone, Copy, Debug)]
+pub struct FastSpans {
+    /// The depth test (None: off, or no depth buffer) and whether it writes.
+    pub depth: Option<(CompareFunc, bool)>,
+    /// Bit shifts of R, G, B and A in a stored pixel (`ColorBand::packing`).
+    pub packing: [u32; 4],
+}
+
+/// The colours of a span's fragments, left to right, for `FragmentOps::fill_span`.
+pub trait SpanColors {
+    /// The current fragment's pixel, packed as `packing` says (asked only for fragments that
+    /// pass the depth test, as `fragment_at` evaluates its colour).
+    fn pixel(&self, packing: [u32; 4]) -> u32;
+    /// On to the next fragment (after every fragment, written or not).
+    fn step(&mut self);
+}
+
+/// A depth comparison `fill_span` is compiled for: the common ones as their own types, so the
+/// comparison is one instruction rather than a jump table per fragment.
+pub trait DepthCompare: Copy {
+    fn test(self, incoming: u32, stored: u32) -> bool;
+}
+
+/// GL_LESS.
+#[derive(Clone, Copy, Debug)]
+pub struct DepthLess;
+/// GL_LEQUAL.
+#[derive(Clone, Copy, Debug)]
+pub struct DepthLessEqual;
+
+impl DepthCompare for DepthLess {
+    #[inline(always)]
+    fn test(self, incoming: u32, stored: u32) -> bool {
+        incoming < stored
+    }
+}
+
+impl DepthCompare for DepthLessEqual {
+    #[inline(always)]
+    fn test(self, incoming: u32, stored: u32) -> bool {
+        incoming <= stored
+    }
+}
+
+impl DepthCompare for CompareFunc {
+    #[inline(always)]
+    fn test(self, incoming: u32, stored: u32) -> bool {
+        self.passes(incoming, stored)
+    }
+}
+
+/// An RGBA8 pixel as the u32 whose little-endian bytes are its memory order.
+#[inline(always)]
+pub fn pack_pixel(rgba: [u8; 4], packing: [u32; 4]) -> u32 {
+    (rgba[0] as u32) << packing[0]
+        | (rgba[1] as u32) << packing[1]
+        | (rgba[2] as u32) << packing[2]
+        | (rgba[3] as u32) << packing[3]
 }
 
 impl<'a> FragmentOps<'a> {
@@ -138,6 +203,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             depth_resolution,
             fog: None,
             probe,
+            fast: None,
         };
         ops.set_state(s);
         ops
@@ -170,6 +236,68 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         } else {
             s.color_mask
         };
+        let plain = !P::ACTIVE
+            && self.alpha.is_none()
+            && self.blend.is_none()
+            && self.fog.is_none()
+            && self.mask == [true; 4];
+        self.fast = match (&self.color, plain) {
+            (Some(c), true) => c.packing().map(|packing| FastSpans {
+                depth: self.depth_test,
+                packing,
+            }),
+            _ => None,
+        };
+    }
+
+    /// The fast span path of the current state, if it has one.
+    #[inline(always)]
+    pub fn fast_spans(&self) -> Option<FastSpans> {
+        self.fast
+    }
+
+    /// `n` fragments from `at` rightwards through the fast path (`fast_spans` must be Some,
+    /// `func` its depth function when `TEST`, `WRITE` its depth writes): window depths `z`,
+    /// `z + dz`, … accumulated as the rasterizers step them, colours from `colors`. Writes
+    /// exactly what `fragment_at` would for each fragment in turn.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool>(
+        &mut self,
+        at: Cursor,
+        n: usize,
+        mut z: f64,
+        dz: f64,
+        func: D,
+        packing: [u32; 4],
+        colors: &mut impl SpanColors,
+    ) {
+        let Some(cb) = self.color.as_mut() else {
+            return;
+        };
+        let pixels = cb.span_mut(at.color, n).chunks_exact_mut(4);
+        if TEST {
+            let Some(db) = self.depth.as_mut() else {
+                return;
+            };
+            let max = db.max;
+            for (px, stored) in pixels.zip(db.span_mut(at.depth, n)) {
+                let incoming = quantize_depth(z.clamp(0.0, 1.0), max);
+                if func.test(incoming, *stored) {
+                    if WRITE {
+                        *stored = incoming;
+                    }
+                    px.copy_from_slice(&colors.pixel(packing).to_le_bytes());
+                }
+                z += dz;
+                colors.step();
+            }
+        } else {
+            for px in pixels {
+                px.copy_from_slice(&colors.pixel(packing).to_le_bytes());
+                colors.step();
+            }
+        }
     }
 
     /// glClear of this band's part of `rect` (already cut to the scissor box by the caller).
@@ -290,6 +418,32 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
     }
 }
 
+/// `pack_pixel(to_unorm8(c), packing)`, cheaper: c·255 + 2^23, rounded to an integer in
+/// [2^23, 2^23 + 255] by the addition (ties to even, as `to_unorm8`), holds the 8-bit value in
+/// its low mantissa bits, so neither the subtraction nor four saturating casts are needed.
+/// That needs the clamp to map NaN to 0, as SSE2's `maxps` (glam's `max` there) does; other
+/// targets take `to_unorm8`.
+#[inline(always)]
+pub fn pack_unorm8(c: Vec4, packing: [u32; 4]) -> u32 {
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    ))]
+    {
+        const MAGIC: f32 = 8388608.0;
+        let v = c.clamp(Vec4::ZERO, Vec4::ONE) * 255.0 + Vec4::splat(MAGIC);
+        let [r, g, b, a] = v.to_array().map(|x| x.to_bits() & 0xFF);
+        r << packing[0] | g << packing[1] | b << packing[2] | a << packing[3]
+    }
+    #[cfg(not(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    )))]
+    {
+        pack_pixel(to_unorm8(c), packing)
+    }
+}
+
 /// [0, 1] float → 8-bit unsigned normalized, rounding to nearest with ties to even (as Mesa
 /// converts, e.g. a clear colour of 0.3 → 76.5 → 76); NaN → 0.
 #[inline(always)]
@@ -348,6 +502,54 @@ fn factor(f: BlendFactor, src: Vec4, dst: Vec4, k: Vec4) -> Vec4 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `pack_unorm8` is `pack_pixel ∘ to_unorm8`, bit for bit: on every 8-bit level, the
+    /// ties between levels and their neighbouring floats, out-of-range values, infinities,
+    /// NaN, and a sweep of pseudo-random floats.
+    #[test]
+    fn pack_unorm8_equals_to_unorm8() {
+        let mut values = vec![
+            0.0f32,
+            -0.0,
+            1.0,
+            -1.0,
+            2.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ];
+        values.extend([f32::NAN, -f32::NAN, f32::MIN_POSITIVE, f32::MAX, f32::MIN]);
+        for n in 0..=510u32 {
+            let x = n as f32 / 510.0;
+            let mut lo = x;
+            let mut hi = x;
+            for _ in 0..4 {
+                lo = f32::from_bits(lo.to_bits().saturating_sub(1));
+                hi = f32::from_bits(hi.to_bits() + 1);
+                values.extend([lo, hi]);
+            }
+            values.push(x);
+            values.push((n as f32 + 0.5) / 255.0);
+        }
+        let mut seed = 0x2545_f491u32;
+        for _ in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            // Mostly [0, 1] (exponents near 0), now and then any bit pattern.
+            let bits = if seed.is_multiple_of(8) {
+                seed
+            } else {
+                (seed & 0x807f_ffff) | ((seed >> 23) % 12 + 115) << 23
+            };
+            values.push(f32::from_bits(bits));
+        }
+        let layouts = [[0, 8, 16, 24], [16, 8, 0, 24], [8, 16, 24, 0]];
+        for (i, w) in values.windows(4).enumerate() {
+            let c = Vec4::new(w[0], w[1], w[2], w[3]);
+            let p = layouts[i % 3];
+            assert_eq!(pack_unorm8(c, p), pack_pixel(to_unorm8(c), p), "{c:?}");
+        }
+    }
 
     #[test]
     fn unorm8_rounds_to_nearest_and_clamps() {

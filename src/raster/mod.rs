@@ -4,6 +4,7 @@
 pub mod clip;
 pub mod fragment;
 pub mod line;
+pub mod phong;
 pub mod point;
 pub mod queue;
 pub mod triangle;

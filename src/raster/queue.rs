@@ -9,10 +9,12 @@ use glam::Vec4;
 
 use super::fragment::{Cursor, FragmentOps, FragmentProbe, NoProbe, PixelRect};
 use super::line::{rasterize_line, LineShading};
+use super::phong::{rasterize_phong, PhongPrim};
 use super::point::rasterize_point;
 use super::triangle::{rasterize_triangle, DepthOffset, TriangleShading};
 use super::WinVertex;
 use crate::framebuffer::{Band, Framebuffer};
+use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 use crate::pipeline::threads::configured_threads;
 use crate::state::FragmentState;
 
@@ -144,35 +146,134 @@ struct Queued {
     prim: RasterPrim,
     /// Index into `RasterQueue::states`.
     state: u32,
-    /// Window rows the primitive can touch, inclusive (conservative).
-    rows: (i32, i32),
+    /// A pixel-mode triangle: index into `RasterQueue::phong`; `NOT_PHONG` otherwise.
+    phong: u32,
 }
+
+/// Queued items moved in whole by `RasterQueue::append`: a T&L thread's primitives join the
+/// queue without being copied (serial time, between the parallel phases).
+#[derive(Default)]
+struct Run {
+    items: Vec<Queued>,
+    rows: Vec<(i32, i32)>,
+    /// Where the items' `state` indices start in `RasterQueue::states`.
+    state_base: u32,
+}
+
+/// Spare runs kept for reuse between flushes: one, for `items` after a seal (more would
+/// hold megabytes each for little: with eight, peak memory was 2.5 times as high).
+const SPARE_RUNS: usize = 1;
+
+const NOT_PHONG: u32 = u32::MAX;
 
 #[derive(Default)]
 pub struct RasterQueue {
+    /// The queue is `runs` (in order), then `items`: where pushes go.
     items: Vec<Queued>,
+    /// Window rows each of `items` can touch, inclusive (conservative): apart from the
+    /// items, so binning reads 8 bytes per primitive.
+    rows: Vec<(i32, i32)>,
+    runs: Vec<Run>,
+    /// Items in `runs`.
+    run_len: usize,
+    spare: Vec<Run>,
     states: Vec<FragmentState>,
     /// Per band, the indices of the items that touch it (rebuilt by each flush).
     bins: Vec<Vec<u32>>,
+    /// Pixel mode: the per-vertex lighting inputs of each Phong triangle, and the lighting
+    /// of the draws they come from (side tables, so `Queued` stays as small as it was).
+    phong: Vec<PhongPrim>,
+    lightings: Vec<PixelLighting>,
 }
 
 impl RasterQueue {
     pub fn len(&self) -> usize {
-        self.items.len()
+        self.run_len + self.items.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.items.is_empty()
+        self.len() == 0
+    }
+
+    /// Ends the run `items` belongs to (with states from 0), starting an empty one.
+    fn seal(&mut self) {
+        if self.items.is_empty() {
+            return;
+        }
+        let mut spare = self.spare.pop().unwrap_or_default();
+        // The next run is likely as long as this one: room for it up front, so pushes do
+        // not regrow (and copy) the vector.
+        let n = self.items.len();
+        spare.items.reserve(n);
+        spare.rows.reserve(n);
+        let run = Run {
+            items: std::mem::replace(&mut self.items, spare.items),
+            rows: std::mem::replace(&mut self.rows, spare.rows),
+            state_base: 0,
+        };
+        self.run_len += run.items.len();
+        self.runs.push(run);
+    }
+
+    /// Item `i` (since the last flush) and the base of its state index.
+    fn item(&self, mut i: usize) -> Option<(&Queued, u32)> {
+        for r in &self.runs {
+            if i < r.items.len() {
+                return Some((&r.items[i], r.state_base));
+            }
+            i -= r.items.len();
+        }
+        self.items.get(i).map(|q| (q, 0))
     }
 
     /// Moves `other`'s primitives after this queue's, in order (their states come along).
     pub fn append(&mut self, other: &mut RasterQueue) {
         let base = self.states.len() as u32;
+        let (phong_base, lighting_base) = (self.phong.len() as u32, self.lightings.len() as u32);
         self.states.append(&mut other.states);
-        self.items.extend(other.items.drain(..).map(|mut q| {
-            q.state += base;
-            q
+        self.lightings.append(&mut other.lightings);
+        let other_phong = !other.phong.is_empty();
+        self.phong.extend(other.phong.drain(..).map(|mut p| {
+            p.lighting += lighting_base;
+            p
         }));
+        if other.is_empty() {
+            return;
+        }
+        // Items move as whole runs; states are offset by the run's base, the (rare)
+        // pixel-mode indices in place.
+        other.seal();
+        if other_phong && phong_base != 0 {
+            for q in other.runs.iter_mut().flat_map(|r| r.items.iter_mut()) {
+                if q.phong != NOT_PHONG {
+                    q.phong += phong_base;
+                }
+            }
+        }
+        self.seal();
+        for mut r in other.runs.drain(..) {
+            r.state_base += base;
+            self.run_len += r.items.len();
+            self.runs.push(r);
+        }
+        other.run_len = 0;
+    }
+
+    /// Keeps a draw's lighting for its pixel-mode triangles; returns its index.
+    pub fn push_lighting(&mut self, l: PixelLighting) -> u32 {
+        self.lightings.push(l);
+        (self.lightings.len() - 1) as u32
+    }
+
+    /// Queues a pixel-mode triangle: `prim` (a `RasterPrim::Triangle`, whose shading is then
+    /// unused) lit per fragment from `attrs`.
+    pub fn push_phong(&mut self, prim: RasterPrim, attrs: PhongPrim) {
+        debug_assert!(matches!(prim, RasterPrim::Triangle { .. }));
+        self.push(prim);
+        self.phong.push(attrs);
+        if let Some(q) = self.items.last_mut() {
+            q.phong = (self.phong.len() - 1) as u32;
+        }
     }
 
     /// The per-fragment state the next primitives are drawn with.
@@ -182,19 +283,24 @@ impl RasterQueue {
         }
     }
 
+    #[inline]
     pub fn push(&mut self, prim: RasterPrim) {
         if self.states.is_empty() {
             // A clear before any draw: the state doesn't matter to it, but an index must exist.
             self.states.push(FragmentState::default());
         }
-        let rows = rows_of(&prim);
+        self.rows.push(rows_of(&prim));
         let state = self.states.len().saturating_sub(1) as u32;
-        self.items.push(Queued { prim, state, rows });
+        self.items.push(Queued {
+            prim,
+            state,
+            phong: NOT_PHONG,
+        });
     }
 
     /// The primitive queued as item `i` (since the last flush).
     pub fn prim(&self, i: usize) -> Option<&RasterPrim> {
-        self.items.get(i).map(|q| &q.prim)
+        self.item(i).map(|(q, _)| &q.prim)
     }
 
     /// Rasterizes everything queued into `fb`, then empties the queue (keeping its memory).
@@ -214,11 +320,11 @@ impl RasterQueue {
         fb: &mut Framebuffer,
         pixel: Option<(i32, i32)>,
     ) -> Option<PixelWrite> {
-        if self.items.is_empty() {
+        if self.is_empty() {
             return None;
         }
         let height = fb.height();
-        let threads = if self.items.len() < MIN_PARALLEL {
+        let threads = if self.len() < MIN_PARALLEL {
             1
         } else {
             configured_threads()
@@ -228,29 +334,46 @@ impl RasterQueue {
         } else {
             BAND_ROWS
         };
-        // Bin each primitive into the bands its rows touch.
         let n_bands = height.div_ceil(band_rows).max(1);
         self.bins.resize_with(n_bands, Vec::new);
-        self.bins.iter_mut().for_each(Vec::clear);
-        for (i, q) in self.items.iter().enumerate() {
-            let lo = q.rows.0.max(0) as usize / band_rows;
-            let hi = (q.rows.1.max(-1) + 1) as usize;
-            let hi = (hi.div_ceil(band_rows)).min(n_bands);
-            if lo < hi {
-                for bin in &mut self.bins[lo..hi] {
-                    bin.push(i as u32);
+        let mut first = 0;
+        let segs: Vec<Seg<'_>> = self
+            .runs
+            .iter()
+            .map(|r| (&r.items[..], &r.rows[..], r.state_base))
+            .chain(std::iter::once((&self.items[..], &self.rows[..], 0)))
+            .map(|(items, rows, state_base)| {
+                first += items.len();
+                Seg {
+                    items,
+                    rows,
+                    state_base,
+                    first: first - items.len(),
                 }
-            }
-        }
-        let (items, states, bins) = (&self.items[..], &self.states[..], &self.bins[..]);
-        let mut per_thread: Vec<Vec<(Band<'_>, &[u32])>> =
+            })
+            .collect();
+        let segs = &segs[..];
+        let states = &self.states[..];
+        let tables = PixelTables {
+            prims: &self.phong[..],
+            lightings: &self.lightings[..],
+        };
+        // Band i goes to thread i mod threads, which bins the queue for its own bands.
+        let mut per_thread: Vec<Vec<(Band<'_>, &mut Vec<u32>)>> =
             (0..threads).map(|_| Vec::new()).collect();
-        for (i, band) in fb.bands(band_rows).into_iter().enumerate() {
-            per_thread[i % threads].push((band, &bins[i]));
+        for (i, (band, bin)) in fb
+            .bands(band_rows)
+            .into_iter()
+            .zip(&mut self.bins)
+            .enumerate()
+        {
+            per_thread[i % threads].push((band, bin));
         }
-        let run = move |work: Vec<(Band<'_>, &[u32])>| {
+        let run = move |(t, mut work): (usize, Vec<(Band<'_>, &mut Vec<u32>)>)| {
+            bin_bands(&mut work, segs, t, threads, band_rows, n_bands);
             let mut seen = None;
             for (band, bin) in work {
+                let bin = &bin[..];
                 match pixel {
                     Some((x, y)) if y >= 0 && (band.y0..band.y1).contains(&(y as usize)) => {
                         let target = band
@@ -265,22 +388,22 @@ impl RasterQueue {
                             item: 0,
                             last: None,
                         };
-                        seen = draw_band(band, bin, items, states, probe).last;
+                        seen = draw_band(band, bin, segs, states, tables, probe).last;
                     }
                     _ => {
-                        draw_band(band, bin, items, states, NoProbe);
+                        draw_band(band, bin, segs, states, tables, NoProbe);
                     }
                 }
             }
             seen
         };
         let seen = if threads == 1 {
-            per_thread.into_iter().filter_map(run).last()
+            per_thread.into_iter().enumerate().filter_map(run).last()
         } else {
             std::thread::scope(|scope| {
-                let mine = per_thread.remove(0);
+                let mut per_thread = per_thread.into_iter().enumerate();
+                let mine = per_thread.next().expect("one thread at least");
                 let others: Vec<_> = per_thread
-                    .into_iter()
                     .map(|work| scope.spawn(move || run(work)))
                     .collect();
                 let mut seen = run(mine);
@@ -302,11 +425,11 @@ impl RasterQueue {
                 after,
                 mask,
             } => {
-                let q = &self.items[item as usize];
+                let (q, state_base) = self.item(item as usize).expect("a queued item");
                 PixelWrite::Fragment {
                     item: item as usize,
                     prim: q.prim,
-                    state: self.states[q.state as usize],
+                    state: self.states[(state_base + q.state) as usize],
                     z,
                     color,
                     before,
@@ -317,6 +440,17 @@ impl RasterQueue {
             Seen::Clear { color, mask } => PixelWrite::Clear { color, mask },
         });
         self.items.clear();
+        self.rows.clear();
+        for mut r in self.runs.drain(..) {
+            if self.spare.len() < SPARE_RUNS {
+                r.items.clear();
+                r.rows.clear();
+                self.spare.push(r);
+            }
+        }
+        self.run_len = 0;
+        self.phong.clear();
+        self.lightings.clear();
         let last = self.states.last().copied();
         self.states.clear();
         self.states.extend(last);
@@ -324,26 +458,121 @@ impl RasterQueue {
     }
 }
 
+/// The pixel-mode side tables, shared by the band threads.
+#[derive(Clone, Copy)]
+struct PixelTables<'a> {
+    prims: &'a [PhongPrim],
+    lightings: &'a [PixelLighting],
+}
+
+/// A run of the queue as a flush reads it: items `first..` in queue order.
+struct Seg<'a> {
+    items: &'a [Queued],
+    rows: &'a [(i32, i32)],
+    state_base: u32,
+    first: usize,
+}
+
+/// Fills the bins of thread `t`'s bands (`work[k]` is band `t + k·threads`) with the indices,
+/// in queue order, of the items whose rows touch them.
+fn bin_bands(
+    work: &mut [(Band<'_>, &mut Vec<u32>)],
+    segs: &[Seg<'_>],
+    t: usize,
+    threads: usize,
+    band_rows: usize,
+    n_bands: usize,
+) {
+    work.iter_mut().for_each(|(_, bin)| bin.clear());
+    let items = segs.iter().flat_map(|seg| {
+        let first = seg.first;
+        seg.rows
+            .iter()
+            .enumerate()
+            .map(move |(j, &rows)| ((first + j) as u32, rows))
+    });
+    if n_bands == 1 {
+        // One band of all `band_rows` rows (a single-threaded flush).
+        if let Some((_, bin)) = work.first_mut() {
+            let h = band_rows as i32;
+            bin.extend(
+                items
+                    .filter(|&(_, (r0, r1))| r0 < h && r1 >= 0)
+                    .map(|(i, _)| i),
+            );
+        }
+        return;
+    }
+    debug_assert_eq!(band_rows, BAND_ROWS);
+    // This thread's slot of each band (NONE: another thread's).
+    const NONE: u32 = u32::MAX;
+    let slot: Vec<u32> = (0..n_bands)
+        .map(|b| {
+            if b % threads == t {
+                (b / threads) as u32
+            } else {
+                NONE
+            }
+        })
+        .collect();
+    for (i, (r0, r1)) in items {
+        // Bands [lo, hi) hold rows r0..=r1 (clamped to the window); BAND_ROWS is a
+        // constant, so no division.
+        let lo = r0.max(0) as usize / BAND_ROWS;
+        let hi = ((r1 as i64 + 1).max(0) as usize)
+            .div_ceil(BAND_ROWS)
+            .min(n_bands);
+        for &k in slot.get(lo..hi).unwrap_or(&[]) {
+            if k != NONE {
+                work[k as usize].1.push(i);
+            }
+        }
+    }
+}
+
 /// Draws, in order, the queued primitives binned to `band`; returns the probe.
 fn draw_band<P: FragmentProbe>(
     band: Band<'_>,
     bin: &[u32],
-    items: &[Queued],
+    segs: &[Seg<'_>],
     states: &[FragmentState],
+    tables: PixelTables<'_>,
     probe: P,
 ) -> P {
-    let Some(first) = bin.first() else {
+    let Some(&first) = bin.first() else {
         return probe;
     };
-    let mut current = items[*first as usize].state;
+    // The bin is in queue order: walk the runs alongside it.
+    let mut s = 0;
+    let mut seg_of = |i: usize| {
+        while i >= segs[s].first + segs[s].items.len() {
+            s += 1;
+        }
+        let seg = &segs[s];
+        (&seg.items[i - seg.first], seg.state_base)
+    };
+    let (q, base) = seg_of(first as usize);
+    let mut current = base + q.state;
     let mut ops = FragmentOps::with_probe(band, &states[current as usize], probe);
+    // Colour-material scratch of pixel mode, made at the first Phong triangle.
+    let mut lighter: Option<FragmentLighter> = None;
     for &i in bin {
-        let q = &items[i as usize];
-        if q.state != current {
-            current = q.state;
+        let (q, base) = seg_of(i as usize);
+        if base + q.state != current {
+            current = base + q.state;
             ops.set_state(&states[current as usize]);
         }
         ops.probe.begin(i);
+        if q.phong != NOT_PHONG {
+            // Pixel mode (checked apart, so the ordinary match below stays as it was).
+            if let RasterPrim::Triangle { v, offset, .. } = &q.prim {
+                let p = &tables.prims[q.phong as usize];
+                let l = &tables.lightings[p.lighting as usize];
+                let lighter = lighter.get_or_insert_with(Default::default);
+                rasterize_phong([&v[0], &v[1], &v[2]], p, l, *offset, lighter, &mut ops);
+                continue;
+            }
+        }
         match q.prim {
             RasterPrim::Triangle { v, shading, offset } => {
                 rasterize_triangle([&v[0], &v[1], &v[2]], shading, offset, &mut ops)
@@ -383,15 +612,37 @@ impl RasterPrim {
 }
 
 /// `lo − pad ..= hi + pad` in whole pixels (empty for NaN).
+#[inline]
 fn span(lo: f32, hi: f32, pad: f32) -> (i32, i32) {
-    let (lo, hi) = ((lo - pad).floor(), (hi + pad).ceil());
+    let (lo, hi) = (lo - pad, hi + pad);
     if lo.is_nan() || hi.is_nan() {
         return (i32::MAX, i32::MIN);
     }
-    (
-        lo.max(i32::MIN as f32) as i32,
-        hi.min(i32::MAX as f32) as i32,
-    )
+    (floor_i32(lo), ceil_i32(hi))
+}
+
+/// `x.floor()` as an i32, saturating (x not NaN) — `f32::floor` is a libm call on baseline
+/// x86-64, made per queued primitive. Truncation is exact wherever x is not already an
+/// integer (|x| < 2^23), and saturates as the float-to-int cast does.
+#[inline]
+fn floor_i32(x: f32) -> i32 {
+    let t = x as i32;
+    if (t as f32) > x {
+        t.saturating_sub(1)
+    } else {
+        t
+    }
+}
+
+/// `x.ceil()` as an i32, saturating (x not NaN); see `floor_i32`.
+#[inline]
+fn ceil_i32(x: f32) -> i32 {
+    let t = x as i32;
+    if (t as f32) < x {
+        t.saturating_add(1)
+    } else {
+        t
+    }
 }
 
 /// The columns a primitive may write, as `rows_of` the rows.
@@ -419,5 +670,72 @@ fn rows_of(p: &RasterPrim) -> (i32, i32) {
         RasterPrim::Line { a, b, width, .. } => span(a.y.min(b.y), a.y.max(b.y), width / 2.0 + 1.0),
         RasterPrim::Point { y, size, .. } => span(*y, *y, size / 2.0 + 1.0),
         RasterPrim::Clear { rect, .. } => (rect.y0, rect.y1 - 1),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `floor_i32`/`ceil_i32` are `floor`/`ceil` with the saturating cast, on integers,
+    /// halves, neighbours of both, huge values and infinities.
+    #[test]
+    fn integer_floor_and_ceil_match_libm() {
+        let mut xs = vec![
+            0.0f32,
+            -0.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN,
+        ];
+        xs.extend([
+            2147483648.0,
+            -2147483648.0,
+            2147483520.0,
+            -2147483904.0,
+            8388608.5,
+        ]);
+        for i in -2000..2000 {
+            let x = i as f32 * 0.25;
+            xs.extend([
+                x,
+                f32::from_bits(x.to_bits() + 1),
+                f32::from_bits(x.to_bits().max(1) - 1),
+            ]);
+        }
+        for e in 0..40 {
+            let x = (1u64 << e) as f32;
+            xs.extend([x, -x, x + 0.5, -x - 0.5, x * 1.5, -x * 1.5]);
+        }
+        for x in xs {
+            assert_eq!(
+                floor_i32(x),
+                x.floor().max(i32::MIN as f32) as i32,
+                "floor {x}"
+            );
+            assert_eq!(
+                ceil_i32(x),
+                x.ceil().min(i32::MAX as f32) as i32,
+                "ceil {x}"
+            );
+        }
+    }
+
+    /// Pixel mode's index must fit in what was padding: the hot queue entry keeps its size.
+    #[test]
+    fn pixel_mode_does_not_grow_the_queue_entry() {
+        #[allow(dead_code)]
+        struct Before {
+            prim: RasterPrim,
+            state: u32,
+            rows: (i32, i32),
+        }
+        assert_eq!(std::mem::size_of::<Queued>(), std::mem::size_of::<Before>());
+        println!(
+            "RasterPrim {} bytes, Queued {} bytes",
+            std::mem::size_of::<RasterPrim>(),
+            std::mem::size_of::<Queued>()
+        );
     }
 }

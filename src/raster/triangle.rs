@@ -7,12 +7,16 @@
 
 use glam::Vec4;
 
-use super::fragment::{FragmentOps, FragmentProbe};
+use super::fragment::{
+    pack_pixel, pack_unorm8, to_unorm8, DepthCompare, DepthLess, DepthLessEqual, FastSpans,
+    FragmentOps, FragmentProbe, SpanColors,
+};
 use super::WinVertex;
+use crate::state::enums::CompareFunc;
 
 /// Sub-pixel steps per pixel (8 bits, as Mesa's llvmpipe uses).
-const SUBPIXEL: i64 = 256;
-const HALF: i64 = SUBPIXEL / 2;
+pub(super) const SUBPIXEL: i64 = 256;
+pub(super) const HALF: i64 = SUBPIXEL / 2;
 
 /// How a triangle's colours vary over it.
 #[derive(Clone, Copy, Debug)]
@@ -31,7 +35,7 @@ pub struct DepthOffset {
 }
 
 #[inline]
-fn to_fixed(v: f32) -> i64 {
+pub(super) fn to_fixed(v: f32) -> i64 {
     // Window coordinates beyond ±2^40 sub-pixels cannot occur after clipping to a viewport of
     // at most 16384 pixels; clamp anyway so a wild value never overflows the edge products.
     // (Rounding half away from zero without a libm call: this runs per vertex.)
@@ -47,18 +51,18 @@ pub fn signed_area(a: &WinVertex, b: &WinVertex, c: &WinVertex) -> f64 {
 
 /// One edge a→b of a counter-clockwise triangle: E(p) = (b−a) × (p−a) is ≥ 0 inside.
 #[derive(Clone, Copy)]
-struct Edge {
+pub(super) struct Edge {
     /// E at the centre of pixel (px0, row), for the current row.
-    row_start: i64,
+    pub(super) row_start: i64,
     /// Change of E per pixel step in x and in y.
     step_x: i64,
-    step_y: i64,
+    pub(super) step_y: i64,
     /// 0 for bottom and left edges (pixels exactly on them are drawn), −1 for the others.
     bias: i64,
 }
 
 impl Edge {
-    fn new(ax: i64, ay: i64, bx: i64, by: i64, px: i64, py: i64) -> Edge {
+    pub(super) fn new(ax: i64, ay: i64, bx: i64, by: i64, px: i64, py: i64) -> Edge {
         let (dx, dy) = (bx - ax, by - ay);
         // Counter-clockwise with y up: the interior is on the left of a→b. A bottom edge is
         // horizontal with the interior above (it runs towards +x); a left edge has the
@@ -75,7 +79,7 @@ impl Edge {
 
     /// Narrows the span [lo, hi] of pixel offsets k (from px0) where E + k·step_x + bias ≥ 0.
     #[inline(always)]
-    fn clip_span(&self, lo: &mut i64, hi: &mut i64) {
+    pub(super) fn clip_span(&self, lo: &mut i64, hi: &mut i64) {
         let e = self.row_start + self.bias;
         if self.step_x > 0 {
             // k ≥ ⌈−e / step⌉
@@ -146,6 +150,13 @@ pub fn rasterize_triangle(
         Edge::new(fx[0], fy[0], fx[1], fy[1], sx, sy),
     ];
 
+    // The fast path's conditions (see below).
+    let fast = ops.fast_spans().filter(|_| {
+        ops.fog.is_none()
+            && !matches!(shading, TriangleShading::Smooth { secondary: true })
+            && fits_fast(&fx, &fy)
+    });
+
     // Interpolation planes over the snapped vertex positions, in pixels, relative to the
     // centre of pixel (px0, py0).
     let s = 1.0 / SUBPIXEL as f64;
@@ -183,7 +194,18 @@ pub fn rasterize_triangle(
         }
     };
     let (q0, q1, q2) = (1.0, rel(b.inv_w), rel(c.inv_w));
-    let vec_plane = |v0: Vec4, v1: Vec4, v2: Vec4| {
+    // (A function, not a closure, so it is inlined: the linker had folded the closure with
+    // pixel mode's twin and every triangle called it.)
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn vec4_plane(
+        [v0, v1, v2]: [Vec4; 3],
+        [q0, q1, q2]: [f64; 3],
+        [x1, y1, x2, y2]: [f64; 4],
+        inv_area: f64,
+        ox: f64,
+        oy: f64,
+    ) -> Plane<Vec4> {
         let (v0, v1, v2) = (v0.as_dvec4() * q0, v1.as_dvec4() * q1, v2.as_dvec4() * q2);
         let (d1, d2) = (v1 - v0, v2 - v0);
         let dx = (d1 * y2 - d2 * y1) * inv_area;
@@ -193,6 +215,16 @@ pub fn rasterize_triangle(
             dx: dx.as_vec4(),
             dy: dy.as_vec4(),
         }
+    }
+    let vec_plane = |v0: Vec4, v1: Vec4, v2: Vec4| {
+        vec4_plane(
+            [v0, v1, v2],
+            [q0, q1, q2],
+            [x1, y1, x2, y2],
+            inv_area,
+            ox,
+            oy,
+        )
     };
     let (dqdx, dqdy) = gradient(q1 - q0, q2 - q0);
     let q_plane = Plane {
@@ -227,6 +259,47 @@ pub fn rasterize_triangle(
             dy: dy as f32,
         }
     });
+
+    // The common case — plain per-fragment state (`FastSpans`), no secondary colour or fog,
+    // coordinates small enough for `fast_span_of` — fills whole spans at once: the same
+    // fragments with the same values, accumulated in the same order.
+    if let Some(fast) = fast {
+        debug_assert!(secondary_plane.is_none() && fog_plane.is_none());
+        let rows = Rows {
+            edges,
+            py0,
+            py1,
+            px0,
+            px1,
+            bx0,
+            by0,
+            z: z_plane,
+        };
+        let (cp, qp) = (color_plane, q_plane);
+        match shading {
+            TriangleShading::Flat(_) => {
+                // The colour planes have zero derivatives: every fragment's colour is
+                // `at0` (up to the sign of a zero, which converts alike), converted once.
+                let px = pack_pixel(to_unorm8(cp.at0), fast.packing);
+                fast_rows(&rows, ops, fast, |_, _| FlatColors(px));
+            }
+            TriangleShading::Smooth { .. } if divide => {
+                fast_rows(&rows, ops, fast, |fyf, fxf| PerspectiveColors {
+                    col: cp.at0 + cp.dy * fyf + cp.dx * fxf,
+                    dx: cp.dx,
+                    q: qp.at0 + qp.dy * fyf + qp.dx * fxf,
+                    dq: qp.dx,
+                })
+            }
+            TriangleShading::Smooth { .. } => {
+                fast_rows(&rows, ops, fast, |fyf, fxf| LinearColors {
+                    col: cp.at0 + cp.dy * fyf + cp.dx * fxf,
+                    dx: cp.dx,
+                })
+            }
+        }
+        return;
+    }
 
     for py in py0..=py1 {
         let row = py - by0;
@@ -270,6 +343,164 @@ pub fn rasterize_triangle(
         }
         for edge in &mut edges {
             edge.row_start += edge.step_y;
+        }
+    }
+}
+
+/// Whether fixed-point vertex coordinates are small enough (below 2^26 sub-pixels, 2^18
+/// pixels: any real viewport) for the fast path: then no edge product overflows, and
+/// `fast_span_of` computes exactly the spans `Edge::clip_span` does.
+#[inline(always)]
+fn fits_fast(fx: &[i64; 3], fy: &[i64; 3]) -> bool {
+    const LIMIT: i64 = 1 << 26;
+    fx.iter().chain(fy).all(|v| v.abs() < LIMIT)
+}
+
+/// The span [lo, hi] of pixel offsets in [0, width] inside all three edges on the current
+/// row (empty: lo > hi), as `Edge::clip_span` narrows it, with fewer data-dependent branches
+/// (they mispredict on small triangles): a left edge's ⌈−v / step⌉ as a truncating division
+/// (≤ 0, so no change to lo ≥ 0, when v ≥ 0), a right edge's ⌊v / step⌋ as truncation minus
+/// one when v < 0 (any negative hi is the same empty span, lo being ≥ 0).
+#[inline(always)]
+fn fast_span_of(edges: &[Edge; 3], width: i64) -> (i64, i64) {
+    let (mut lo, mut hi) = (0i64, width);
+    for e in edges {
+        let v = e.row_start + e.bias;
+        if e.step_x > 0 {
+            if v < 0 {
+                lo = lo.max((e.step_x - 1 - v) / e.step_x);
+            }
+        } else if e.step_x < 0 {
+            let step = -e.step_x;
+            if v < 0 {
+                hi = -1;
+            } else if v < step * hi {
+                hi = v / step;
+            }
+        } else if v < 0 {
+            hi = -1;
+        }
+    }
+    (lo, hi)
+}
+
+/// What the fast path needs of a set-up triangle to walk its rows.
+struct Rows {
+    edges: [Edge; 3],
+    py0: i64,
+    py1: i64,
+    px0: i64,
+    px1: i64,
+    bx0: i64,
+    by0: i64,
+    z: Plane<f64>,
+}
+
+/// Flat shading: one packed pixel for the whole triangle.
+struct FlatColors(u32);
+
+impl SpanColors for FlatColors {
+    #[inline(always)]
+    fn pixel(&self, _: [u32; 4]) -> u32 {
+        self.0
+    }
+    #[inline(always)]
+    fn step(&mut self) {}
+}
+
+/// Smooth shading with equal 1/w at the vertices: the colour itself is linear.
+struct LinearColors {
+    col: Vec4,
+    dx: Vec4,
+}
+
+impl SpanColors for LinearColors {
+    #[inline(always)]
+    fn pixel(&self, packing: [u32; 4]) -> u32 {
+        // (The general loop multiplies by 1.0 here: the same value, NaN aside, and a NaN
+        // converts to 0 either way.)
+        pack_unorm8(self.col, packing)
+    }
+    #[inline(always)]
+    fn step(&mut self) {
+        self.col += self.dx;
+    }
+}
+
+/// Perspective-correct smooth shading: colour/w and 1/w are linear; divide per fragment.
+struct PerspectiveColors {
+    col: Vec4,
+    dx: Vec4,
+    q: f32,
+    dq: f32,
+}
+
+impl SpanColors for PerspectiveColors {
+    #[inline(always)]
+    fn pixel(&self, packing: [u32; 4]) -> u32 {
+        pack_unorm8(self.col * (1.0 / self.q), packing)
+    }
+    #[inline(always)]
+    fn step(&mut self) {
+        self.col += self.dx;
+        self.q += self.dq;
+    }
+}
+
+/// The fast path's row walk, compiled once per depth test (function and writes) so the
+/// per-fragment loop holds no decisions; `start(row, column)` makes a span's colours at its
+/// first fragment (offsets from the bounding box's first pixel, as f32).
+#[inline(always)]
+fn fast_rows<C: SpanColors>(
+    rows: &Rows,
+    ops: &mut FragmentOps<'_, impl FragmentProbe>,
+    fast: FastSpans,
+    start: impl Fn(f32, f32) -> C,
+) {
+    let p = fast.packing;
+    match fast.depth {
+        None => rows_with::<_, false, false, C>(rows, ops, CompareFunc::Always, p, start),
+        Some((CompareFunc::Less, true)) => {
+            rows_with::<_, true, true, C>(rows, ops, DepthLess, p, start)
+        }
+        Some((CompareFunc::Less, false)) => {
+            rows_with::<_, true, false, C>(rows, ops, DepthLess, p, start)
+        }
+        Some((CompareFunc::LessEqual, true)) => {
+            rows_with::<_, true, true, C>(rows, ops, DepthLessEqual, p, start)
+        }
+        Some((CompareFunc::LessEqual, false)) => {
+            rows_with::<_, true, false, C>(rows, ops, DepthLessEqual, p, start)
+        }
+        Some((func, true)) => rows_with::<_, true, true, C>(rows, ops, func, p, start),
+        Some((func, false)) => rows_with::<_, true, false, C>(rows, ops, func, p, start),
+    }
+}
+
+#[inline(always)]
+fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors>(
+    rows: &Rows,
+    ops: &mut FragmentOps<'_, impl FragmentProbe>,
+    func: D,
+    packing: [u32; 4],
+    start: impl Fn(f32, f32) -> C,
+) {
+    let mut edges = rows.edges;
+    let width = rows.px1 - rows.px0;
+    let z = &rows.z;
+    for py in rows.py0..=rows.py1 {
+        let (lo, hi) = fast_span_of(&edges, width);
+        if lo <= hi {
+            // The same start values as the general loop, in the same order of operations.
+            let (row, col) = (py - rows.by0, rows.px0 - rows.bx0 + lo);
+            let z0 = z.at0 + z.dy * row as f64 + z.dx * col as f64;
+            let mut colors = start(row as f32, col as f32);
+            let at = ops.cursor((rows.px0 + lo) as i32, py as i32);
+            let n = (hi - lo + 1) as usize;
+            ops.fill_span::<D, TEST, WRITE>(at, n, z0, z.dx, func, packing, &mut colors);
+        }
+        for e in &mut edges {
+            e.row_start += e.step_y;
         }
     }
 }
@@ -428,5 +659,125 @@ mod tests {
         assert!(cov.iter().all(|&c| c == 0));
         let cov = coverage(&[[v(-10.0, -10.0), v(-5.0, -10.0), v(-5.0, -5.0)]], 8, 8);
         assert!(cov.iter().all(|&c| c == 0));
+    }
+
+    /// A probe that watches nothing but is active: it turns the fast span path off, so the
+    /// general per-fragment loop draws.
+    struct General;
+    impl FragmentProbe for General {
+        const ACTIVE: bool = true;
+    }
+
+    /// The fast span path writes exactly the bytes the general per-fragment loop writes:
+    /// random small, medium and sliver triangles (perspective and orthographic, flat and
+    /// smooth, NaN and out-of-range colours and depths now and then) over every depth
+    /// function, with and without depth writes and the depth test, in 4-byte layouts with
+    /// either row order and a row length beyond the width, cut into bands.
+    #[test]
+    fn fast_spans_write_what_the_general_loop_writes() {
+        use crate::framebuffer::{ColorStorage, PixelFormat};
+        let (w, h) = (61, 47);
+        let mut seed = 0x9e37_79b9_u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed as f32 / u32::MAX as f32
+        };
+        let mut tris = Vec::new();
+        for i in 0..600 {
+            let size = [3.0, 12.0, 40.0][i % 3];
+            let (cx, cy) = (rnd() * 70.0 - 5.0, rnd() * 55.0 - 4.0);
+            let ortho = i % 4 == 0;
+            let mut vert = |k: usize| {
+                let odd = |x: f32| match (i + k) % 97 {
+                    0 => f32::NAN,
+                    1 => 1.5 + x,
+                    2 => -x,
+                    _ => x,
+                };
+                WinVertex {
+                    x: cx + (rnd() - 0.5) * size,
+                    y: cy + (rnd() - 0.5) * size * if i % 7 == 0 { 0.05 } else { 1.0 },
+                    z: if (i + k).is_multiple_of(89) {
+                        1.7
+                    } else {
+                        rnd() as f64
+                    },
+                    inv_w: if ortho { 0.5 } else { 0.2 + rnd() },
+                    color: Vec4::new(odd(rnd()), rnd(), rnd(), rnd()),
+                    secondary: Vec4::ZERO,
+                    fog: 0.0,
+                }
+            };
+            let t = [vert(0), vert(1), vert(2)];
+            let shading = if i % 5 == 0 {
+                TriangleShading::Flat(t[0].color)
+            } else {
+                TriangleShading::Smooth { secondary: false }
+            };
+            tris.push((t, shading));
+        }
+        let funcs = [
+            CompareFunc::Never,
+            CompareFunc::Less,
+            CompareFunc::Equal,
+            CompareFunc::LessEqual,
+            CompareFunc::Greater,
+            CompareFunc::NotEqual,
+            CompareFunc::GreaterEqual,
+            CompareFunc::Always,
+        ];
+        let formats = [PixelFormat::Rgba, PixelFormat::Bgra, PixelFormat::Argb];
+        for (case, &func) in funcs.iter().enumerate() {
+            for (depth_test, depth_mask) in [(true, true), (true, false), (false, true)] {
+                let format = formats[case % 3];
+                let y_up = case % 2 == 0;
+                let state = FragmentState {
+                    depth_test,
+                    depth_func: func,
+                    depth_mask,
+                    ..FragmentState::default()
+                };
+                let draw = |general: bool| {
+                    let storage = ColorStorage::Owned(vec![7; (w + 3) * h * 4]);
+                    let mut fb = Framebuffer {
+                        color: ColorBuffer::new(storage, w, h, format, w + 3, y_up),
+                        depth: Some(DepthBuffer::new([16, 24, 32][case % 3], w, h)),
+                    };
+                    if let Some(d) = fb.depth.as_mut() {
+                        let max = d.max() as u64 + 1;
+                        for (i, z) in d.data.iter_mut().enumerate() {
+                            *z = ((i as u64 * 2_654_435_761) % max) as u32;
+                        }
+                    }
+                    for band in fb.bands(9) {
+                        if general {
+                            let mut ops = FragmentOps::with_probe(band, &state, General);
+                            assert!(ops.fast_spans().is_none());
+                            for (t, sh) in &tris {
+                                rasterize_triangle([&t[0], &t[1], &t[2]], *sh, None, &mut ops);
+                            }
+                        } else {
+                            let mut ops = FragmentOps::new(band, &state);
+                            assert!(ops.fast_spans().is_some());
+                            for (t, sh) in &tris {
+                                rasterize_triangle([&t[0], &t[1], &t[2]], *sh, None, &mut ops);
+                            }
+                        }
+                    }
+                    let depth = fb.depth.as_ref().map(|d| d.data.clone());
+                    (fb.color.as_ref().unwrap().bytes().to_vec(), depth)
+                };
+                let (fast, general) = (draw(false), draw(true));
+                let drew = fast.0.iter().any(|&b| b != 7);
+                let rare = matches!(func, CompareFunc::Never | CompareFunc::Equal);
+                assert!(drew || depth_test && rare, "{func:?}: nothing drawn");
+                assert!(
+                    fast == general,
+                    "{func:?} test {depth_test} mask {depth_mask}"
+                );
+            }
+        }
     }
 }

@@ -1,0 +1,811 @@
+//! The specialized per-vertex lighting: for the states ordinary scenes use (every light
+//! exactly representable in f32, bounded colours, shininess ≥ 1 — see `Plan::build`), a loop over lanes of `LANES` vertices in f32 that the
+//! compiler turns into SIMD, with each light's code chosen once per light (directional or
+//! positional, attenuated or not, spot or not, specular or not, one or two faces).
+//!
+//! `Accuracy::Exact` keeps `exact`'s promise (within one 8-bit level of the f64 oracle): every
+//! lane that lands in an f32 error band of a discontinuity — the sign of n·VP, the spot cone
+//! edge, a half vector too short to normalise — or whose inputs leave the ranges f32 handles
+//! exactly, is flagged and redone by the general path (`eval::light_vertex`). `Accuracy::Fast`
+//! replaces divisions, square roots and the power by cheaper approximations (each with its
+//! bound, tested below) and accepts shorter half vectors; it keeps the two decision bands:
+//! without them a vertex on a spot cone's edge or at n·VP ≈ 0 can be 255 levels off, and they
+//! cost a comparison per lane.
+
+// The lane loops index several arrays by lane on purpose: that is the shape the compiler
+// vectorizes.
+#![allow(clippy::needless_range_loop)]
+
+use glam::{Vec3, Vec4};
+
+use super::eval::{clamp01, light_vertex, push_lit, shade_general_faces, SideColor, TrackedFaces};
+use super::setup::{FaceSetup, Fast, LightingSetup};
+use crate::vertex::batch::ShadedVertices;
+
+/// Vertices per lane group: two SSE registers per value, a good fit for baseline x86-64.
+pub const LANES: usize = 8;
+type Lanes = [f32; LANES];
+
+/// How closely the kernel follows the oracle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Accuracy {
+    /// Within one level of the oracle on every vertex (the `exact` quality).
+    Exact,
+    /// Approximations that pay for themselves (the `fast` quality).
+    Fast,
+}
+
+/// One light as the kernel uses it.
+#[derive(Clone, Copy, Debug)]
+enum Kind {
+    /// VP and att·spot are the same for every vertex; so is ĥ for the infinite viewer.
+    Directional { l: Vec3, weight: f32, half: Vec3 },
+    /// The point (w = 1), its attenuation (k_c, k_l, k_q) unless it is (1, 0, 0), its cone.
+    Positional {
+        p: Vec3,
+        attenuation: Option<[f32; 3]>,
+        spot: Option<KSpot>,
+    },
+}
+
+#[derive(Clone, Copy, Debug)]
+struct KSpot {
+    dir: Vec3,
+    cos_cutoff: f32,
+    exponent: f32,
+}
+
+/// A light's colour products with one material side, in f32.
+#[derive(Clone, Copy, Debug, Default)]
+struct KProducts {
+    ambient: Vec3,
+    diffuse: Vec3,
+    specular: Vec3,
+    /// Largest |component| of (ambient, diffuse, specular), for the cancellation guard.
+    size: Vec3,
+}
+
+#[derive(Clone, Debug, Default)]
+struct KFace {
+    base: Vec3,
+    alpha: f32,
+    shininess: f32,
+    /// Whether this side needs (n·ĥ)^s at all.
+    specular: bool,
+    products: Vec<KProducts>,
+}
+
+impl KFace {
+    /// Takes over `f` (reusing this face's allocation); false if a colour is too large for
+    /// f32 sums (then the general path lights the vertices).
+    fn rebuild(&mut self, f: &FaceSetup) -> bool {
+        let small = |v: Vec3| v.is_finite() && v.abs().max_element() <= COLOR_LIMIT;
+        self.base = f.base.as_vec3();
+        self.alpha = f.alpha;
+        self.shininess = f.shininess;
+        self.specular = f.any_specular;
+        self.products.clear();
+        self.products.extend(f.products.iter().map(|p| KProducts {
+            ambient: p.ambient.as_vec3(),
+            diffuse: p.diffuse.as_vec3(),
+            specular: p.specular.as_vec3(),
+            size: p.size.as_vec3(),
+        }));
+        small(self.base)
+            && self
+                .products
+                .iter()
+                .all(|k| small(k.ambient) && small(k.diffuse) && small(k.specular))
+    }
+}
+
+/// The specialized form of a `LightingSetup`, when there is one.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    lights: Vec<Kind>,
+    faces: [KFace; 2],
+    two_side: bool,
+    separate: bool,
+    local_viewer: bool,
+}
+
+/// Colours and products up to this size keep f32 sums far inside one level.
+const COLOR_LIMIT: f32 = 1e6;
+/// Coordinates up to this size keep squared distances finite in f32.
+const COORD_LIMIT: f32 = 1e15;
+/// Bands within which f32 does not decide (the same as the general path's fast geometry).
+const SPOT_BAND: f32 = 2e-5;
+const NORMAL_BAND: f32 = 1e-5;
+/// Above this total of term sizes a vertex is redone (see `eval::F32_TERMS_LIMIT`).
+const TERMS_LIMIT: f32 = 128.0;
+/// An attenuation above this is left to the general path (its f64 att·spot).
+const ATTENUATION_LIMIT: f32 = 1e6;
+
+impl Plan {
+    /// The plan for `setup`, or None where only the general path follows the spec's rules
+    /// closely enough: a shininess below 1 with specular light, lights with w ∉ {0, 1} or
+    /// huge coordinates, colours beyond `COLOR_LIMIT`.
+    pub fn build(setup: &LightingSetup) -> Option<Plan> {
+        if setup.half_tolerance > 0.0 {
+            return None;
+        }
+        let faces_used = if setup.two_side { 2 } else { 1 };
+        let any_specular = setup.faces[..faces_used].iter().any(|f| f.any_specular);
+        let mut lights = Vec::with_capacity(setup.lights.len());
+        for l in &setup.lights {
+            let kind = match l.fast {
+                Fast::None => return None,
+                Fast::Directional {
+                    l,
+                    weight,
+                    half_infinite,
+                } => {
+                    let half = match half_infinite {
+                        Some(h) => h,
+                        // L ≈ −z: ĥ for the infinite viewer is too short to normalise.
+                        None if any_specular && !setup.local_viewer => return None,
+                        None => Vec3::ZERO,
+                    };
+                    Kind::Directional { l, weight, half }
+                }
+                Fast::Positional { p } => {
+                    if p.abs().max_element() > COORD_LIMIT {
+                        return None;
+                    }
+                    if l.attenuation
+                        .is_some_and(|k| !k.iter().all(|c| c.is_finite()))
+                    {
+                        return None;
+                    }
+                    Kind::Positional {
+                        p,
+                        attenuation: l.attenuation,
+                        spot: l.spot.map(|s| KSpot {
+                            dir: s.dir,
+                            cos_cutoff: s.cos_cutoff,
+                            exponent: s.exponent,
+                        }),
+                    }
+                }
+            };
+            lights.push(kind);
+        }
+        let mut faces: [KFace; 2] = Default::default();
+        for (side, face) in faces.iter_mut().enumerate().take(faces_used) {
+            if !face.rebuild(&setup.faces[side]) {
+                return None;
+            }
+        }
+        Some(Plan {
+            lights,
+            faces,
+            two_side: setup.two_side,
+            separate: setup.separate_specular,
+            local_viewer: setup.local_viewer,
+        })
+    }
+}
+
+/// The running sums of one face over a lane group.
+#[derive(Clone, Copy)]
+struct FaceSums {
+    primary: [Lanes; 3],
+    specular: [Lanes; 3],
+}
+
+impl FaceSums {
+    fn new(base: Vec3) -> Self {
+        FaceSums {
+            primary: [[base.x; LANES], [base.y; LANES], [base.z; LANES]],
+            specular: [[0.0; LANES]; 3],
+        }
+    }
+}
+
+/// A lane group of vertices.
+struct Group {
+    v: [Lanes; 3],
+    n: [Lanes; 3],
+    /// unit(−V), local viewer only.
+    to_eye: [Lanes; 3],
+    /// NORMAL_BAND · max|n|.
+    band: Lanes,
+    /// Lanes the general path must redo (1.0) or not (0.0).
+    redo: Lanes,
+    /// Σ of the sizes of the terms made (for the cancellation guard).
+    terms: Lanes,
+}
+
+/// Lights `eye`/`normal`/`color` (same length) with `plan`, appending to `out` as
+/// `eval::shade` does. Under colour material the vertices go in runs of one colour, each
+/// with its material's faces (one run per object for the usual glColor per object).
+pub fn shade_plan(
+    plan: &Plan,
+    setup: &LightingSetup,
+    accuracy: Accuracy,
+    eye: &[Vec4],
+    normal: &[Vec3],
+    color: &[Vec4],
+    out: &mut ShadedVertices,
+) {
+    let run = match accuracy {
+        Accuracy::Exact => shade_lanes::<false>,
+        Accuracy::Fast => shade_lanes::<true>,
+    };
+    if setup.tracked == [None, None] {
+        let general = [&setup.faces[0], &setup.faces[1]];
+        return run(plan, &plan.faces, general, setup, eye, normal, out);
+    }
+    let mut tracked = TrackedFaces::new(setup);
+    let mut faces = plan.faces.clone();
+    let mut start = 0;
+    while start < eye.len() {
+        let c = color[start];
+        let end = start
+            + color[start..]
+                .iter()
+                .take_while(|&&x| x == c)
+                .count()
+                .max(1);
+        let general = tracked.faces(setup, c);
+        let sides = if plan.two_side { 2 } else { 1 };
+        let fits = (0..sides).all(|side| faces[side].rebuild(general[side]));
+        let (e, n) = (&eye[start..end], &normal[start..end]);
+        if fits {
+            run(plan, &faces, general, setup, e, n, out);
+        } else {
+            shade_general_faces(setup, general, e, n, out);
+        }
+        start = end;
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn shade_lanes<const FAST: bool>(
+    plan: &Plan,
+    faces: &[KFace; 2],
+    general: [&FaceSetup; 2],
+    setup: &LightingSetup,
+    eye: &[Vec4],
+    normal: &[Vec3],
+    out: &mut ShadedVertices,
+) {
+    for (eye, normal) in eye.chunks(LANES).zip(normal.chunks(LANES)) {
+        let mut g = Group::load(eye, normal, plan.local_viewer);
+        let mut sums = [FaceSums::new(faces[0].base), FaceSums::new(faces[1].base)];
+        for (i, light) in plan.lights.iter().enumerate() {
+            match *light {
+                Kind::Directional { l, weight, half } => {
+                    directional::<FAST>(plan, faces, i, l, weight, half, &mut g, &mut sums)
+                }
+                Kind::Positional {
+                    p,
+                    attenuation,
+                    spot,
+                } => positional::<FAST>(plan, faces, i, p, attenuation, spot, &mut g, &mut sums),
+            }
+        }
+        for lane in 0..eye.len() {
+            let lit = if g.redo[lane] != 0.0 || g.terms[lane] > TERMS_LIMIT {
+                light_vertex(setup, general, eye[lane], normal[lane])
+            } else {
+                [0, 1].map(|side| finish(&sums[side], lane, faces[side].alpha, plan.separate))
+            };
+            push_lit(setup, lit, out);
+        }
+    }
+}
+
+impl Group {
+    /// Loads up to LANES vertices; unused lanes repeat a harmless vertex and are not stored.
+    fn load(eye: &[Vec4], normal: &[Vec3], local_viewer: bool) -> Group {
+        let mut g = Group {
+            v: [[0.0; LANES]; 3],
+            n: [[0.0; LANES]; 3],
+            to_eye: [[0.0; LANES]; 3],
+            band: [0.0; LANES],
+            redo: [0.0; LANES],
+            terms: [0.0; LANES],
+        };
+        for lane in 0..LANES {
+            let (e, n) = match (eye.get(lane), normal.get(lane)) {
+                (Some(&e), Some(&n)) => (e, n),
+                _ => (Vec4::new(0.0, 0.0, -1.0, 1.0), Vec3::Z),
+            };
+            let v = e.truncate();
+            let n_max = n.abs().max_element();
+            // What f32 cannot do exactly here: w ≠ 1, huge or non-finite coordinates, a
+            // zero, tiny, huge or non-finite normal (max_element skips NaN: checked apart).
+            let ok = e.w == 1.0
+                && v.is_finite()
+                && n.is_finite()
+                && v.abs().max_element() <= COORD_LIMIT
+                && (1e-18..=1e18).contains(&n_max);
+            g.redo[lane] = if ok { 0.0 } else { 1.0 };
+            let (v, n) = if ok {
+                (v, n)
+            } else {
+                (Vec3::new(0.0, 0.0, -1.0), Vec3::Z)
+            };
+            for k in 0..3 {
+                g.v[k][lane] = v[k];
+                g.n[k][lane] = n[k];
+            }
+            g.band[lane] = NORMAL_BAND * n.abs().max_element();
+        }
+        if local_viewer {
+            for lane in 0..LANES {
+                let (x, y, z) = (-g.v[0][lane], -g.v[1][lane], -g.v[2][lane]);
+                let len2 = x * x + y * y + z * z;
+                // The eye at the vertex has no direction: left to the general path.
+                let ok = len2 > 1e-30;
+                let inv = if ok { 1.0 / len2.sqrt() } else { 0.0 };
+                g.to_eye[0][lane] = x * inv;
+                g.to_eye[1][lane] = y * inv;
+                g.to_eye[2][lane] = z * inv;
+                g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
+            }
+        }
+        g
+    }
+}
+
+/// A directional light: VP, att·spot and (infinite viewer) ĥ are constants.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn directional<const FAST: bool>(
+    plan: &Plan,
+    faces: &[KFace; 2],
+    i: usize,
+    l: Vec3,
+    weight: f32,
+    half: Vec3,
+    g: &mut Group,
+    sums: &mut [FaceSums; 2],
+) {
+    if weight == 0.0 {
+        return;
+    }
+    let mut n_dot_l = [0.0; LANES];
+    for lane in 0..LANES {
+        n_dot_l[lane] = g.n[0][lane] * l.x + g.n[1][lane] * l.y + g.n[2][lane] * l.z;
+    }
+    flag_band(&n_dot_l, g);
+    let n_dot_h = if plan.local_viewer {
+        local_half::<FAST>(l, g)
+    } else {
+        let mut x = [0.0; LANES];
+        for lane in 0..LANES {
+            x[lane] = g.n[0][lane] * half.x + g.n[1][lane] * half.y + g.n[2][lane] * half.z;
+        }
+        x
+    };
+    accumulate::<FAST>(
+        plan,
+        faces,
+        i,
+        &[weight; LANES],
+        &n_dot_l,
+        &n_dot_h,
+        g,
+        sums,
+    );
+}
+
+/// A positional light at `p` (w = 1).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn positional<const FAST: bool>(
+    plan: &Plan,
+    faces: &[KFace; 2],
+    i: usize,
+    p: Vec3,
+    attenuation: Option<[f32; 3]>,
+    spot: Option<KSpot>,
+    g: &mut Group,
+    sums: &mut [FaceSums; 2],
+) {
+    let needs_half = faces[0].specular || (plan.two_side && faces[1].specular);
+    let mut l = [[0.0; LANES]; 3];
+    let mut weight = [1.0; LANES];
+    for lane in 0..LANES {
+        let d = [p.x - g.v[0][lane], p.y - g.v[1][lane], p.z - g.v[2][lane]];
+        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        // A light (almost) at the vertex has no direction: the general path's rules apply.
+        let ok = d2 > 1e-30 && d2 < 1e30;
+        // A spot cone can be narrower than the one-step estimate's error, and ĥ (made from
+        // VP) has its error multiplied by the shininess: two steps for those.
+        let inv = match (ok, spot.is_some() || needs_half) {
+            (false, _) => 0.0,
+            (true, false) => inv_sqrt::<FAST>(d2),
+            (true, true) => inv_sqrt_precise::<FAST>(d2),
+        };
+        let dist = d2 * inv;
+        for k in 0..3 {
+            l[k][lane] = d[k] * inv;
+        }
+        if let Some([kc, kl, kq]) = attenuation {
+            let att = recip::<FAST>(kc + kl * dist + kq * d2);
+            let ok_att = att <= ATTENUATION_LIMIT;
+            weight[lane] = if ok_att { att } else { 0.0 };
+            g.redo[lane] = if ok_att { g.redo[lane] } else { 1.0 };
+        }
+        g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
+    }
+    if let Some(s) = spot {
+        let mut sd = [0.0; LANES];
+        for lane in 0..LANES {
+            sd[lane] = -(l[0][lane] * s.dir.x + l[1][lane] * s.dir.y + l[2][lane] * s.dir.z);
+        }
+        let mut x = [0.0; LANES];
+        for lane in 0..LANES {
+            x[lane] = max(sd[lane], 0.0);
+        }
+        let power = pow_lanes::<FAST>(&x, s.exponent);
+        for lane in 0..LANES {
+            let inside = sd[lane] >= s.cos_cutoff;
+            weight[lane] *= if inside { power[lane] } else { 0.0 };
+            let near_edge = (sd[lane] - s.cos_cutoff).abs() <= SPOT_BAND;
+            g.redo[lane] = if near_edge { 1.0 } else { g.redo[lane] };
+        }
+    }
+    let mut n_dot_l = [0.0; LANES];
+    for lane in 0..LANES {
+        n_dot_l[lane] =
+            g.n[0][lane] * l[0][lane] + g.n[1][lane] * l[1][lane] + g.n[2][lane] * l[2][lane];
+    }
+    flag_band(&n_dot_l, g);
+    let n_dot_h = if !needs_half {
+        [0.0; LANES]
+    } else {
+        let e = if plan.local_viewer {
+            g.to_eye
+        } else {
+            [[0.0; LANES], [0.0; LANES], [1.0; LANES]]
+        };
+        half_dot::<FAST>(&l, &e, g)
+    };
+    accumulate::<FAST>(plan, faces, i, &weight, &n_dot_l, &n_dot_h, g, sums);
+}
+
+/// n·ĥ for a constant direction `l` and the local viewer's per-vertex eye direction.
+#[inline(always)]
+fn local_half<const FAST: bool>(l: Vec3, g: &mut Group) -> Lanes {
+    let ls = [[l.x; LANES], [l.y; LANES], [l.z; LANES]];
+    let e = g.to_eye;
+    half_dot::<FAST>(&ls, &e, g)
+}
+
+/// n·unit(l + e) per lane; lanes where |l + e| is below 0.1 (f32 loses too many digits
+/// normalising it) are flagged.
+#[inline(always)]
+fn half_dot<const FAST: bool>(l: &[Lanes; 3], e: &[Lanes; 3], g: &mut Group) -> Lanes {
+    let mut out = [0.0; LANES];
+    for lane in 0..LANES {
+        let h = [
+            l[0][lane] + e[0][lane],
+            l[1][lane] + e[1][lane],
+            l[2][lane] + e[2][lane],
+        ];
+        let h2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+        // Exact: below |l + e| = 0.1 the f32 ĥ loses too many digits for the oracle's last
+        // level. Fast accepts that loss down to |l + e| = 10⁻⁶ (where even the direction of
+        // l + e is gone); shorter sums go to the general path in both modes.
+        let ok = h2 >= if FAST { 1e-12 } else { 0.01 };
+        let inv = if ok {
+            inv_sqrt_precise::<FAST>(h2)
+        } else {
+            0.0
+        };
+        out[lane] = (g.n[0][lane] * h[0] + g.n[1][lane] * h[1] + g.n[2][lane] * h[2]) * inv;
+        g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
+    }
+    out
+}
+
+/// Flags lanes whose n·VP is too close to 0 for f32 to decide the specular switch.
+#[inline(always)]
+fn flag_band(n_dot_l: &Lanes, g: &mut Group) {
+    for lane in 0..LANES {
+        let near = n_dot_l[lane].abs() <= g.band[lane];
+        g.redo[lane] = if near { 1.0 } else { g.redo[lane] };
+    }
+}
+
+/// Adds light `i`'s terms to both faces' sums: att·spot·(a_l·a_m + (n⊙VP)·d_l·d_m +
+/// f·(n⊙ĥ)^s·s_l·s_m), the back face with −n.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn accumulate<const FAST: bool>(
+    plan: &Plan,
+    faces: &[KFace; 2],
+    i: usize,
+    weight: &Lanes,
+    n_dot_l: &Lanes,
+    n_dot_h: &Lanes,
+    g: &mut Group,
+    sums: &mut [FaceSums; 2],
+) {
+    let sides = if plan.two_side { 2 } else { 1 };
+    for (side, sum) in sums.iter_mut().enumerate().take(sides) {
+        let face = &faces[side];
+        let p = face.products[i];
+        let sign = if side == 0 { 1.0 } else { -1.0 };
+        let mut diffuse = [0.0; LANES];
+        let mut specular = [0.0; LANES];
+        for lane in 0..LANES {
+            let ndl = sign * n_dot_l[lane];
+            diffuse[lane] = weight[lane] * max(ndl, 0.0);
+        }
+        if face.specular {
+            let mut x = [0.0; LANES];
+            for lane in 0..LANES {
+                x[lane] = max(sign * n_dot_h[lane], 0.0);
+            }
+            let power = pow_lanes::<FAST>(&x, face.shininess);
+            for lane in 0..LANES {
+                let ndl = sign * n_dot_l[lane];
+                specular[lane] = if ndl > 0.0 {
+                    weight[lane] * power[lane]
+                } else {
+                    0.0
+                };
+            }
+        }
+        // Specular terms sum apart, added to the primary colour at the end unless separate.
+        for k in 0..3 {
+            for lane in 0..LANES {
+                sum.primary[k][lane] += p.ambient[k] * weight[lane] + p.diffuse[k] * diffuse[lane];
+                sum.specular[k][lane] += p.specular[k] * specular[lane];
+            }
+        }
+        for lane in 0..LANES {
+            g.terms[lane] +=
+                p.size.x * weight[lane] + p.size.y * diffuse[lane] + p.size.z * specular[lane];
+        }
+    }
+}
+
+fn finish(sums: &FaceSums, lane: usize, alpha: f32, separate: bool) -> SideColor {
+    let at = |c: &[Lanes; 3]| Vec3::new(c[0][lane], c[1][lane], c[2][lane]);
+    let (primary, specular) = (at(&sums.primary), at(&sums.specular));
+    if separate {
+        SideColor {
+            primary: clamp01(primary.extend(alpha)),
+            secondary: clamp01(specular.extend(0.0)),
+        }
+    } else {
+        SideColor {
+            primary: clamp01((primary + specular).extend(alpha)),
+            secondary: Vec4::ZERO,
+        }
+    }
+}
+
+/// Plain comparisons (no NaN rules, unlike f32::min / max): these map to single SIMD
+/// instructions, which keeps the lane loops vectorized.
+#[inline(always)]
+fn min(a: f32, b: f32) -> f32 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+#[inline(always)]
+fn max(a: f32, b: f32) -> f32 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+/// 1/√x. Fast: the bit-trick estimate and one Newton step (relative error below 1.8·10⁻³;
+/// used for VP, whose error reaches the colour only linearly).
+#[inline(always)]
+fn inv_sqrt<const FAST: bool>(x: f32) -> f32 {
+    if FAST {
+        let y = f32::from_bits(0x5f37_5a86u32.wrapping_sub(x.to_bits() >> 1));
+        y * (1.5 - 0.5 * x * y * y)
+    } else {
+        1.0 / x.sqrt()
+    }
+}
+
+/// 1/√x for the half vector: (n·ĥ)^s multiplies its error by s, so fast mode takes a second
+/// Newton step (relative error below 5·10⁻⁶).
+#[inline(always)]
+fn inv_sqrt_precise<const FAST: bool>(x: f32) -> f32 {
+    if FAST {
+        let y = inv_sqrt::<true>(x);
+        y * (1.5 - 0.5 * x * y * y)
+    } else {
+        1.0 / x.sqrt()
+    }
+}
+
+/// 1/x for x > 0. Fast: a bit-trick estimate and three Newton steps (relative error below
+/// 10⁻⁶ after the steps square it: 0.12 → 0.015 → 2·10⁻⁴ → 5·10⁻⁸, plus rounding).
+#[inline(always)]
+fn recip<const FAST: bool>(x: f32) -> f32 {
+    if FAST {
+        let mut y = f32::from_bits(0x7ef3_11c7u32.wrapping_sub(x.to_bits()));
+        for _ in 0..3 {
+            y *= 2.0 - x * y;
+        }
+        y
+    } else {
+        1.0 / x
+    }
+}
+
+/// `pow_exact` over a lane group; kept out of line: inlined into the big per-light code the
+/// compiler stopped vectorizing it.
+#[inline(never)]
+fn pow_lanes<const FAST: bool>(x: &Lanes, s: f32) -> Lanes {
+    let mut out = [0.0; LANES];
+    for lane in 0..LANES {
+        out[lane] = if FAST {
+            pow_fast(x[lane], s)
+        } else {
+            pow_exact(x[lane], s)
+        };
+    }
+    out
+}
+
+/// x^s for x ≥ 0 and 0 ≤ s ≤ 128, as exp2(s·log2 x) with polynomials good to a few units
+/// of f32's last place: relative error below 2·10⁻⁵ for every s ≤ 128 — far inside one level.
+/// Branch-free so the lane loops vectorize. 0^s is 0, and 1 for s = 0 (as powf gives).
+#[inline(always)]
+pub fn pow_exact(x: f32, s: f32) -> f32 {
+    let p = min(exp2(s * log2(x)), super::SATURATION as f32);
+    let zero = if s == 0.0 { 1.0 } else { 0.0 };
+    if x > 0.0 {
+        p
+    } else {
+        zero
+    }
+}
+
+/// x^s with shorter polynomials (relative error below 3·10⁻⁴ for s ≤ 128; measured in the
+/// tests): the `fast` quality's power.
+#[inline(always)]
+pub fn pow_fast(x: f32, s: f32) -> f32 {
+    let p = min(exp2_short(s * log2_short(x)), super::SATURATION as f32);
+    let zero = if s == 0.0 { 1.0 } else { 0.0 };
+    if x > 0.0 {
+        p
+    } else {
+        zero
+    }
+}
+
+/// `log2` with the series cut after t⁵ (error below 2·10⁻⁶).
+#[inline(always)]
+fn log2_short(x: f32) -> f32 {
+    let (exponent, t) = log2_split(x);
+    let t2 = t * t;
+    let ln = 2.0 * t * (1.0 + t2 * (1.0 / 3.0 + t2 * 0.2));
+    exponent + ln * std::f32::consts::LOG2_E
+}
+
+/// `exp2` with Taylor cut after degree 5 (relative error below 3·10⁻⁶).
+#[inline(always)]
+fn exp2_short(y: f32) -> f32 {
+    let (scale, z) = exp2_split(y);
+    let p = 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z * (1.0 / 24.0 + z / 120.0))));
+    p * scale
+}
+
+/// log2 of x > 0 (x = 0 gives −127; only ever multiplied by s ≥ 0 and fed to `exp2`).
+#[inline(always)]
+fn log2(x: f32) -> f32 {
+    let (exponent, t) = log2_split(x);
+    let t2 = t * t;
+    // ln m = 2·atanh(t) = 2(t + t³/3 + t⁵/5 + …); |t| ≤ 0.172, so five terms reach f32's ulp.
+    let ln = 2.0 * t * (1.0 + t2 * (1.0 / 3.0 + t2 * (0.2 + t2 * (1.0 / 7.0 + t2 * (1.0 / 9.0)))));
+    exponent + ln * std::f32::consts::LOG2_E
+}
+
+/// x = 2^e · m with m in [√½, √2): returns (e, t = (m − 1)/(m + 1)).
+#[inline(always)]
+fn log2_split(x: f32) -> (f32, f32) {
+    let bits = x.to_bits();
+    let exponent = ((bits >> 23) & 0xff) as i32 - 127;
+    let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    let big = m > std::f32::consts::SQRT_2;
+    let m = if big { m * 0.5 } else { m };
+    ((exponent + big as i32) as f32, (m - 1.0) / (m + 1.0))
+}
+
+/// 2^y, for y clamped to [−126, 126].
+#[inline(always)]
+fn exp2(y: f32) -> f32 {
+    let (scale, z) = exp2_split(y);
+    // e^z for |z| ≤ 0.347: Taylor to degree 7 (remainder below 6·10⁻⁹).
+    let p = 1.0
+        + z * (1.0
+            + z * (0.5
+                + z * (1.0 / 6.0
+                    + z * (1.0 / 24.0 + z * (1.0 / 120.0 + z * (1.0 / 720.0 + z / 5040.0))))));
+    p * scale
+}
+
+/// y clamped to [−126, 126] = k + f with k an integer and |f| ≤ ½: returns (2^k, f·ln 2).
+#[inline(always)]
+fn exp2_split(y: f32) -> (f32, f32) {
+    let y = min(max(y, -126.0), 126.0);
+    // Round to nearest by the 1.5·2^23 trick (exact for |y| < 2^22): the sum's low mantissa
+    // bits are then k itself, read without a float → int conversion so the loop vectorizes.
+    const ROUND: f32 = 12_582_912.0;
+    let shifted = y + ROUND;
+    let k = shifted - ROUND;
+    let k_bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
+    let scale = f32::from_bits(k_bits.wrapping_add(127) << 23);
+    (scale, (y - k) * std::f32::consts::LN_2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pow_matches_f64_within_its_bound() {
+        let mut worst: f64 = 0.0;
+        for s in [
+            0.0f32, 0.5, 1.0, 2.0, 5.0, 10.0, 40.0, 64.0, 100.0, 127.5, 128.0,
+        ] {
+            for i in 0..=20_000 {
+                let x = i as f32 / 20_000.0;
+                let want = (x as f64).powf(s as f64);
+                let got = pow_exact(x, s) as f64;
+                if want > 1e-30 {
+                    worst = worst.max((got - want).abs() / want);
+                } else {
+                    assert!(got < 1e-30, "{x}^{s} = {got}");
+                }
+            }
+        }
+        assert!(worst < 2e-5, "relative error {worst}");
+    }
+
+    #[test]
+    fn fast_approximations_stay_within_their_bounds() {
+        let (mut pow_err, mut rsqrt_err, mut rsqrt2_err, mut recip_err) = (0f64, 0f64, 0f64, 0f64);
+        for s in [0.5f32, 1.0, 5.0, 10.0, 40.0, 100.0, 128.0] {
+            for i in 1..=20_000 {
+                let x = i as f32 / 20_000.0;
+                let want = (x as f64).powf(s as f64);
+                if want > 1e-30 {
+                    pow_err = pow_err.max((pow_fast(x, s) as f64 - want).abs() / want);
+                }
+            }
+        }
+        for i in 1..=100_000 {
+            let x = i as f32 * 1e-3;
+            let want = 1.0 / (x as f64).sqrt();
+            rsqrt_err = rsqrt_err.max((inv_sqrt::<true>(x) as f64 / want - 1.0).abs());
+            rsqrt2_err = rsqrt2_err.max((inv_sqrt_precise::<true>(x) as f64 / want - 1.0).abs());
+            recip_err = recip_err.max((recip::<true>(x) as f64 * x as f64 - 1.0).abs());
+        }
+        assert!(pow_err < 3e-4, "pow {pow_err}");
+        assert!(rsqrt_err < 1.8e-3, "rsqrt {rsqrt_err}");
+        assert!(rsqrt2_err < 5e-6, "rsqrt2 {rsqrt2_err}");
+        assert!(recip_err < 1e-6, "recip {recip_err}");
+        assert_eq!(pow_fast(0.0, 0.0), 1.0);
+        assert_eq!(pow_fast(0.0, 3.0), 0.0);
+    }
+
+    #[test]
+    fn pow_edges() {
+        assert_eq!(pow_exact(0.0, 0.0), 1.0);
+        assert!(pow_exact(0.0, 1.0) < 1e-37);
+        assert!((pow_exact(1.0, 128.0) - 1.0).abs() < 1e-6);
+        // Unnormalised normals make n·ĥ > 1: the power grows and is capped.
+        assert!((pow_exact(2.0, 10.0) - 1024.0).abs() < 0.02);
+        assert!(pow_exact(1e30, 128.0).is_finite());
+    }
+}
