@@ -72,6 +72,8 @@ struct KFace {
     shininess: f32,
     /// Whether this side needs (n·ĥ)^s at all.
     specular: bool,
+    /// x below which x^s < 2^-12 (the fast mode's negligible specular term).
+    negligible_below: f32,
     products: Vec<KProducts>,
 }
 
@@ -84,6 +86,11 @@ impl KFace {
         self.alpha = f.alpha;
         self.shininess = f.shininess;
         self.specular = f.any_specular;
+        self.negligible_below = if f.shininess > 0.0 {
+            (-12.0 / f.shininess).exp2()
+        } else {
+            0.0
+        };
         self.products.clear();
         self.products.extend(f.products.iter().map(|p| KProducts {
             ambient: p.ambient.as_vec3(),
@@ -542,14 +549,22 @@ fn accumulate<const FAST: bool>(
             for lane in 0..LANES {
                 x[lane] = max(sign * n_dot_h[lane], 0.0);
             }
-            let power = pow_lanes::<FAST>(&x, face.shininess);
-            for lane in 0..LANES {
-                let ndl = sign * n_dot_l[lane];
-                specular[lane] = if ndl > 0.0 {
-                    weight[lane] * power[lane]
-                } else {
-                    0.0
-                };
+            // Fast: a group whose every term is below 2^-12 (x^s < 2^-12 with the weight
+            // times the specular product at most 1) skips the power — at most 2^-12 per
+            // light, half a level with eight lights. Most groups lie outside the highlights.
+            let negligible = FAST
+                && (0..LANES)
+                    .all(|lane| x[lane] < face.negligible_below && weight[lane] * p.size.z <= 1.0);
+            if !negligible {
+                let power = pow_lanes::<FAST>(&x, face.shininess);
+                for lane in 0..LANES {
+                    let ndl = sign * n_dot_l[lane];
+                    specular[lane] = if ndl > 0.0 {
+                        weight[lane] * power[lane]
+                    } else {
+                        0.0
+                    };
+                }
             }
         }
         // Specular terms sum apart, added to the primary colour at the end unless separate.

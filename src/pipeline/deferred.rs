@@ -1,11 +1,14 @@
 //! Deferred transform and lighting: a draw (glEnd, glDrawArrays, …) records its vertices and
-//! a copy of the state it needs here instead of being shaded at once; when the picture is
-//! needed (or enough has piled up) the recorded draws are transformed, lit and turned into
-//! raster primitives on all threads, each thread taking a contiguous run of draws so the
-//! primitives still reach the raster queue in the order they were drawn. Immediate-mode
-//! programs issue many small draws — too small each to pay for starting a thread — and this
-//! lets their lighting use every core.
+//! a copy of the state it needs here instead of being shaded at once. Every few thousand
+//! vertices the recorded draws go, as one job, to persistent worker threads, which transform,
+//! light and turn them into raster primitives while the application records the next ones;
+//! when the picture is needed (or enough has piled up) the calling thread does the rest,
+//! helps with jobs not yet started, and appends every job's primitives in submission order —
+//! so they reach the raster queue in the order they were drawn, whatever the thread count.
+//! Immediate-mode programs issue many small draws, too small each to pay for a thread of
+//! their own; this lets their lighting run beside the program and on every core.
 
+use std::collections::VecDeque;
 use std::mem;
 
 use crate::lighting::LightingState;
@@ -15,12 +18,13 @@ use crate::state::enums::PrimitiveMode;
 use crate::state::{FragmentState, RasterState, Viewport};
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
-use super::threads::configured_threads;
+use super::threads::{configured_threads, Pending, Workers};
 use super::transform::{transform_and_shade, DrawTransform};
 use super::{rasterize_with, PixelInputs, Projected, RasterInputs};
 
-/// Vertices below which the recorded draws are processed on the calling thread.
-const MIN_PARALLEL_VERTICES: usize = 4096;
+/// Recorded vertices at which they are handed to a worker thread (below, a program's draws
+/// are processed on its own thread: a small scene gains nothing from a worker).
+const HAND_OFF_VERTICES: usize = 4096;
 /// Recorded vertices at which the next draw runs them (bounds the memory held).
 pub const RUN_AT: usize = 1 << 16;
 
@@ -71,9 +75,16 @@ impl PendingDraw {
 #[derive(Default)]
 pub struct Deferred {
     draws: Vec<PendingDraw>,
+    /// Vertices recorded since the last run, handed off or not (bounds the memory held).
     vertices: usize,
+    /// Vertices in `draws`, not yet handed to a worker.
+    local_vertices: usize,
     /// Emptied batches kept for the next draws (no allocation per draw once warm).
     spare: Vec<VertexBatch>,
+    /// Started on the first hand-off (never with SOFTGL_THREADS=1).
+    workers: Option<Workers>,
+    /// Handed-off runs of draws, oldest first: their draws back, and their primitives.
+    in_flight: VecDeque<Pending<(Vec<PendingDraw>, RasterQueue)>>,
 }
 
 /// What `record` needs from the context, borrowed.
@@ -89,7 +100,7 @@ pub struct DrawState<'a> {
 
 impl Deferred {
     pub fn is_empty(&self) -> bool {
-        self.draws.is_empty()
+        self.draws.is_empty() && self.in_flight.is_empty()
     }
 
     pub fn vertices(&self) -> usize {
@@ -101,6 +112,7 @@ impl Deferred {
         let fresh = self.spare.pop().unwrap_or_default();
         let batch = mem::replace(batch, fresh);
         self.vertices += batch.len();
+        self.local_vertices += batch.len();
         self.draws.push(PendingDraw {
             mode,
             batch,
@@ -112,77 +124,80 @@ impl Deferred {
             clip_planes: s.clip_planes,
             depth_bits: s.depth_bits,
         });
+        if self.local_vertices >= HAND_OFF_VERTICES {
+            self.hand_off();
+        }
     }
 
-    /// Transforms, lights and assembles every recorded draw into `queue`, in order.
+    /// Gives the recorded draws to a worker thread, which transforms, lights and assembles
+    /// them while the application goes on recording.
+    fn hand_off(&mut self) {
+        let threads = configured_threads();
+        if threads == 1 {
+            return;
+        }
+        let workers = self
+            .workers
+            .get_or_insert_with(|| Workers::new(threads - 1));
+        if !workers.is_running() {
+            return;
+        }
+        let draws = mem::take(&mut self.draws);
+        // About one primitive per vertex (strips, fans, lines); clipping may add a few.
+        let expected = self.local_vertices + self.local_vertices / 8;
+        self.local_vertices = 0;
+        self.in_flight.push_back(workers.submit(move || {
+            let (mut shaded, mut projected) = Default::default();
+            let mut queue = RasterQueue::default();
+            queue.reserve(expected);
+            for d in &draws {
+                d.run(&mut shaded, &mut projected, &mut queue);
+            }
+            (draws, queue)
+        }));
+    }
+
+    /// Transforms, lights and assembles every recorded draw into `queue`, in order: the
+    /// handed-off runs first (the calling thread helps with those not yet started), then the
+    /// draws recorded since the last hand-off.
     pub fn run(
         &mut self,
         queue: &mut RasterQueue,
         shaded: &mut ShadedVertices,
         projected: &mut Projected,
     ) {
-        if self.draws.is_empty() {
-            return;
-        }
-        let threads = if self.vertices < MIN_PARALLEL_VERTICES {
-            1
-        } else {
-            configured_threads()
-        };
-        let mut draws = mem::take(&mut self.draws);
-        if threads == 1 || draws.len() == 1 {
+        let draws = mem::take(&mut self.draws);
+        if self.in_flight.is_empty() {
             for d in &draws {
                 d.run(shaded, projected, queue);
             }
         } else {
-            // Contiguous runs of draws of about equal vertex counts, one per thread; each
-            // thread owns its run (the lighting state's setup cache is not shareable).
-            let per_thread = self.vertices.div_ceil(threads);
-            let mut runs: Vec<Vec<PendingDraw>> = Vec::with_capacity(threads);
-            let mut current = Vec::new();
-            let mut count = 0;
-            for d in draws.drain(..) {
-                count += d.batch.len();
-                current.push(d);
-                if count >= per_thread && runs.len() + 1 < threads {
-                    runs.push(mem::take(&mut current));
-                    count = 0;
-                }
+            // The last draws come after the handed-off ones: they go to a queue of their own.
+            let mut tail = RasterQueue::default();
+            for d in &draws {
+                d.run(shaded, projected, &mut tail);
             }
-            runs.push(current);
-            let mine = runs.remove(0);
-            let results: Vec<(Vec<PendingDraw>, RasterQueue)> = std::thread::scope(|scope| {
-                let handles: Vec<_> = runs
-                    .into_iter()
-                    .map(|run| {
-                        scope.spawn(move || {
-                            let (mut sh, mut pr, mut q) = Default::default();
-                            run.iter().for_each(|d| d.run(&mut sh, &mut pr, &mut q));
-                            (run, q)
-                        })
-                    })
-                    .collect();
-                // The calling thread takes the first run, straight into the main queue.
-                for d in &mine {
-                    d.run(shaded, projected, queue);
-                }
-                draws.extend(mine);
-                handles
-                    .into_iter()
-                    .map(|h| h.join().expect("a T&L thread panicked"))
-                    .collect()
-            });
-            for (run, mut q) in results {
+            if let Some(w) = &self.workers {
+                w.help();
+            }
+            while let Some(pending) = self.in_flight.pop_front() {
+                let (run, mut q) = pending.wait();
                 queue.append(&mut q);
-                draws.extend(run);
+                self.recycle(run);
             }
+            queue.append(&mut tail);
         }
-        for d in draws.drain(..) {
+        self.recycle(draws);
+        self.vertices = 0;
+        self.local_vertices = 0;
+    }
+
+    /// Keeps the draws' batches, emptied, for the next draws.
+    fn recycle(&mut self, draws: Vec<PendingDraw>) {
+        self.spare.extend(draws.into_iter().map(|d| {
             let mut b = d.batch;
             b.clear();
-            self.spare.push(b);
-        }
-        self.draws = draws;
-        self.vertices = 0;
+            b
+        }));
     }
 }

@@ -195,6 +195,13 @@ impl RasterQueue {
         self.len() == 0
     }
 
+    /// Makes room for `n` more primitives at once (a T&L job knows about how many it will
+    /// queue: growing a fresh queue by doubling copied and page-faulted ~10 % of a frame).
+    pub fn reserve(&mut self, n: usize) {
+        self.items.reserve(n);
+        self.rows.reserve(n);
+    }
+
     /// Ends the run `items` belongs to (with states from 0), starting an empty one.
     fn seal(&mut self) {
         if self.items.is_empty() {
