@@ -432,7 +432,7 @@ fn positional<const FAST: bool>(
             l[k][lane] = d[k] * inv;
         }
         if let Some([kc, kl, kq]) = attenuation {
-            let att = recip::<FAST>(kc + kl * dist + kq * d2);
+            let att = 1.0 / (kc + kl * dist + kq * d2);
             let ok_att = att <= ATTENUATION_LIMIT;
             weight[lane] = if ok_att { att } else { 0.0 };
             g.redo[lane] = if ok_att { g.redo[lane] } else { 1.0 };
@@ -641,21 +641,6 @@ fn inv_sqrt_precise<const FAST: bool>(x: f32) -> f32 {
     }
 }
 
-/// 1/x for x > 0. Fast: a bit-trick estimate and three Newton steps (relative error below
-/// 10⁻⁶ after the steps square it: 0.12 → 0.015 → 2·10⁻⁴ → 5·10⁻⁸, plus rounding).
-#[inline(always)]
-fn recip<const FAST: bool>(x: f32) -> f32 {
-    if FAST {
-        let mut y = f32::from_bits(0x7ef3_11c7u32.wrapping_sub(x.to_bits()));
-        for _ in 0..3 {
-            y *= 2.0 - x * y;
-        }
-        y
-    } else {
-        1.0 / x
-    }
-}
-
 /// `pow_exact` over a lane group; kept out of line: inlined into the big per-light code the
 /// compiler stopped vectorizing it.
 #[inline(never)]
@@ -789,7 +774,7 @@ mod tests {
 
     #[test]
     fn fast_approximations_stay_within_their_bounds() {
-        let (mut pow_err, mut rsqrt_err, mut rsqrt2_err, mut recip_err) = (0f64, 0f64, 0f64, 0f64);
+        let (mut pow_err, mut rsqrt_err, mut rsqrt2_err) = (0f64, 0f64, 0f64);
         for s in [0.5f32, 1.0, 5.0, 10.0, 40.0, 100.0, 128.0] {
             for i in 1..=20_000 {
                 let x = i as f32 / 20_000.0;
@@ -804,12 +789,10 @@ mod tests {
             let want = 1.0 / (x as f64).sqrt();
             rsqrt_err = rsqrt_err.max((inv_sqrt::<true>(x) as f64 / want - 1.0).abs());
             rsqrt2_err = rsqrt2_err.max((inv_sqrt_precise::<true>(x) as f64 / want - 1.0).abs());
-            recip_err = recip_err.max((recip::<true>(x) as f64 * x as f64 - 1.0).abs());
         }
         assert!(pow_err < 3e-4, "pow {pow_err}");
         assert!(rsqrt_err < 1.8e-3, "rsqrt {rsqrt_err}");
         assert!(rsqrt2_err < 5e-6, "rsqrt2 {rsqrt2_err}");
-        assert!(recip_err < 1e-6, "recip {recip_err}");
         assert_eq!(pow_fast(0.0, 0.0), 1.0);
         assert_eq!(pow_fast(0.0, 3.0), 0.0);
     }

@@ -166,6 +166,40 @@ const SPARE_RUNS: usize = 1;
 
 const NOT_PHONG: u32 = u32::MAX;
 
+/// Emptied runs shared by every queue of the process, up to `RunPool::BYTES`: a T&L job's
+/// queue takes one instead of fresh memory. Fresh megabytes cost page faults on every frame
+/// (the allocator hands them back to the system when freed) — ~8 % of a heavy frame.
+struct RunPool;
+
+impl RunPool {
+    const BYTES: usize = 16 << 20;
+
+    fn pool() -> std::sync::MutexGuard<'static, Vec<Run>> {
+        static POOL: std::sync::Mutex<Vec<Run>> = std::sync::Mutex::new(Vec::new());
+        POOL.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    fn bytes(r: &Run) -> usize {
+        r.items.capacity() * std::mem::size_of::<Queued>()
+            + r.rows.capacity() * std::mem::size_of::<(i32, i32)>()
+    }
+
+    fn give(r: Run) {
+        let mut pool = Self::pool();
+        let held: usize = pool.iter().map(Self::bytes).sum();
+        if held + Self::bytes(&r) <= Self::BYTES {
+            pool.push(r);
+        }
+    }
+
+    /// A run with room for `n` items, if the pool has one.
+    fn take(n: usize) -> Option<Run> {
+        let mut pool = Self::pool();
+        let i = pool.iter().position(|r| r.items.capacity() >= n)?;
+        Some(pool.swap_remove(i))
+    }
+}
+
 #[derive(Default)]
 pub struct RasterQueue {
     /// The queue is `runs` (in order), then `items`: where pushes go.
@@ -198,6 +232,11 @@ impl RasterQueue {
     /// Makes room for `n` more primitives at once (a T&L job knows about how many it will
     /// queue: growing a fresh queue by doubling copied and page-faulted ~10 % of a frame).
     pub fn reserve(&mut self, n: usize) {
+        if self.items.capacity() - self.items.len() < n && self.items.is_empty() {
+            if let Some(run) = RunPool::take(n) {
+                (self.items, self.rows) = (run.items, run.rows);
+            }
+        }
         self.items.reserve(n);
         self.rows.reserve(n);
     }
@@ -449,10 +488,12 @@ impl RasterQueue {
         self.items.clear();
         self.rows.clear();
         for mut r in self.runs.drain(..) {
+            r.items.clear();
+            r.rows.clear();
             if self.spare.len() < SPARE_RUNS {
-                r.items.clear();
-                r.rows.clear();
                 self.spare.push(r);
+            } else {
+                RunPool::give(r);
             }
         }
         self.run_len = 0;
