@@ -7,8 +7,8 @@
 //! lane that lands in an f32 error band of a discontinuity — the sign of n·VP, the spot cone
 //! edge, a half vector too short to normalise — or whose inputs leave the ranges f32 handles
 //! exactly, is flagged and redone by the general path (`eval::light_vertex`). `Accuracy::Fast`
-//! replaces divisions, square roots and the power by cheaper approximations (each with its
-//! bound, tested below) and accepts shorter half vectors; it keeps the two decision bands:
+//! takes a cheaper power (bound tested below), skips it where every term is negligible, and
+//! accepts shorter half vectors; it keeps the two decision bands:
 //! without them a vertex on a spot cone's edge or at n·VP ≈ 0 can be 255 levels off, and they
 //! cost a comparison per lane.
 
@@ -420,13 +420,9 @@ fn positional<const FAST: bool>(
         let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
         // A light (almost) at the vertex has no direction: the general path's rules apply.
         let ok = d2 > 1e-30 && d2 < 1e30;
-        // A spot cone can be narrower than the one-step estimate's error, and ĥ (made from
-        // VP) has its error multiplied by the shininess: two steps for those.
-        let inv = match (ok, spot.is_some() || needs_half) {
-            (false, _) => 0.0,
-            (true, false) => inv_sqrt::<FAST>(d2),
-            (true, true) => inv_sqrt_precise::<FAST>(d2),
-        };
+        // (Fast mode once used Newton-step estimates of 1/√x here and below: measured slower
+        // than the vectorized square root and division, so both modes divide.)
+        let inv = if ok { 1.0 / d2.sqrt() } else { 0.0 };
         let dist = d2 * inv;
         for k in 0..3 {
             l[k][lane] = d[k] * inv;
@@ -499,11 +495,7 @@ fn half_dot<const FAST: bool>(l: &[Lanes; 3], e: &[Lanes; 3], g: &mut Group) -> 
         // level. Fast accepts that loss down to |l + e| = 10⁻⁶ (where even the direction of
         // l + e is gone); shorter sums go to the general path in both modes.
         let ok = h2 >= if FAST { 1e-12 } else { 0.01 };
-        let inv = if ok {
-            inv_sqrt_precise::<FAST>(h2)
-        } else {
-            0.0
-        };
+        let inv = if ok { 1.0 / h2.sqrt() } else { 0.0 };
         out[lane] = (g.n[0][lane] * h[0] + g.n[1][lane] * h[1] + g.n[2][lane] * h[2]) * inv;
         g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
     }
@@ -614,30 +606,6 @@ fn max(a: f32, b: f32) -> f32 {
         a
     } else {
         b
-    }
-}
-
-/// 1/√x. Fast: the bit-trick estimate and one Newton step (relative error below 1.8·10⁻³;
-/// used for VP, whose error reaches the colour only linearly).
-#[inline(always)]
-fn inv_sqrt<const FAST: bool>(x: f32) -> f32 {
-    if FAST {
-        let y = f32::from_bits(0x5f37_5a86u32.wrapping_sub(x.to_bits() >> 1));
-        y * (1.5 - 0.5 * x * y * y)
-    } else {
-        1.0 / x.sqrt()
-    }
-}
-
-/// 1/√x for the half vector: (n·ĥ)^s multiplies its error by s, so fast mode takes a second
-/// Newton step (relative error below 5·10⁻⁶).
-#[inline(always)]
-fn inv_sqrt_precise<const FAST: bool>(x: f32) -> f32 {
-    if FAST {
-        let y = inv_sqrt::<true>(x);
-        y * (1.5 - 0.5 * x * y * y)
-    } else {
-        1.0 / x.sqrt()
     }
 }
 
@@ -774,7 +742,7 @@ mod tests {
 
     #[test]
     fn fast_approximations_stay_within_their_bounds() {
-        let (mut pow_err, mut rsqrt_err, mut rsqrt2_err) = (0f64, 0f64, 0f64);
+        let mut pow_err = 0f64;
         for s in [0.5f32, 1.0, 5.0, 10.0, 40.0, 100.0, 128.0] {
             for i in 1..=20_000 {
                 let x = i as f32 / 20_000.0;
@@ -784,15 +752,7 @@ mod tests {
                 }
             }
         }
-        for i in 1..=100_000 {
-            let x = i as f32 * 1e-3;
-            let want = 1.0 / (x as f64).sqrt();
-            rsqrt_err = rsqrt_err.max((inv_sqrt::<true>(x) as f64 / want - 1.0).abs());
-            rsqrt2_err = rsqrt2_err.max((inv_sqrt_precise::<true>(x) as f64 / want - 1.0).abs());
-        }
         assert!(pow_err < 3e-4, "pow {pow_err}");
-        assert!(rsqrt_err < 1.8e-3, "rsqrt {rsqrt_err}");
-        assert!(rsqrt2_err < 5e-6, "rsqrt2 {rsqrt2_err}");
         assert_eq!(pow_fast(0.0, 0.0), 1.0);
         assert_eq!(pow_fast(0.0, 3.0), 0.0);
     }

@@ -52,6 +52,7 @@ impl PendingDraw {
             fragment: &self.fragment,
             viewport: &self.viewport,
             clip_planes: self.clip_planes,
+            affine: self.transform.fast,
         };
         let pixel = (self.transform.pixel && self.lighting.enabled).then_some(PixelInputs {
             lighting: &self.lighting,

@@ -33,7 +33,15 @@ pub struct RasterInputs<'a> {
     pub viewport: &'a Viewport,
     /// The enabled user clip planes, in clip coordinates.
     pub clip_planes: UserPlanes,
+    /// `fast`: colours of triangles where perspective makes no visible difference are
+    /// interpolated linearly (see `AFFINE_MAX_ERROR`).
+    pub affine: bool,
 }
+
+/// `fast` interpolates a triangle's colours linearly (no division per fragment) where that
+/// moves no colour by more than this: linear and perspective-correct interpolation differ by
+/// at most about (relative spread of 1/w) × (largest colour difference between its vertices).
+pub const AFFINE_MAX_ERROR: f32 = 0.5 / 255.0;
 
 /// Per-vertex results of the viewport stage, computed once per draw and shared by every
 /// primitive (and every thread) that uses the vertex.
@@ -180,6 +188,7 @@ pub fn rasterize_with(
         flat: inputs.raster.shade_model == ShadeModel::Flat,
         secondary: !sh.front_secondary.is_empty(),
         two_sided: !sh.back.is_empty(),
+        affine: inputs.affine,
         fog: inputs.fragment.fog.enabled.then_some(inputs.fragment.fog),
         explain,
         pixel: pixel
@@ -209,6 +218,8 @@ struct PrimitiveRasterizer<'a, 'e> {
     flat: bool,
     secondary: bool,
     two_sided: bool,
+    /// See `RasterInputs::affine`.
+    affine: bool,
     /// GL_FOG: a point's colour is fogged here (it has one fog coordinate); triangles and
     /// lines fog each fragment in the rasterizer.
     fog: Option<crate::state::fog::Fog>,
@@ -603,11 +614,11 @@ impl PrimitiveRasterizer<'_, '_> {
                     },
                 };
                 for k in 1..n - 1 {
-                    let prim = RasterPrim::Triangle {
-                        v: [win[0], win[k], win[k + 1]],
-                        shading,
-                        offset,
-                    };
+                    let mut v = [win[0], win[k], win[k + 1]];
+                    if self.affine && flat.is_none() && self.fog.is_none() {
+                        nearly_affine(&mut v);
+                    }
+                    let prim = RasterPrim::Triangle { v, shading, offset };
                     self.push(prim, src, front, [0, k, k + 1]);
                 }
             }
@@ -668,6 +679,30 @@ struct ClippedPolygon {
 }
 
 /// Twice the signed area of a window-space polygon (> 0: counter-clockwise).
+/// `fast`: gives a triangle one 1/w — which makes the rasterizer interpolate its colours
+/// linearly — where that keeps every colour within `AFFINE_MAX_ERROR` (half a level).
+fn nearly_affine(v: &mut [WinVertex; 3]) {
+    let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+    let (lo, hi) = (w[0].min(w[1]).min(w[2]), w[0].max(w[1]).max(w[2]));
+    if !(lo > 0.0) {
+        return;
+    }
+    let spread = (hi - lo) / lo;
+    let change = |f: fn(&WinVertex) -> Vec4| {
+        let (a, b, c) = (f(&v[0]), f(&v[1]), f(&v[2]));
+        (a - b)
+            .abs()
+            .max((a - c).abs())
+            .max((b - c).abs())
+            .max_element()
+    };
+    let dc = change(|x| x.color).max(change(|x| x.secondary));
+    if spread * dc <= AFFINE_MAX_ERROR {
+        v[1].inv_w = w[0];
+        v[2].inv_w = w[0];
+    }
+}
+
 fn polygon_area(v: &[WinVertex]) -> f64 {
     let n = v.len();
     (0..n)

@@ -136,6 +136,7 @@ impl Context {
             fragment: &self.fragment,
             viewport: &self.transform.viewport,
             clip_planes: self.user_clip_planes(),
+            affine: self.quality == crate::context::Quality::Fast,
         };
         let depth_bits = self.framebuffer.depth.as_ref().map_or(24, |d| d.bits);
         let height = self.framebuffer.height();
