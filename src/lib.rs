@@ -9,8 +9,10 @@
 //! commands   GL commands as safe methods on Context (matrix, enable, query, framebuffer, …)
 //! context    all GL state of one context (state::*), the current-context pointer
 //! vertex     immediate-mode recording into a VertexBatch; primitive assembly
-//! pipeline   transform (eye/clip positions, normals) → lighting::shade → raster
-//! lighting   the lighting equation of section 2.14 (+ an f64 oracle for tests)
+//! pipeline   deferred draws, T&L on worker threads (pipeline::threads): transform (eye/clip
+//!            positions, normals) → lighting::shade → primitives for the raster queue
+//! lighting   the lighting equation of section 2.14: a specialized lane kernel, the general
+//!            path, per-fragment lighting for `pixel`, and the f64 oracle (`reference`)
 //! raster     clipping, viewport, triangles/lines/points, per-fragment operations
 //! framebuffer colour (the caller's memory for OSMesa) and depth buffers
 //! output     PNG / PPM pictures of the colour buffer
