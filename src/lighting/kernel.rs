@@ -346,7 +346,8 @@ impl Group {
                 let len2 = x * x + y * y + z * z;
                 // The eye at the vertex has no direction: left to the general path.
                 let ok = len2 > 1e-30;
-                let inv = if ok { 1.0 / len2.sqrt() } else { 0.0 };
+                let inv = one_over_sqrt(if ok { len2 } else { 1.0 });
+                let inv = if ok { inv } else { 0.0 };
                 g.to_eye[0][lane] = x * inv;
                 g.to_eye[1][lane] = y * inv;
                 g.to_eye[2][lane] = z * inv;
@@ -413,27 +414,23 @@ fn positional<const FAST: bool>(
     sums: &mut [FaceSums; 2],
 ) {
     let needs_half = faces[0].specular || (plan.two_side && faces[1].specular);
-    let mut l = [[0.0; LANES]; 3];
-    let mut weight = [1.0; LANES];
+    let ToLight {
+        l,
+        dist,
+        d2: d2s,
+        ok,
+    } = to_light(p, &g.v);
     for lane in 0..LANES {
-        let d = [p.x - g.v[0][lane], p.y - g.v[1][lane], p.z - g.v[2][lane]];
-        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        // A light (almost) at the vertex has no direction: the general path's rules apply.
-        let ok = d2 > 1e-30 && d2 < 1e30;
-        // (Fast mode once used Newton-step estimates of 1/√x here and below: measured slower
-        // than the vectorized square root and division, so both modes divide.)
-        let inv = if ok { 1.0 / d2.sqrt() } else { 0.0 };
-        let dist = d2 * inv;
-        for k in 0..3 {
-            l[k][lane] = d[k] * inv;
-        }
-        if let Some([kc, kl, kq]) = attenuation {
-            let att = 1.0 / (kc + kl * dist + kq * d2);
+        g.redo[lane] = if ok[lane] != 0.0 { g.redo[lane] } else { 1.0 };
+    }
+    let mut weight = [1.0; LANES];
+    if let Some([kc, kl, kq]) = attenuation {
+        for lane in 0..LANES {
+            let att = 1.0 / (kc + kl * dist[lane] + kq * d2s[lane]);
             let ok_att = att <= ATTENUATION_LIMIT;
             weight[lane] = if ok_att { att } else { 0.0 };
             g.redo[lane] = if ok_att { g.redo[lane] } else { 1.0 };
         }
-        g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
     }
     if let Some(s) = spot {
         let mut sd = [0.0; LANES];
@@ -471,6 +468,43 @@ fn positional<const FAST: bool>(
     accumulate::<FAST>(plan, faces, i, &weight, &n_dot_l, &n_dot_h, g, sums);
 }
 
+/// Unit vectors, distances and squared distances from each lane's vertex to the point `p`;
+/// `ok` is 0 where the light is (almost) at the vertex or too far for f32 (the general path's
+/// rules apply there).
+struct ToLight {
+    l: [Lanes; 3],
+    dist: Lanes,
+    d2: Lanes,
+    ok: Lanes,
+}
+
+// Out of line: inlined into the per-light code the compiler left it scalar (measured).
+#[inline(never)]
+fn to_light(p: Vec3, v: &[Lanes; 3]) -> ToLight {
+    let mut t = ToLight {
+        l: [[0.0; LANES]; 3],
+        dist: [0.0; LANES],
+        d2: [0.0; LANES],
+        ok: [0.0; LANES],
+    };
+    for lane in 0..LANES {
+        let d = [p.x - v[0][lane], p.y - v[1][lane], p.z - v[2][lane]];
+        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        let ok = (d2 > 1e-30) & (d2 < 1e30); // `&`, not `&&`: no branch
+                                             // The square root and division run on every lane (on a harmless value where `ok`
+                                             // fails) and the result is selected: a condition around them would become a branch.
+        let inv = one_over_sqrt(if ok { d2 } else { 1.0 });
+        let inv = if ok { inv } else { 0.0 };
+        t.dist[lane] = d2 * inv;
+        t.d2[lane] = d2;
+        for k in 0..3 {
+            t.l[k][lane] = d[k] * inv;
+        }
+        t.ok[lane] = if ok { 1.0 } else { 0.0 };
+    }
+    t
+}
+
 /// n·ĥ for a constant direction `l` and the local viewer's per-vertex eye direction.
 #[inline(always)]
 fn local_half<const FAST: bool>(l: Vec3, g: &mut Group) -> Lanes {
@@ -480,8 +514,8 @@ fn local_half<const FAST: bool>(l: Vec3, g: &mut Group) -> Lanes {
 }
 
 /// n·unit(l + e) per lane; lanes where |l + e| is below 0.1 (f32 loses too many digits
-/// normalising it) are flagged.
-#[inline(always)]
+/// normalising it) are flagged. Out of line for the same reason as `to_light`.
+#[inline(never)]
 fn half_dot<const FAST: bool>(l: &[Lanes; 3], e: &[Lanes; 3], g: &mut Group) -> Lanes {
     let mut out = [0.0; LANES];
     for lane in 0..LANES {
@@ -495,7 +529,8 @@ fn half_dot<const FAST: bool>(l: &[Lanes; 3], e: &[Lanes; 3], g: &mut Group) -> 
         // level. Fast accepts that loss down to |l + e| = 10⁻⁶ (where even the direction of
         // l + e is gone); shorter sums go to the general path in both modes.
         let ok = h2 >= if FAST { 1e-12 } else { 0.01 };
-        let inv = if ok { 1.0 / h2.sqrt() } else { 0.0 };
+        let inv = one_over_sqrt(if ok { h2 } else { 1.0 });
+        let inv = if ok { inv } else { 0.0 };
         out[lane] = (g.n[0][lane] * h[0] + g.n[1][lane] * h[1] + g.n[2][lane] * h[2]) * inv;
         g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
     }
@@ -607,6 +642,12 @@ fn max(a: f32, b: f32) -> f32 {
     } else {
         b
     }
+}
+
+/// 1/√x, kept out of conditions so lane loops vectorize (see `positional`).
+#[inline(always)]
+fn one_over_sqrt(x: f32) -> f32 {
+    1.0 / x.sqrt()
 }
 
 /// `pow_exact` over a lane group; kept out of line: inlined into the big per-light code the
