@@ -50,7 +50,8 @@ pub struct Projected {
     pub outcode: Vec<Outcode>,
     /// The draw's user clip planes (`RasterInputs::clip_planes`), for the clippers.
     pub user_planes: UserPlanes,
-    /// Window position of each vertex inside the view volume (outcode 0); unused otherwise.
+    /// Window position and front colours of each vertex inside the view volume (outcode 0);
+    /// unused otherwise.
     pub window: Vec<WinVertex>,
 }
 
@@ -155,22 +156,35 @@ pub fn rasterize_with(
         secondary: Vec4::ZERO,
         fog: 0.0,
     };
+    // The front colours go with the position: most triangles use them as they are (all of
+    // them without two-sided lighting), and a vertex serves up to six triangles.
+    let secondary = !sh.front_secondary.is_empty();
     projected
         .window
-        .extend(sh.clip.iter().zip(&projected.outcode).map(|(&pos, &code)| {
-            if code == 0 {
-                let v = ClipVertex {
-                    pos,
-                    color: Vec4::ZERO,
-                    secondary: Vec4::ZERO,
-                    fog: 0.0,
-                    edge: true,
-                };
-                vt.to_window(&v)
-            } else {
-                blank
-            }
-        }));
+        .extend(
+            sh.clip
+                .iter()
+                .zip(&projected.outcode)
+                .enumerate()
+                .map(|(i, (&pos, &code))| {
+                    if code == 0 {
+                        let v = ClipVertex {
+                            pos,
+                            color: sh.front[i],
+                            secondary: if secondary {
+                                sh.front_secondary[i]
+                            } else {
+                                Vec4::ZERO
+                            },
+                            fog: sh.fog.get(i).copied().unwrap_or(0.0),
+                            edge: true,
+                        };
+                        vt.to_window(&v)
+                    } else {
+                        blank
+                    }
+                }),
+        );
     let r = inputs.raster;
     let split =
         if r.polygon_mode_front == PolygonMode::Fill && r.polygon_mode_back == PolygonMode::Fill {
@@ -317,6 +331,10 @@ impl PrimitiveRasterizer<'_, '_> {
     /// The pre-projected window vertex `i` with the colours of the given facing.
     #[inline]
     fn window_vertex(&self, i: u32, back: bool) -> WinVertex {
+        if !(back && self.two_sided) {
+            // Projected with the front colours already.
+            return self.projected.window[i as usize];
+        }
         let c = self.clip_vertex(i, back, true);
         WinVertex {
             color: c.color,

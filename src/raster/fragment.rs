@@ -282,7 +282,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             };
             let max = db.max;
             for (px, stored) in pixels.zip(db.span_mut(at.depth, n)) {
-                let incoming = quantize_depth(z.clamp(0.0, 1.0), max);
+                let incoming = quantize_depth(z, max); // (it clamps)
                 if func.test(incoming, *stored) {
                     if WRITE {
                         *stored = incoming;
