@@ -1,16 +1,21 @@
 //! The specialized per-vertex lighting: for the states ordinary scenes use (every light
-//! exactly representable in f32, bounded colours, shininess ≥ 1 — see `Plan::build`), a loop over lanes of `LANES` vertices in f32 that the
-//! compiler turns into SIMD, with each light's code chosen once per light (directional or
-//! positional, attenuated or not, spot or not, specular or not, one or two faces).
+//! exactly representable in f32, bounded colours, shininess ≥ 1 — see `Plan::build`), a loop
+//! over lanes of `LANES` vertices in f32 that the compiler turns into SIMD, with each light's
+//! code chosen once per light (directional or positional, attenuated or not, spot or not,
+//! specular or not, one or two faces, local viewer or not). Colour material is handled by
+//! runs of vertices of one colour.
 //!
 //! `Accuracy::Exact` keeps `exact`'s promise (within one 8-bit level of the f64 oracle): every
 //! lane that lands in an f32 error band of a discontinuity — the sign of n·VP, the spot cone
 //! edge, a half vector too short to normalise — or whose inputs leave the ranges f32 handles
 //! exactly, is flagged and redone by the general path (`eval::light_vertex`). `Accuracy::Fast`
 //! takes a cheaper power (bound tested below), skips it where every term is negligible, and
-//! accepts shorter half vectors; it keeps the two decision bands:
-//! without them a vertex on a spot cone's edge or at n·VP ≈ 0 can be 255 levels off, and they
-//! cost a comparison per lane.
+//! accepts shorter half vectors; it keeps the two decision bands: without them a vertex on a
+//! spot cone's edge or at n·VP ≈ 0 can be 255 levels off, and they cost a comparison per lane.
+//!
+//! Vectorization is fragile: a short-circuit `&&`, or a square root behind a condition, turns a
+//! lane loop into scalar branches. The loops compute on every lane and select; the hot ones are
+//! kept out of line (`to_light`, `half_dot`, `pow_lanes`), where the compiler vectorizes them.
 
 // The lane loops index several arrays by lane on purpose: that is the shape the compiler
 // vectorizes.
