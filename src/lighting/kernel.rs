@@ -426,16 +426,11 @@ fn positional<const FAST: bool>(
         ok,
     } = to_light(p, &g.v);
     for lane in 0..LANES {
-        g.redo[lane] = if ok[lane] != 0.0 { g.redo[lane] } else { 1.0 };
+        g.redo[lane] = max(g.redo[lane], 1.0 - ok[lane]);
     }
     let mut weight = [1.0; LANES];
-    if let Some([kc, kl, kq]) = attenuation {
-        for lane in 0..LANES {
-            let att = 1.0 / (kc + kl * dist[lane] + kq * d2s[lane]);
-            let ok_att = att <= ATTENUATION_LIMIT;
-            weight[lane] = if ok_att { att } else { 0.0 };
-            g.redo[lane] = if ok_att { g.redo[lane] } else { 1.0 };
-        }
+    if let Some(k) = attenuation {
+        attenuate(k, &dist, &d2s, &mut weight, &mut g.redo);
     }
     if let Some(s) = spot {
         let mut sd = [0.0; LANES];
@@ -454,11 +449,7 @@ fn positional<const FAST: bool>(
             g.redo[lane] = if near_edge { 1.0 } else { g.redo[lane] };
         }
     }
-    let mut n_dot_l = [0.0; LANES];
-    for lane in 0..LANES {
-        n_dot_l[lane] =
-            g.n[0][lane] * l[0][lane] + g.n[1][lane] * l[1][lane] + g.n[2][lane] * l[2][lane];
-    }
+    let n_dot_l = dot_lanes(&g.n, &l);
     flag_band(&n_dot_l, g);
     let n_dot_h = if !needs_half {
         [0.0; LANES]
@@ -510,6 +501,38 @@ fn to_light(p: Vec3, v: &[Lanes; 3]) -> ToLight {
     t
 }
 
+/// att = 1/(k_c + k_l·d + k_q·d²) into `weight`; lanes with att above ATTENUATION_LIMIT are
+/// flagged (and get 0). Out of line, and the division on a safe value, so it vectorizes.
+#[inline(never)]
+fn attenuate(
+    [kc, kl, kq]: [f32; 3],
+    dist: &Lanes,
+    d2: &Lanes,
+    weight: &mut Lanes,
+    redo: &mut Lanes,
+) {
+    for lane in 0..LANES {
+        let den = kc + kl * dist[lane] + kq * d2[lane];
+        let ok = if den >= 1.0 / ATTENUATION_LIMIT {
+            1.0
+        } else {
+            0.0
+        };
+        weight[lane] = ok / (den + (1.0 - ok));
+        redo[lane] = max(redo[lane], 1.0 - ok);
+    }
+}
+
+/// a·b per lane.
+#[inline(never)]
+fn dot_lanes(a: &[Lanes; 3], b: &[Lanes; 3]) -> Lanes {
+    let mut out = [0.0; LANES];
+    for lane in 0..LANES {
+        out[lane] = a[0][lane] * b[0][lane] + a[1][lane] * b[1][lane] + a[2][lane] * b[2][lane];
+    }
+    out
+}
+
 /// n·ĥ for a constant direction `l` and the local viewer's per-vertex eye direction.
 #[inline(always)]
 fn local_half<const FAST: bool>(l: Vec3, g: &mut Group) -> Lanes {
@@ -533,21 +556,30 @@ fn half_dot<const FAST: bool>(l: &[Lanes; 3], e: &[Lanes; 3], g: &mut Group) -> 
         // Exact: below |l + e| = 0.1 the f32 ĥ loses too many digits for the oracle's last
         // level. Fast accepts that loss down to |l + e| = 10⁻⁶ (where even the direction of
         // l + e is gone); shorter sums go to the general path in both modes.
-        let ok = h2 >= if FAST { 1e-12 } else { 0.01 };
-        let inv = one_over_sqrt(if ok { h2 } else { 1.0 });
-        let inv = if ok { inv } else { 0.0 };
+        // As arithmetic on a 0/1 mask, not `if`: the compiler turned the selects around the
+        // square root into branches here, and the loop into scalar code.
+        let ok = if h2 >= if FAST { 1e-12 } else { 0.01 } {
+            1.0
+        } else {
+            0.0
+        };
+        let inv = one_over_sqrt(h2 + (1.0 - ok)) * ok;
         out[lane] = (g.n[0][lane] * h[0] + g.n[1][lane] * h[1] + g.n[2][lane] * h[2]) * inv;
-        g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
+        g.redo[lane] = max(g.redo[lane], 1.0 - ok);
     }
     out
 }
 
 /// Flags lanes whose n·VP is too close to 0 for f32 to decide the specular switch.
-#[inline(always)]
+#[inline(never)]
 fn flag_band(n_dot_l: &Lanes, g: &mut Group) {
     for lane in 0..LANES {
-        let near = n_dot_l[lane].abs() <= g.band[lane];
-        g.redo[lane] = if near { 1.0 } else { g.redo[lane] };
+        let near = if n_dot_l[lane].abs() <= g.band[lane] {
+            1.0
+        } else {
+            0.0
+        };
+        g.redo[lane] = max(g.redo[lane], near);
     }
 }
 
