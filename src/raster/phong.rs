@@ -8,7 +8,7 @@ use glam::{Vec3, Vec4};
 
 use super::clip::Clippable;
 use super::fragment::{FragmentOps, FragmentProbe};
-use super::triangle::{depth_offset, sum_colors, to_fixed, DepthOffset, Edge, HALF, SUBPIXEL};
+use super::triangle::{depth_offset, sum_colors, DepthOffset, Planes, Snapped};
 use super::{ClipVertex, WinVertex};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 
@@ -117,57 +117,33 @@ pub fn rasterize_phong(
     lighter: &mut FragmentLighter,
     ops: &mut FragmentOps<'_, impl FragmentProbe>,
 ) {
-    // Coverage and depth: exactly rasterize_triangle's arithmetic, step for step.
-    let [a, mut b, mut c] = verts;
-    let [pa, mut pb, mut pc] = prim.v;
-    let mut fx = [to_fixed(a.x), to_fixed(b.x), to_fixed(c.x)];
-    let mut fy = [to_fixed(a.y), to_fixed(b.y), to_fixed(c.y)];
-    let mut area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
-    if area == 0 {
+    // Coverage and depth: rasterize_triangle's own set-up (`Snapped`), so both cover the same
+    // pixels with the same depths.
+    let Some(t) = Snapped::new(verts, ops.rect) else {
         return;
-    }
-    if area < 0 {
-        std::mem::swap(&mut b, &mut c);
-        std::mem::swap(&mut pb, &mut pc);
-        fx.swap(1, 2);
-        fy.swap(1, 2);
-        area = -area;
-    }
-    let ceil_px =
-        |v: i64| (v - HALF).div_euclid(SUBPIXEL) + ((v - HALF).rem_euclid(SUBPIXEL) != 0) as i64;
-    let floor_px = |v: i64| (v - HALF).div_euclid(SUBPIXEL);
-    let rect = ops.rect;
-    let (bx0, by0) = (
-        ceil_px(*fx.iter().min().unwrap()),
-        ceil_px(*fy.iter().min().unwrap()),
-    );
-    let px0 = bx0.max(rect.x0 as i64);
-    let px1 = floor_px(*fx.iter().max().unwrap()).min(rect.x1 as i64 - 1);
-    let py0 = by0.max(rect.y0 as i64);
-    let py1 = floor_px(*fy.iter().max().unwrap()).min(rect.y1 as i64 - 1);
-    if px0 > px1 || py0 > py1 {
-        return;
-    }
-    let (sx, sy) = (px0 * SUBPIXEL + HALF, py0 * SUBPIXEL + HALF);
-    let mut edges = [
-        Edge::new(fx[1], fy[1], fx[2], fy[2], sx, sy),
-        Edge::new(fx[2], fy[2], fx[0], fy[0], sx, sy),
-        Edge::new(fx[0], fy[0], fx[1], fy[1], sx, sy),
-    ];
-    let s = 1.0 / SUBPIXEL as f64;
-    let (x1, y1) = ((fx[1] - fx[0]) as f64 * s, (fy[1] - fy[0]) as f64 * s);
-    let (x2, y2) = ((fx[2] - fx[0]) as f64 * s, (fy[2] - fy[0]) as f64 * s);
-    let inv_area = 1.0 / (area as f64 * s * s);
-    let (ox, oy) = (
-        (bx0 * SUBPIXEL + HALF - fx[0]) as f64 * s,
-        (by0 * SUBPIXEL + HALF - fy[0]) as f64 * s,
-    );
-    let gradient = |v1: f64, v2: f64| {
-        (
-            (v1 * y2 - v2 * y1) * inv_area,
-            (v2 * x1 - v1 * x2) * inv_area,
-        )
     };
+    let [a, b, c] = t.order(verts);
+    let [pa, pb, pc] = t.order(prim.v);
+    let Snapped {
+        bx0,
+        by0,
+        px0,
+        px1,
+        py0,
+        py1,
+        mut edges,
+        ..
+    } = t;
+    let Planes {
+        x1,
+        y1,
+        x2,
+        y2,
+        inv_area,
+        ox,
+        oy,
+    } = t.planes;
+    let gradient = |v1: f64, v2: f64| t.planes.gradient(v1, v2);
     let z_offset = offset.map_or(0.0, |o| depth_offset(a, b, c, o, ops.depth_resolution));
     let (dzdx, dzdy) = gradient(b.z - a.z, c.z - a.z);
     let z_at0 = a.z + z_offset + dzdx * ox + dzdy * oy;

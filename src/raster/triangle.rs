@@ -9,7 +9,7 @@ use glam::Vec4;
 
 use super::fragment::{
     pack_pixel, pack_unorm8, to_unorm8, DepthCompare, DepthLess, DepthLessEqual, FastSpans,
-    FragmentOps, FragmentProbe, SpanColors,
+    FragmentOps, FragmentProbe, PixelRect, SpanColors,
 };
 use super::WinVertex;
 use crate::state::enums::CompareFunc;
@@ -103,6 +103,129 @@ struct Plane<T> {
     dy: T,
 }
 
+/// A triangle snapped to the sub-pixel grid and made counter-clockwise, with its pixel range
+/// inside a rectangle and its edge functions at the range's first pixel: what the colour and
+/// the pixel-mode rasterizers share, so that they cover exactly the same pixels.
+#[derive(Clone, Copy)]
+pub(super) struct Snapped {
+    pub(super) fx: [i64; 3],
+    pub(super) fy: [i64; 3],
+    /// Whether vertices 1 and 2 traded places (the triangle was clockwise).
+    pub(super) swapped: bool,
+    /// The first pixel of the unclipped bounding box: planes are anchored there, so a pixel's
+    /// value does not depend on which band or scissor box cut the triangle.
+    pub(super) bx0: i64,
+    pub(super) by0: i64,
+    /// The pixel range to walk, inclusive, cut to the rectangle.
+    pub(super) px0: i64,
+    pub(super) px1: i64,
+    pub(super) py0: i64,
+    pub(super) py1: i64,
+    pub(super) edges: [Edge; 3],
+    pub(super) planes: Planes,
+}
+
+/// The snapped geometry interpolation planes are made from: vertex 1 and 2 relative to vertex
+/// 0 and the bounding box's first pixel centre relative to vertex 0 (in pixels), 1/(2·area).
+#[derive(Clone, Copy)]
+pub(super) struct Planes {
+    pub(super) x1: f64,
+    pub(super) y1: f64,
+    pub(super) x2: f64,
+    pub(super) y2: f64,
+    pub(super) inv_area: f64,
+    pub(super) ox: f64,
+    pub(super) oy: f64,
+}
+
+impl Planes {
+    /// d/dx and d/dy of a value with v0, v1, v2 at the vertices (`v1`, `v2` relative to v0).
+    #[inline(always)]
+    pub(super) fn gradient(&self, v1: f64, v2: f64) -> (f64, f64) {
+        (
+            (v1 * self.y2 - v2 * self.y1) * self.inv_area,
+            (v2 * self.x1 - v1 * self.x2) * self.inv_area,
+        )
+    }
+}
+
+impl Snapped {
+    /// None for a triangle of zero area or one with no pixel centre inside `rect`.
+    #[inline(always)]
+    pub(super) fn new(verts: [&WinVertex; 3], rect: PixelRect) -> Option<Snapped> {
+        let [a, b, c] = verts;
+        let mut fx = [to_fixed(a.x), to_fixed(b.x), to_fixed(c.x)];
+        let mut fy = [to_fixed(a.y), to_fixed(b.y), to_fixed(c.y)];
+        let mut area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
+        if area == 0 {
+            return None;
+        }
+        let swapped = area < 0;
+        if swapped {
+            fx.swap(1, 2);
+            fy.swap(1, 2);
+            area = -area;
+        }
+        // Pixel range whose centres (p + ½) lie within the bounding box, cut to `rect`.
+        let ceil_px = |v: i64| {
+            (v - HALF).div_euclid(SUBPIXEL) + ((v - HALF).rem_euclid(SUBPIXEL) != 0) as i64
+        };
+        let floor_px = |v: i64| (v - HALF).div_euclid(SUBPIXEL);
+        let (bx0, by0) = (
+            ceil_px(*fx.iter().min().unwrap()),
+            ceil_px(*fy.iter().min().unwrap()),
+        );
+        let px0 = bx0.max(rect.x0 as i64);
+        let px1 = floor_px(*fx.iter().max().unwrap()).min(rect.x1 as i64 - 1);
+        let py0 = by0.max(rect.y0 as i64);
+        let py1 = floor_px(*fy.iter().max().unwrap()).min(rect.y1 as i64 - 1);
+        if px0 > px1 || py0 > py1 {
+            return None;
+        }
+        let (sx, sy) = (px0 * SUBPIXEL + HALF, py0 * SUBPIXEL + HALF);
+        let edges = [
+            Edge::new(fx[1], fy[1], fx[2], fy[2], sx, sy),
+            Edge::new(fx[2], fy[2], fx[0], fy[0], sx, sy),
+            Edge::new(fx[0], fy[0], fx[1], fy[1], sx, sy),
+        ];
+        // Interpolation planes over the snapped vertex positions, in pixels, relative to the
+        // centre of pixel (bx0, by0).
+        let s = 1.0 / SUBPIXEL as f64;
+        let planes = Planes {
+            x1: (fx[1] - fx[0]) as f64 * s,
+            y1: (fy[1] - fy[0]) as f64 * s,
+            x2: (fx[2] - fx[0]) as f64 * s,
+            y2: (fy[2] - fy[0]) as f64 * s,
+            inv_area: 1.0 / (area as f64 * s * s),
+            ox: (bx0 * SUBPIXEL + HALF - fx[0]) as f64 * s,
+            oy: (by0 * SUBPIXEL + HALF - fy[0]) as f64 * s,
+        };
+        Some(Snapped {
+            fx,
+            fy,
+            swapped,
+            bx0,
+            by0,
+            px0,
+            px1,
+            py0,
+            py1,
+            edges,
+            planes,
+        })
+    }
+
+    /// Three per-vertex things in the snapped (counter-clockwise) order.
+    #[inline(always)]
+    pub(super) fn order<T: Copy>(&self, [a, b, c]: [T; 3]) -> [T; 3] {
+        if self.swapped {
+            [a, c, b]
+        } else {
+            [a, b, c]
+        }
+    }
+}
+
 /// Rasterizes one triangle into `ops`.
 pub fn rasterize_triangle(
     verts: [&WinVertex; 3],
@@ -110,45 +233,22 @@ pub fn rasterize_triangle(
     offset: Option<DepthOffset>,
     ops: &mut FragmentOps<'_, impl FragmentProbe>,
 ) {
-    let [a, mut b, mut c] = verts;
-    let mut fx = [to_fixed(a.x), to_fixed(b.x), to_fixed(c.x)];
-    let mut fy = [to_fixed(a.y), to_fixed(b.y), to_fixed(c.y)];
-    let mut area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
-    if area == 0 {
+    let Some(t) = Snapped::new(verts, ops.rect) else {
         return;
-    }
-    if area < 0 {
-        std::mem::swap(&mut b, &mut c);
-        fx.swap(1, 2);
-        fy.swap(1, 2);
-        area = -area;
-    }
-
-    // Pixel range whose centres (p + ½) lie within the bounding box, cut to the allowed rect.
-    let ceil_px =
-        |v: i64| (v - HALF).div_euclid(SUBPIXEL) + ((v - HALF).rem_euclid(SUBPIXEL) != 0) as i64;
-    let floor_px = |v: i64| (v - HALF).div_euclid(SUBPIXEL);
-    let rect = ops.rect;
-    // The planes are anchored at the unclipped bounding box's first pixel, so a pixel's value
-    // does not depend on which band or scissor box cut the triangle (threads give one image).
-    let (bx0, by0) = (
-        ceil_px(*fx.iter().min().unwrap()),
-        ceil_px(*fy.iter().min().unwrap()),
-    );
-    let px0 = bx0.max(rect.x0 as i64);
-    let px1 = floor_px(*fx.iter().max().unwrap()).min(rect.x1 as i64 - 1);
-    let py0 = by0.max(rect.y0 as i64);
-    let py1 = floor_px(*fy.iter().max().unwrap()).min(rect.y1 as i64 - 1);
-    if px0 > px1 || py0 > py1 {
-        return;
-    }
-
-    let (sx, sy) = (px0 * SUBPIXEL + HALF, py0 * SUBPIXEL + HALF);
-    let mut edges = [
-        Edge::new(fx[1], fy[1], fx[2], fy[2], sx, sy),
-        Edge::new(fx[2], fy[2], fx[0], fy[0], sx, sy),
-        Edge::new(fx[0], fy[0], fx[1], fy[1], sx, sy),
-    ];
+    };
+    let [a, b, c] = t.order(verts);
+    let Snapped {
+        fx,
+        fy,
+        bx0,
+        by0,
+        px0,
+        px1,
+        py0,
+        py1,
+        mut edges,
+        ..
+    } = t;
 
     // The fast path's conditions (see below).
     let fast = ops.fast_spans().filter(|_| {
@@ -157,23 +257,16 @@ pub fn rasterize_triangle(
             && fits_fast(&fx, &fy)
     });
 
-    // Interpolation planes over the snapped vertex positions, in pixels, relative to the
-    // centre of pixel (px0, py0).
-    let s = 1.0 / SUBPIXEL as f64;
-    let (x1, y1) = ((fx[1] - fx[0]) as f64 * s, (fy[1] - fy[0]) as f64 * s);
-    let (x2, y2) = ((fx[2] - fx[0]) as f64 * s, (fy[2] - fy[0]) as f64 * s);
-    let inv_area = 1.0 / (area as f64 * s * s);
-    let (ox, oy) = (
-        (bx0 * SUBPIXEL + HALF - fx[0]) as f64 * s,
-        (by0 * SUBPIXEL + HALF - fy[0]) as f64 * s,
-    );
-    // d/dx and d/dy of a value with v0, v1, v2 at the vertices: plane through them.
-    let gradient = |v1: f64, v2: f64| {
-        (
-            (v1 * y2 - v2 * y1) * inv_area,
-            (v2 * x1 - v1 * x2) * inv_area,
-        )
-    };
+    let Planes {
+        x1,
+        y1,
+        x2,
+        y2,
+        inv_area,
+        ox,
+        oy,
+    } = t.planes;
+    let gradient = |v1: f64, v2: f64| t.planes.gradient(v1, v2);
 
     let z_offset = offset.map_or(0.0, |o| depth_offset(a, b, c, o, ops.depth_resolution));
     let (dzdx, dzdy) = gradient(b.z - a.z, c.z - a.z);
