@@ -8,7 +8,7 @@ use glam::{Vec3, Vec4};
 
 use super::clip::Clippable;
 use super::fragment::{FragmentOps, FragmentProbe};
-use super::triangle::{depth_offset, sum_colors, DepthOffset, Planes, Snapped};
+use super::triangle::{depth_offset, perspective_q, sum_colors, DepthOffset, Planes, Snapped};
 use super::{ClipVertex, WinVertex};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 
@@ -92,21 +92,6 @@ pub struct PhongPrim {
     pub front: bool,
 }
 
-/// A linear function of the window position: value at the anchor pixel and its steps.
-#[derive(Clone, Copy)]
-struct Plane4 {
-    at0: Vec4,
-    dx: Vec4,
-    dy: Vec4,
-}
-
-impl Plane4 {
-    #[inline(always)]
-    fn at(&self, fx: f32, fy: f32) -> Vec4 {
-        self.at0 + self.dy * fy + self.dx * fx
-    }
-}
-
 /// Rasterizes one pixel-mode triangle into `ops`, lighting each fragment that passes the
 /// depth test.
 pub fn rasterize_phong(
@@ -134,41 +119,15 @@ pub fn rasterize_phong(
         mut edges,
         ..
     } = t;
-    let Planes {
-        x1,
-        y1,
-        x2,
-        y2,
-        inv_area,
-        ox,
-        oy,
-    } = t.planes;
+    let Planes { ox, oy, .. } = t.planes;
     let gradient = |v1: f64, v2: f64| t.planes.gradient(v1, v2);
     let z_offset = offset.map_or(0.0, |o| depth_offset(a, b, c, o, ops.depth_resolution));
     let (dzdx, dzdy) = gradient(b.z - a.z, c.z - a.z);
     let z_at0 = a.z + z_offset + dzdx * ox + dzdy * oy;
 
     // Lighting inputs: attribute/w and 1/w (relative to the first vertex's), as colours are.
-    let perspective = !(a.inv_w == b.inv_w && b.inv_w == c.inv_w);
-    let rel = |w: f32| {
-        if perspective {
-            (w / a.inv_w) as f64
-        } else {
-            1.0
-        }
-    };
-    let (q0, q1, q2) = (1.0, rel(b.inv_w), rel(c.inv_w));
-    let plane = |v0: Vec4, v1: Vec4, v2: Vec4| {
-        let (v0, v1, v2) = (v0.as_dvec4() * q0, v1.as_dvec4() * q1, v2.as_dvec4() * q2);
-        let (d1, d2) = (v1 - v0, v2 - v0);
-        let dx = (d1 * y2 - d2 * y1) * inv_area;
-        let dy = (d2 * x1 - d1 * x2) * inv_area;
-        Plane4 {
-            at0: (v0 + dx * ox + dy * oy).as_vec4(),
-            dx: dx.as_vec4(),
-            dy: dy.as_vec4(),
-        }
-    };
+    let (perspective, q) = perspective_q([a, b, c]);
+    let plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], q);
     let eye_plane = plane(pa.eye, pb.eye, pc.eye);
     let normal_plane = plane(pa.normal, pb.normal, pc.normal);
     // q and the fog coordinate share one plane (x: q, y: fog·q).

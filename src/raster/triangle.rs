@@ -94,13 +94,21 @@ impl Edge {
     }
 }
 
-/// A quantity varying linearly over the triangle in window space: value at the first
-/// vertex and its derivatives per pixel in x and y.
+/// A quantity varying linearly over the triangle in window space: value at the anchor pixel
+/// (the bounding box's first) and its derivatives per pixel in x and y.
 #[derive(Clone, Copy)]
-struct Plane<T> {
-    at0: T,
-    dx: T,
-    dy: T,
+pub(super) struct Plane<T> {
+    pub(super) at0: T,
+    pub(super) dx: T,
+    pub(super) dy: T,
+}
+
+impl Plane<Vec4> {
+    /// The value at (fx, fy) pixels from the anchor.
+    #[inline(always)]
+    pub(super) fn at(&self, fx: f32, fy: f32) -> Vec4 {
+        self.at0 + self.dy * fy + self.dx * fx
+    }
 }
 
 /// A triangle snapped to the sub-pixel grid and made counter-clockwise, with its pixel range
@@ -139,6 +147,22 @@ pub(super) struct Planes {
 }
 
 impl Planes {
+    /// The plane of a Vec4 attribute with values `v` at the vertices, each weighted by its
+    /// vertex's `q` (see `perspective_q`). A method, not a closure, so it is inlined: the
+    /// linker had folded two closures of this shape and every triangle called one.
+    #[inline(always)]
+    pub(super) fn vec4(&self, [v0, v1, v2]: [Vec4; 3], [q0, q1, q2]: [f64; 3]) -> Plane<Vec4> {
+        let (v0, v1, v2) = (v0.as_dvec4() * q0, v1.as_dvec4() * q1, v2.as_dvec4() * q2);
+        let (d1, d2) = (v1 - v0, v2 - v0);
+        let dx = (d1 * self.y2 - d2 * self.y1) * self.inv_area;
+        let dy = (d2 * self.x1 - d1 * self.x2) * self.inv_area;
+        Plane {
+            at0: (v0 + dx * self.ox + dy * self.oy).as_vec4(),
+            dx: dx.as_vec4(),
+            dy: dy.as_vec4(),
+        }
+    }
+
     /// d/dx and d/dy of a value with v0, v1, v2 at the vertices (`v1`, `v2` relative to v0).
     #[inline(always)]
     pub(super) fn gradient(&self, v1: f64, v2: f64) -> (f64, f64) {
@@ -226,6 +250,22 @@ impl Snapped {
     }
 }
 
+/// Perspective-correct interpolation weights: attributes are interpolated as attribute·q
+/// and q, with q = 1/w relative to the first vertex's (to stay in range); all 1 — and false —
+/// when every 1/w is equal (orthographic), where plain linear interpolation is exact.
+#[inline(always)]
+pub(super) fn perspective_q([a, b, c]: [&WinVertex; 3]) -> (bool, [f64; 3]) {
+    let perspective = !(a.inv_w == b.inv_w && b.inv_w == c.inv_w);
+    let rel = |w: f32| {
+        if perspective {
+            (w / a.inv_w) as f64
+        } else {
+            1.0
+        }
+    };
+    (perspective, [1.0, rel(b.inv_w), rel(c.inv_w)])
+}
+
 /// Rasterizes one triangle into `ops`.
 pub fn rasterize_triangle(
     verts: [&WinVertex; 3],
@@ -257,15 +297,7 @@ pub fn rasterize_triangle(
             && fits_fast(&fx, &fy)
     });
 
-    let Planes {
-        x1,
-        y1,
-        x2,
-        y2,
-        inv_area,
-        ox,
-        oy,
-    } = t.planes;
+    let Planes { ox, oy, .. } = t.planes;
     let gradient = |v1: f64, v2: f64| t.planes.gradient(v1, v2);
 
     let z_offset = offset.map_or(0.0, |o| depth_offset(a, b, c, o, ops.depth_resolution));
@@ -276,49 +308,10 @@ pub fn rasterize_triangle(
         dy: dzdy,
     };
 
-    // Colours: perspective-correct unless every 1/w is equal (orthographic), by
-    // interpolating colour/w and 1/w (relative to the first vertex's, to stay in range).
-    let perspective = !(a.inv_w == b.inv_w && b.inv_w == c.inv_w);
-    let rel = |w: f32| {
-        if perspective {
-            (w / a.inv_w) as f64
-        } else {
-            1.0
-        }
-    };
-    let (q0, q1, q2) = (1.0, rel(b.inv_w), rel(c.inv_w));
-    // (A function, not a closure, so it is inlined: the linker had folded the closure with
-    // pixel mode's twin and every triangle called it.)
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn vec4_plane(
-        [v0, v1, v2]: [Vec4; 3],
-        [q0, q1, q2]: [f64; 3],
-        [x1, y1, x2, y2]: [f64; 4],
-        inv_area: f64,
-        ox: f64,
-        oy: f64,
-    ) -> Plane<Vec4> {
-        let (v0, v1, v2) = (v0.as_dvec4() * q0, v1.as_dvec4() * q1, v2.as_dvec4() * q2);
-        let (d1, d2) = (v1 - v0, v2 - v0);
-        let dx = (d1 * y2 - d2 * y1) * inv_area;
-        let dy = (d2 * x1 - d1 * x2) * inv_area;
-        Plane {
-            at0: (v0 + dx * ox + dy * oy).as_vec4(),
-            dx: dx.as_vec4(),
-            dy: dy.as_vec4(),
-        }
-    }
-    let vec_plane = |v0: Vec4, v1: Vec4, v2: Vec4| {
-        vec4_plane(
-            [v0, v1, v2],
-            [q0, q1, q2],
-            [x1, y1, x2, y2],
-            inv_area,
-            ox,
-            oy,
-        )
-    };
+    // Colours: perspective-correct unless every 1/w is equal (orthographic).
+    let (perspective, q) = perspective_q([a, b, c]);
+    let [q0, q1, q2] = q;
+    let vec_plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], q);
     let (dqdx, dqdy) = gradient(q1 - q0, q2 - q0);
     let q_plane = Plane {
         at0: (q0 + dqdx * ox + dqdy * oy) as f32,
