@@ -41,15 +41,7 @@ pub fn shade_with(
     color: &[Vec4],
     out: &mut ShadedVertices,
 ) {
-    if !state.enabled {
-        out.front.extend(color.iter().map(|&c| clamp01(c)));
-        return;
-    }
-    let setup = state.setup();
-    match &setup.plan {
-        Some(plan) => kernel::shade_plan(plan, &setup, accuracy, eye, eye_normal, color, out),
-        None => shade_general_setup(&setup, eye, eye_normal, color, out),
-    }
+    shade_by(state, Some(accuracy), eye, eye_normal, color, out);
 }
 
 /// `shade` by the general path alone, whatever the state (for benchmarks and tests of the
@@ -61,11 +53,30 @@ pub fn shade_general(
     color: &[Vec4],
     out: &mut ShadedVertices,
 ) {
+    shade_by(state, None, eye, eye_normal, color, out);
+}
+
+/// The kernel at `kernel`'s accuracy where the state has a plan, the general path where it
+/// has none or `kernel` is None.
+fn shade_by(
+    state: &LightingState,
+    kernel: Option<Accuracy>,
+    eye: &[Vec4],
+    eye_normal: &[Vec3],
+    color: &[Vec4],
+    out: &mut ShadedVertices,
+) {
     if !state.enabled {
         out.front.extend(color.iter().map(|&c| clamp01(c)));
         return;
     }
-    shade_general_setup(&state.setup(), eye, eye_normal, color, out);
+    let setup = state.setup();
+    match (kernel, &setup.plan) {
+        (Some(accuracy), Some(plan)) => {
+            kernel::shade_plan(plan, &setup, accuracy, eye, eye_normal, color, out)
+        }
+        _ => shade_general_setup(&setup, eye, eye_normal, color, out),
+    }
 }
 
 fn shade_general_setup(

@@ -707,20 +707,20 @@ fn pow_lanes<const FAST: bool>(x: &Lanes, s: f32) -> Lanes {
 /// Branch-free so the lane loops vectorize. 0^s is 0, and 1 for s = 0 (as powf gives).
 #[inline(always)]
 pub fn pow_exact(x: f32, s: f32) -> f32 {
-    let p = min(exp2(s * log2(x)), super::SATURATION as f32);
-    let zero = if s == 0.0 { 1.0 } else { 0.0 };
-    if x > 0.0 {
-        p
-    } else {
-        zero
-    }
+    pow_by(x, s, exp2(s * log2(x)))
 }
 
 /// x^s with shorter polynomials (relative error below 3·10⁻⁴ for s ≤ 128; measured in the
 /// tests): the `fast` quality's power.
 #[inline(always)]
 pub fn pow_fast(x: f32, s: f32) -> f32 {
-    let p = min(exp2_short(s * log2_short(x)), super::SATURATION as f32);
+    pow_by(x, s, exp2_short(s * log2_short(x)))
+}
+
+/// x^s from `p` = exp2(s·log2 x) (however computed): capped, and the x = 0 cases.
+#[inline(always)]
+fn pow_by(x: f32, s: f32, p: f32) -> f32 {
+    let p = min(p, super::SATURATION as f32);
     let zero = if s == 0.0 { 1.0 } else { 0.0 };
     if x > 0.0 {
         p

@@ -11,6 +11,7 @@
 use std::collections::VecDeque;
 use std::mem;
 
+use crate::context::Quality;
 use crate::lighting::LightingState;
 use crate::raster::clip::UserPlanes;
 use crate::raster::queue::RasterQueue;
@@ -52,12 +53,14 @@ impl PendingDraw {
             fragment: &self.fragment,
             viewport: &self.viewport,
             clip_planes: self.clip_planes,
-            affine: self.transform.fast,
+            affine: self.transform.quality == Quality::Fast,
         };
-        let pixel = (self.transform.pixel && self.lighting.enabled).then_some(PixelInputs {
-            lighting: &self.lighting,
-            colors: &self.batch.color,
-        });
+        let pixel = (self.transform.quality == Quality::Pixel && self.lighting.enabled).then_some(
+            PixelInputs {
+                lighting: &self.lighting,
+                colors: &self.batch.color,
+            },
+        );
         rasterize_with(
             self.mode,
             &self.batch,

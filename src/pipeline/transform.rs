@@ -20,12 +20,10 @@ pub struct DrawTransform {
     /// The same in f64, for the `reference` quality mode.
     pub modelview64: DMat4,
     pub mvp64: DMat4,
-    /// `reference`: positions transformed in f64 and lit by the f64 oracle.
-    pub reference: bool,
-    /// `fast`: the lighting kernel's approximations (`kernel::Accuracy::Fast`).
-    pub fast: bool,
-    /// `pixel`: filled triangles are lit per fragment (when lighting is on).
-    pub pixel: bool,
+    /// The quality mode of the draw: `reference` transforms in f64 and lights with the f64
+    /// oracle, `fast` takes the lighting kernel's approximations, `pixel` lights filled
+    /// triangles per fragment (when lighting is on).
+    pub quality: Quality,
     /// GL_FOG: each vertex needs its fog coordinate, the eye distance |z_e|.
     pub fog: bool,
     /// Maps object normals to eye normals (already including the rescale factor).
@@ -54,9 +52,7 @@ impl DrawTransform {
             mvp: mvp.as_mat4(),
             modelview64: mv,
             mvp64: mvp,
-            reference: false,
-            fast: false,
-            pixel: false,
+            quality: Quality::Exact,
             fog: false,
             normal: rescaled,
             normal32: rescaled.as_mat3(),
@@ -72,9 +68,7 @@ impl DrawTransform {
 
     /// The transform of a draw in quality mode `q`.
     pub fn with_quality(mut self, q: Quality) -> Self {
-        self.reference = q == Quality::Reference;
-        self.fast = q == Quality::Fast;
-        self.pixel = q == Quality::Pixel;
+        self.quality = q;
         self
     }
 
@@ -84,7 +78,7 @@ impl DrawTransform {
         // colour level needs): finite results of ordinary length; f64 for the rest.
         let e = self.normal32 * n;
         let len2 = e.length_squared();
-        if !self.reference && (1e-30..=1e30).contains(&len2) {
+        if self.quality != Quality::Reference && (1e-30..=1e30).contains(&len2) {
             return if self.normalize {
                 e * (1.0 / len2.sqrt())
             } else {
@@ -150,25 +144,21 @@ pub fn transform_and_shade(
 ) {
     let positions = &batch.position[range.clone()];
     // `reference`: f64 products, rounded once to the f32 the rest of the pipeline stores.
+    let reference = t.quality == Quality::Reference;
     let apply = |m: &Mat4, m64: &DMat4, p: Vec4| {
-        if t.reference {
+        if reference {
             (*m64 * p.as_dvec4()).as_vec4()
         } else {
             *m * p
         }
     };
-    let accuracy = if t.fast {
-        Accuracy::Fast
-    } else {
-        Accuracy::Exact
-    };
     let shade_fn =
-        |l: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], o: &mut ShadedVertices| {
-            if t.reference {
-                shade_reference(l, e, n, c, o)
-            } else {
-                shade_with(l, accuracy, e, n, c, o)
-            }
+        |l: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], o: &mut ShadedVertices| match t
+            .quality
+        {
+            Quality::Reference => shade_reference(l, e, n, c, o),
+            Quality::Fast => shade_with(l, Accuracy::Fast, e, n, c, o),
+            Quality::Exact | Quality::Pixel => shade_with(l, Accuracy::Exact, e, n, c, o),
         };
     out.clip
         .extend(positions.iter().map(|&p| apply(&t.mvp, &t.mvp64, p)));
