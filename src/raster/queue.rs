@@ -160,15 +160,13 @@ struct Run {
     state_base: u32,
 }
 
-/// Spare runs kept for reuse between flushes: one, for `items` after a seal (more would
-/// hold megabytes each for little: with eight, peak memory was 2.5 times as high).
-const SPARE_RUNS: usize = 1;
-
 const NOT_PHONG: u32 = u32::MAX;
 
-/// Emptied runs shared by every queue of the process, up to `RunPool::BYTES`: a T&L job's
-/// queue takes one instead of fresh memory. Fresh megabytes cost page faults on every frame
-/// (the allocator hands them back to the system when freed) — ~8 % of a heavy frame.
+/// Emptied runs shared by every queue of the process, up to `RunPool::BYTES` (and always at
+/// least one, however large: the next seal's): a T&L job's queue or a seal takes one instead
+/// of fresh memory. Fresh megabytes cost page faults on every frame (the allocator hands
+/// them back to the system when freed) — ~8 % of a heavy frame. (Keeping eight runs per
+/// queue instead had made peak memory 2.5 times as high.)
 struct RunPool;
 
 impl RunPool {
@@ -187,15 +185,18 @@ impl RunPool {
     fn give(r: Run) {
         let mut pool = Self::pool();
         let held: usize = pool.iter().map(Self::bytes).sum();
-        if held + Self::bytes(&r) <= Self::BYTES {
+        if pool.is_empty() || held + Self::bytes(&r) <= Self::BYTES {
             pool.push(r);
         }
     }
 
-    /// A run with room for `n` items, if the pool has one.
+    /// A run with room for `n` items, if the pool has one; else any run it has.
     fn take(n: usize) -> Option<Run> {
         let mut pool = Self::pool();
-        let i = pool.iter().position(|r| r.items.capacity() >= n)?;
+        let i = pool
+            .iter()
+            .position(|r| r.items.capacity() >= n)
+            .or((!pool.is_empty()).then_some(0))?;
         Some(pool.swap_remove(i))
     }
 }
@@ -210,7 +211,6 @@ pub struct RasterQueue {
     runs: Vec<Run>,
     /// Items in `runs`.
     run_len: usize,
-    spare: Vec<Run>,
     states: Vec<FragmentState>,
     /// Per band, the indices of the items that touch it (rebuilt by each flush).
     bins: Vec<Vec<u32>>,
@@ -232,7 +232,7 @@ impl RasterQueue {
     /// Makes room for `n` more primitives at once (a T&L job knows about how many it will
     /// queue: growing a fresh queue by doubling copied and page-faulted ~10 % of a frame).
     pub fn reserve(&mut self, n: usize) {
-        if self.items.capacity() - self.items.len() < n && self.items.is_empty() {
+        if self.items.capacity() < n && self.items.is_empty() {
             if let Some(run) = RunPool::take(n) {
                 (self.items, self.rows) = (run.items, run.rows);
             }
@@ -246,7 +246,7 @@ impl RasterQueue {
         if self.items.is_empty() {
             return;
         }
-        let mut spare = self.spare.pop().unwrap_or_default();
+        let mut spare = RunPool::take(self.items.len()).unwrap_or_default();
         // The next run is likely as long as this one: room for it up front, so pushes do
         // not regrow (and copy) the vector.
         let n = self.items.len();
@@ -490,11 +490,7 @@ impl RasterQueue {
         for mut r in self.runs.drain(..) {
             r.items.clear();
             r.rows.clear();
-            if self.spare.len() < SPARE_RUNS {
-                self.spare.push(r);
-            } else {
-                RunPool::give(r);
-            }
+            RunPool::give(r);
         }
         self.run_len = 0;
         self.phong.clear();
