@@ -25,7 +25,7 @@ use super::{rasterize_with, PixelInputs, Projected, RasterInputs};
 
 /// Recorded vertices at which they are handed to a worker thread (below, a program's draws
 /// are processed on its own thread: a small scene gains nothing from a worker).
-const HAND_OFF_VERTICES: usize = 4096;
+const HAND_OFF_VERTICES: usize = 2048;
 /// Recorded vertices at which the next draw runs them (bounds the memory held).
 pub const RUN_AT: usize = 1 << 16;
 

@@ -118,13 +118,15 @@ pub struct FastSpans {
     pub depth: Option<(CompareFunc, bool)>,
     /// Bit shifts of R, G, B and A in a stored pixel (`ColorBand::packing`).
     pub packing: [u32; 4],
+    /// The same layout as the channel of each byte (`memory_lanes`).
+    pub lanes: [usize; 4],
 }
 
 /// The colours of a span's fragments, left to right, for `FragmentOps::fill_span`.
 pub trait SpanColors {
-    /// The current fragment's pixel, packed as `packing` says (asked only for fragments that
-    /// pass the depth test, as `fragment_at` evaluates its colour).
-    fn pixel(&self, packing: [u32; 4]) -> u32;
+    /// The current fragment's packed pixel (asked only for fragments that pass the depth
+    /// test, as `fragment_at` evaluates its colour).
+    fn pixel(&self) -> u32;
     /// On to the next fragment (after every fragment, written or not).
     fn step(&mut self);
 }
@@ -242,9 +244,12 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             && self.fog.is_none()
             && self.mask == [true; 4];
         self.fast = match (&self.color, plain) {
-            (Some(c), true) => c.packing().map(|packing| FastSpans {
-                depth: self.depth_test,
-                packing,
+            (Some(c), true) => c.packing().and_then(|packing| {
+                memory_lanes(packing).map(|lanes| FastSpans {
+                    depth: self.depth_test,
+                    packing,
+                    lanes,
+                })
             }),
             _ => None,
         };
@@ -269,7 +274,6 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         mut z: f64,
         dz: f64,
         func: D,
-        packing: [u32; 4],
         colors: &mut impl SpanColors,
     ) {
         let Some(cb) = self.color.as_mut() else {
@@ -287,14 +291,14 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
                     if WRITE {
                         *stored = incoming;
                     }
-                    px.copy_from_slice(&colors.pixel(packing).to_le_bytes());
+                    px.copy_from_slice(&colors.pixel().to_le_bytes());
                 }
                 z += dz;
                 colors.step();
             }
         } else {
             for px in pixels {
-                px.copy_from_slice(&colors.pixel(packing).to_le_bytes());
+                px.copy_from_slice(&colors.pixel().to_le_bytes());
                 colors.step();
             }
         }
@@ -418,30 +422,40 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
     }
 }
 
-/// `pack_pixel(to_unorm8(c), packing)`, cheaper: c·255 + 2^23, rounded to an integer in
-/// [2^23, 2^23 + 255] by the addition (ties to even, as `to_unorm8`), holds the 8-bit value in
-/// its low mantissa bits, so neither the subtraction nor four saturating casts are needed.
-/// That needs the clamp to map NaN to 0, as SSE2's `maxps` (glam's `max` there) does; other
-/// targets take `to_unorm8`.
+/// Which colour channel goes to each byte of a stored pixel (`lanes[byte] = channel`), for
+/// a 4-byte layout whose shifts are a permutation of 0, 8, 16, 24 (None otherwise).
+pub fn memory_lanes(packing: [u32; 4]) -> Option<[usize; 4]> {
+    let mut lanes = [usize::MAX; 4];
+    for (channel, &shift) in packing.iter().enumerate() {
+        let byte = (shift / 8) as usize;
+        if shift % 8 != 0 || byte > 3 || lanes[byte] != usize::MAX {
+            return None;
+        }
+        lanes[byte] = channel;
+    }
+    Some(lanes)
+}
+
+/// `c` with its channels in the memory order `lanes` gives (see `memory_lanes`): a
+/// rasterizer permutes its colour planes once per primitive so that every fragment packs
+/// with `pack_in_order`.
 #[inline(always)]
-pub fn pack_unorm8(c: Vec4, packing: [u32; 4]) -> u32 {
-    #[cfg(all(
-        any(target_arch = "x86", target_arch = "x86_64"),
-        target_feature = "sse2"
-    ))]
-    {
-        const MAGIC: f32 = 8388608.0;
-        let v = c.clamp(Vec4::ZERO, Vec4::ONE) * 255.0 + Vec4::splat(MAGIC);
-        let [r, g, b, a] = v.to_array().map(|x| x.to_bits() & 0xFF);
-        r << packing[0] | g << packing[1] | b << packing[2] | a << packing[3]
-    }
-    #[cfg(not(all(
-        any(target_arch = "x86", target_arch = "x86_64"),
-        target_feature = "sse2"
-    )))]
-    {
-        pack_pixel(to_unorm8(c), packing)
-    }
+pub fn in_memory_order(c: Vec4, lanes: [usize; 4]) -> Vec4 {
+    let a = c.to_array();
+    Vec4::new(a[lanes[0]], a[lanes[1]], a[lanes[2]], a[lanes[3]])
+}
+
+/// `pack_pixel(to_unorm8(c), packing)` for a colour already in memory order (lane i is byte
+/// i), cheaper: SSE2 converts the four scaled channels to integers rounding to nearest with
+/// ties to even (the default rounding mode, as `to_unorm8`) and narrows them to bytes with
+/// saturation, so no per-channel cast or shift is needed. That needs the clamp to map NaN to
+/// 0, as SSE2's `maxps` (glam's `max` there) does; other targets take `to_unorm8`.
+#[inline(always)]
+pub fn pack_in_order(c: Vec4) -> u32 {
+    const MAGIC: f32 = 8388608.0;
+    let v = c.clamp(Vec4::ZERO, Vec4::ONE) * 255.0 + Vec4::splat(MAGIC);
+    let [r, g, b, a] = v.to_array().map(|x| x.to_bits() as u8);
+    u32::from_le_bytes([r, g, b, a])
 }
 
 /// [0, 1] float → 8-bit unsigned normalized, rounding to nearest with ties to even (as Mesa
@@ -503,11 +517,11 @@ fn factor(f: BlendFactor, src: Vec4, dst: Vec4, k: Vec4) -> Vec4 {
 mod tests {
     use super::*;
 
-    /// `pack_unorm8` is `pack_pixel ∘ to_unorm8`, bit for bit: on every 8-bit level, the
+    /// `pack_in_order ∘ in_memory_order` is `pack_pixel ∘ to_unorm8`, bit for bit: on every 8-bit level, the
     /// ties between levels and their neighbouring floats, out-of-range values, infinities,
     /// NaN, and a sweep of pseudo-random floats.
     #[test]
-    fn pack_unorm8_equals_to_unorm8() {
+    fn pack_in_order_equals_to_unorm8() {
         let mut values = vec![
             0.0f32,
             -0.0,
@@ -543,12 +557,21 @@ mod tests {
             };
             values.push(f32::from_bits(bits));
         }
-        let layouts = [[0, 8, 16, 24], [16, 8, 0, 24], [8, 16, 24, 0]];
+        let layouts = [
+            [0, 8, 16, 24],
+            [16, 8, 0, 24],
+            [8, 16, 24, 0],
+            [24, 16, 8, 0],
+        ];
         for (i, w) in values.windows(4).enumerate() {
             let c = Vec4::new(w[0], w[1], w[2], w[3]);
-            let p = layouts[i % 3];
-            assert_eq!(pack_unorm8(c, p), pack_pixel(to_unorm8(c), p), "{c:?}");
+            let p = layouts[i % layouts.len()];
+            let lanes = memory_lanes(p).expect("a byte permutation");
+            let packed = pack_in_order(in_memory_order(c, lanes));
+            assert_eq!(packed, pack_pixel(to_unorm8(c), p), "{c:?} {p:?}");
         }
+        assert_eq!(memory_lanes([0, 8, 16, 16]), None);
+        assert_eq!(memory_lanes([0, 8, 16, 32]), None);
     }
 
     #[test]

@@ -20,7 +20,7 @@ use crate::state::FragmentState;
 
 /// Rows per band: small enough to balance two threads on any scene, large enough that a
 /// triangle rarely straddles bands (each band a primitive touches repeats its setup).
-const BAND_ROWS: usize = 32;
+const BAND_ROWS: usize = 64;
 /// Queued primitives below which a flush stays on the calling thread.
 const MIN_PARALLEL: usize = 2048;
 /// A queue this long is flushed by the next draw (bounds the memory it holds).
@@ -617,25 +617,26 @@ fn draw_band<P: FragmentProbe>(
                 continue;
             }
         }
-        match q.prim {
+        // (By reference: a triangle is 240 bytes, copied out of the queue otherwise.)
+        match &q.prim {
             RasterPrim::Triangle { v, shading, offset } => {
-                rasterize_triangle([&v[0], &v[1], &v[2]], shading, offset, &mut ops)
+                rasterize_triangle([&v[0], &v[1], &v[2]], *shading, *offset, &mut ops)
             }
-            RasterPrim::Line {
-                a,
-                b,
+            &RasterPrim::Line {
+                ref a,
+                ref b,
                 width,
                 shading,
                 z_offset,
-            } => rasterize_line(&a, &b, width, shading, z_offset, &mut ops),
-            RasterPrim::Point {
+            } => rasterize_line(a, b, width, shading, z_offset, &mut ops),
+            &RasterPrim::Point {
                 x,
                 y,
                 z,
                 size,
                 color,
             } => rasterize_point(x, y, z, size, color, &mut ops),
-            RasterPrim::Clear {
+            &RasterPrim::Clear {
                 rect,
                 color,
                 depth,

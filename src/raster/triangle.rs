@@ -8,8 +8,8 @@
 use glam::Vec4;
 
 use super::fragment::{
-    pack_pixel, pack_unorm8, to_unorm8, DepthCompare, DepthLess, DepthLessEqual, FastSpans,
-    FragmentOps, FragmentProbe, PixelRect, SpanColors,
+    in_memory_order, pack_in_order, pack_pixel, to_unorm8, DepthCompare, DepthLess, DepthLessEqual,
+    FastSpans, FragmentOps, FragmentProbe, PixelRect, SpanColors,
 };
 use super::WinVertex;
 use crate::state::enums::CompareFunc;
@@ -361,12 +361,19 @@ pub fn rasterize_triangle(
             by0,
             z: z_plane,
         };
-        let (cp, qp) = (color_plane, q_plane);
+        // Smooth colours with their channels in memory order: each fragment packs as is.
+        let cp = color_plane;
+        let cp = Plane {
+            at0: in_memory_order(cp.at0, fast.lanes),
+            dx: in_memory_order(cp.dx, fast.lanes),
+            dy: in_memory_order(cp.dy, fast.lanes),
+        };
+        let qp = q_plane;
         match shading {
             TriangleShading::Flat(_) => {
                 // The colour planes have zero derivatives: every fragment's colour is
                 // `at0` (up to the sign of a zero, which converts alike), converted once.
-                let px = pack_pixel(to_unorm8(cp.at0), fast.packing);
+                let px = pack_pixel(to_unorm8(color_plane.at0), fast.packing);
                 fast_rows(&rows, ops, fast, |_, _| FlatColors(px));
             }
             TriangleShading::Smooth { .. } if divide => {
@@ -487,7 +494,7 @@ struct FlatColors(u32);
 
 impl SpanColors for FlatColors {
     #[inline(always)]
-    fn pixel(&self, _: [u32; 4]) -> u32 {
+    fn pixel(&self) -> u32 {
         self.0
     }
     #[inline(always)]
@@ -502,10 +509,10 @@ struct LinearColors {
 
 impl SpanColors for LinearColors {
     #[inline(always)]
-    fn pixel(&self, packing: [u32; 4]) -> u32 {
+    fn pixel(&self) -> u32 {
         // (The general loop multiplies by 1.0 here: the same value, NaN aside, and a NaN
         // converts to 0 either way.)
-        pack_unorm8(self.col, packing)
+        pack_in_order(self.col)
     }
     #[inline(always)]
     fn step(&mut self) {
@@ -523,8 +530,8 @@ struct PerspectiveColors {
 
 impl SpanColors for PerspectiveColors {
     #[inline(always)]
-    fn pixel(&self, packing: [u32; 4]) -> u32 {
-        pack_unorm8(self.col * (1.0 / self.q), packing)
+    fn pixel(&self) -> u32 {
+        pack_in_order(self.col * (1.0 / self.q))
     }
     #[inline(always)]
     fn step(&mut self) {
@@ -543,23 +550,22 @@ fn fast_rows<C: SpanColors>(
     fast: FastSpans,
     start: impl Fn(f32, f32) -> C,
 ) {
-    let p = fast.packing;
     match fast.depth {
-        None => rows_with::<_, false, false, C>(rows, ops, CompareFunc::Always, p, start),
+        None => rows_with::<_, false, false, C>(rows, ops, CompareFunc::Always, start),
         Some((CompareFunc::Less, true)) => {
-            rows_with::<_, true, true, C>(rows, ops, DepthLess, p, start)
+            rows_with::<_, true, true, C>(rows, ops, DepthLess, start)
         }
         Some((CompareFunc::Less, false)) => {
-            rows_with::<_, true, false, C>(rows, ops, DepthLess, p, start)
+            rows_with::<_, true, false, C>(rows, ops, DepthLess, start)
         }
         Some((CompareFunc::LessEqual, true)) => {
-            rows_with::<_, true, true, C>(rows, ops, DepthLessEqual, p, start)
+            rows_with::<_, true, true, C>(rows, ops, DepthLessEqual, start)
         }
         Some((CompareFunc::LessEqual, false)) => {
-            rows_with::<_, true, false, C>(rows, ops, DepthLessEqual, p, start)
+            rows_with::<_, true, false, C>(rows, ops, DepthLessEqual, start)
         }
-        Some((func, true)) => rows_with::<_, true, true, C>(rows, ops, func, p, start),
-        Some((func, false)) => rows_with::<_, true, false, C>(rows, ops, func, p, start),
+        Some((func, true)) => rows_with::<_, true, true, C>(rows, ops, func, start),
+        Some((func, false)) => rows_with::<_, true, false, C>(rows, ops, func, start),
     }
 }
 
@@ -568,7 +574,6 @@ fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors
     rows: &Rows,
     ops: &mut FragmentOps<'_, impl FragmentProbe>,
     func: D,
-    packing: [u32; 4],
     start: impl Fn(f32, f32) -> C,
 ) {
     let mut edges = rows.edges;
@@ -583,7 +588,7 @@ fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors
             let mut colors = start(row as f32, col as f32);
             let at = ops.cursor((rows.px0 + lo) as i32, py as i32);
             let n = (hi - lo + 1) as usize;
-            ops.fill_span::<D, TEST, WRITE>(at, n, z0, z.dx, func, packing, &mut colors);
+            ops.fill_span::<D, TEST, WRITE>(at, n, z0, z.dx, func, &mut colors);
         }
         for e in &mut edges {
             e.row_start += e.step_y;
