@@ -446,20 +446,36 @@ impl PrimitiveRasterizer<'_, '_> {
         if self.pixel.is_some() && self.phong_triangle(v, edges) {
             return;
         }
-        let codes = v.map(|i| self.projected.outcode[i as usize]);
+        let codes = per_vertex(v, |i| self.projected.outcode[i as usize]);
         if codes[0] & codes[1] & codes[2] != 0 {
             return;
         }
         let mask = codes[0] | codes[1] | codes[2];
         if mask == 0 {
             // Inside the view volume: the vertices projected once per draw serve as they are.
-            let w = v.map(|i| &self.projected.window[i as usize]);
+            let w = per_vertex(v, |i| &self.projected.window[i as usize]);
             let (front, culled) = self.facing(signed_area(w[0], w[1], w[2]));
             if culled {
                 return;
             }
             let back = !front;
-            let win = v.map(|i| self.window_vertex(i, back));
+            if self.explain.is_none() && self.mode_of(front) == PolygonMode::Fill {
+                // The common case, queued straight from the projected vertices (`polygon`
+                // would copy them twice more on the way).
+                let mut win = per_vertex(v, |i| self.window_vertex(i, back));
+                let flat = self.flat.then(|| self.flat_color(provoking, back));
+                if self.affine && flat.is_none() && self.fog.is_none() {
+                    nearly_affine(&mut win);
+                }
+                let prim = RasterPrim::Triangle {
+                    v: win,
+                    shading: self.fill_shading(flat),
+                    offset: self.fill_offset(),
+                };
+                self.queue.push(prim);
+                return;
+            }
+            let win = per_vertex(v, |i| self.window_vertex(i, back));
             let src = Source {
                 v,
                 n: 3,
@@ -562,11 +578,7 @@ impl PrimitiveRasterizer<'_, '_> {
     /// Queues a convex window-space polygon as a fan of pixel-mode triangles (the split the
     /// ordinary path makes). Explain mode draws through `rasterize`, never here.
     fn phong_fan(&mut self, win: &[WinVertex], attr: &[PhongVertex], front: bool) {
-        let r = self.raster;
-        let offset = r.offset_fill.then_some(DepthOffset {
-            factor: r.offset_factor,
-            units: r.offset_units,
-        });
+        let offset = self.fill_offset();
         let Some(p) = self.pixel.as_mut() else {
             return;
         };
@@ -598,6 +610,27 @@ impl PrimitiveRasterizer<'_, '_> {
         }
     }
 
+    /// How a filled triangle's colours vary: `flat` is its flat colour under GL_FLAT.
+    #[inline]
+    fn fill_shading(&self, flat: Option<Vec4>) -> TriangleShading {
+        match flat {
+            Some(c) => TriangleShading::Flat(c),
+            None => TriangleShading::Smooth {
+                secondary: self.secondary,
+            },
+        }
+    }
+
+    /// A filled triangle's polygon offset (GL_POLYGON_OFFSET_FILL).
+    #[inline]
+    fn fill_offset(&self) -> Option<DepthOffset> {
+        let r = self.raster;
+        r.offset_fill.then_some(DepthOffset {
+            factor: r.offset_factor,
+            units: r.offset_units,
+        })
+    }
+
     /// Rasterizes a convex window-space polygon (a triangle, or what clipping left of one)
     /// in the polygon mode of its facing.
     fn polygon(&mut self, win: &[WinVertex], flags: &[bool], front: bool, src: Source) {
@@ -625,12 +658,7 @@ impl PrimitiveRasterizer<'_, '_> {
         };
         match mode {
             PolygonMode::Fill => {
-                let shading = match flat {
-                    Some(c) => TriangleShading::Flat(c),
-                    None => TriangleShading::Smooth {
-                        secondary: self.secondary,
-                    },
-                };
+                let shading = self.fill_shading(flat);
                 for k in 1..n - 1 {
                     let mut v = [win[0], win[k], win[k + 1]];
                     if self.affine && flat.is_none() && self.fog.is_none() {
@@ -687,6 +715,13 @@ impl PrimitiveRasterizer<'_, '_> {
             }
         }
     }
+}
+
+/// `f` of a triangle's three vertex indices. (`[T; 3]::map` of large values went through
+/// generic array machinery that cost ~60 instructions a vertex in the per-triangle path.)
+#[inline(always)]
+fn per_vertex<T>(v: [u32; 3], f: impl Fn(u32) -> T) -> [T; 3] {
+    [f(v[0]), f(v[1]), f(v[2])]
 }
 
 /// What clipping left of a triangle, in window coordinates, with boundary-edge flags.

@@ -329,7 +329,7 @@ impl RasterQueue {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn push(&mut self, prim: RasterPrim) {
         if self.states.is_empty() {
             // A clear before any draw: the state doesn't matter to it, but an index must exist.
