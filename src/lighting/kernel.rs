@@ -301,7 +301,14 @@ fn shade_lanes<const FAST: bool>(
             let lit = if g.redo[lane] != 0.0 || g.terms[lane] > TERMS_LIMIT {
                 light_vertex(setup, general, eye[lane], normal[lane])
             } else {
-                [0, 1].map(|side| finish(&sums[side], lane, faces[side].alpha, plan.separate))
+                let front = finish(&sums[0], lane, faces[0].alpha, plan.separate);
+                // (push_lit reads the back colour only when two-sided.)
+                let back = if plan.two_side {
+                    finish(&sums[1], lane, faces[1].alpha, plan.separate)
+                } else {
+                    front
+                };
+                [front, back]
             };
             push_lit(setup, lit, out);
         }
@@ -319,31 +326,42 @@ impl Group {
             redo: [0.0; LANES],
             terms: [0.0; LANES],
         };
+        // Gather first, then decide per lane with 0/1 arithmetic (`&`, not `&&`: the checks
+        // as branches per lane had cost ~100 instructions a vertex).
+        let mut w = [1.0; LANES];
         for lane in 0..LANES {
             let (e, n) = match (eye.get(lane), normal.get(lane)) {
                 (Some(&e), Some(&n)) => (e, n),
                 _ => (Vec4::new(0.0, 0.0, -1.0, 1.0), Vec3::Z),
             };
-            let v = e.truncate();
-            let n_max = n.abs().max_element();
-            // What f32 cannot do exactly here: w ≠ 1, huge or non-finite coordinates, a
-            // zero, tiny, huge or non-finite normal (max_element skips NaN: checked apart).
-            let ok = e.w == 1.0
-                && v.is_finite()
-                && n.is_finite()
-                && v.abs().max_element() <= COORD_LIMIT
-                && (1e-18..=1e18).contains(&n_max);
-            g.redo[lane] = if ok { 0.0 } else { 1.0 };
-            let (v, n) = if ok {
-                (v, n)
-            } else {
-                (Vec3::new(0.0, 0.0, -1.0), Vec3::Z)
-            };
             for k in 0..3 {
-                g.v[k][lane] = v[k];
+                g.v[k][lane] = e[k];
                 g.n[k][lane] = n[k];
             }
-            g.band[lane] = NORMAL_BAND * n.abs().max_element();
+            w[lane] = e.w;
+        }
+        for lane in 0..LANES {
+            let v = [g.v[0][lane], g.v[1][lane], g.v[2][lane]].map(f32::abs);
+            let n = [g.n[0][lane], g.n[1][lane], g.n[2][lane]].map(f32::abs);
+            // What f32 cannot do exactly here: w ≠ 1, huge or non-finite coordinates, a
+            // zero, tiny, huge or non-finite normal (every comparison with a NaN fails).
+            let ok = (w[lane] == 1.0)
+                & (v[0] <= COORD_LIMIT)
+                & (v[1] <= COORD_LIMIT)
+                & (v[2] <= COORD_LIMIT)
+                & (n[0] <= 1e18)
+                & (n[1] <= 1e18)
+                & (n[2] <= 1e18)
+                & ((n[0] >= 1e-18) | (n[1] >= 1e-18) | (n[2] >= 1e-18));
+            g.redo[lane] = if ok { 0.0 } else { 1.0 };
+            let keep = |x: f32, instead: f32| if ok { x } else { instead };
+            g.v[0][lane] = keep(g.v[0][lane], 0.0);
+            g.v[1][lane] = keep(g.v[1][lane], 0.0);
+            g.v[2][lane] = keep(g.v[2][lane], -1.0);
+            g.n[0][lane] = keep(g.n[0][lane], 0.0);
+            g.n[1][lane] = keep(g.n[1][lane], 0.0);
+            g.n[2][lane] = keep(g.n[2][lane], 1.0);
+            g.band[lane] = NORMAL_BAND * keep(max(max(n[0], n[1]), n[2]), 1.0);
         }
         if local_viewer {
             for lane in 0..LANES {
@@ -616,9 +634,11 @@ fn accumulate<const FAST: bool>(
             // Fast: a group whose every term is below 2^-12 (x^s < 2^-12 with the weight
             // times the specular product at most 1) skips the power — at most 2^-12 per
             // light, half a level with eight lights. Most groups lie outside the highlights.
-            let negligible = FAST
-                && (0..LANES)
-                    .all(|lane| x[lane] < face.negligible_below && weight[lane] * p.size.z <= 1.0);
+            let mut above = false;
+            for lane in 0..LANES {
+                above |= !(x[lane] < face.negligible_below) | !(weight[lane] * p.size.z <= 1.0);
+            }
+            let negligible = FAST && !above;
             if !negligible {
                 let power = pow_lanes::<FAST>(&x, face.shininess);
                 for lane in 0..LANES {
@@ -645,6 +665,7 @@ fn accumulate<const FAST: bool>(
     }
 }
 
+#[inline(always)]
 fn finish(sums: &FaceSums, lane: usize, alpha: f32, separate: bool) -> SideColor {
     let at = |c: &[Lanes; 3]| Vec3::new(c[0][lane], c[1][lane], c[2][lane]);
     let (primary, specular) = (at(&sums.primary), at(&sums.specular));
