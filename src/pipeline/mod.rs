@@ -192,9 +192,20 @@ pub fn rasterize_with(
         } else {
             QuadSplit::PairOnLast
         };
+    // Filled smooth triangles refer to the draw's window vertices, kept once in the queue.
+    let polygonal = !matches!(
+        mode,
+        PrimitiveMode::Points
+            | PrimitiveMode::Lines
+            | PrimitiveMode::LineLoop
+            | PrimitiveMode::LineStrip
+    );
+    let indexed = (polygonal && explain.is_none() && pixel.is_none())
+        .then(|| queue.push_vertices(&projected.window));
     let mut prims = PrimitiveRasterizer {
         sh,
         projected,
+        indexed,
         raster: inputs.raster,
         vt,
         queue,
@@ -224,6 +235,8 @@ pub fn rasterize_with(
 struct PrimitiveRasterizer<'a, 'e> {
     sh: &'a ShadedVertices,
     projected: &'a Projected,
+    /// Where the queue keeps this draw's window vertices, when it does (`push_triangle`).
+    indexed: Option<u32>,
     raster: &'a RasterState,
     vt: ViewportTransform,
     queue: &'a mut RasterQueue,
@@ -459,9 +472,21 @@ impl PrimitiveRasterizer<'_, '_> {
                 return;
             }
             let back = !front;
-            if self.explain.is_none() && self.mode_of(front) == PolygonMode::Fill {
-                // The common case, queued straight from the projected vertices (`polygon`
-                // would copy them twice more on the way).
+            let fill = self.mode_of(front) == PolygonMode::Fill;
+            if let Some(base) = self.indexed.filter(|_| {
+                fill && !self.flat && !(back && self.two_sided) && self.explain.is_none()
+            }) {
+                // The common case: the queue refers to the projected vertices.
+                let affine =
+                    self.affine && self.fog.is_none() && nearly_affine_weights([w[0], w[1], w[2]]);
+                let offset = self.fill_offset();
+                self.queue
+                    .push_triangle(v.map(|i| base + i), self.secondary, affine, offset);
+                return;
+            }
+            if self.explain.is_none() && fill {
+                // Queued straight from the projected vertices (`polygon` would copy them
+                // twice more on the way).
                 let mut win = per_vertex(v, |i| self.window_vertex(i, back));
                 let flat = self.flat.then(|| self.flat_color(provoking, back));
                 if self.affine && flat.is_none() && self.fog.is_none() {
@@ -735,14 +760,23 @@ struct ClippedPolygon {
 /// `fast`: gives a triangle one 1/w — which makes the rasterizer interpolate its colours
 /// linearly — where that keeps every colour within `AFFINE_MAX_ERROR` (half a level).
 fn nearly_affine(v: &mut [WinVertex; 3]) {
+    if nearly_affine_weights([&v[0], &v[1], &v[2]]) {
+        v[1].inv_w = v[0].inv_w;
+        v[2].inv_w = v[0].inv_w;
+    }
+}
+
+/// Whether `nearly_affine` gives the triangle `v` one 1/w.
+#[inline]
+fn nearly_affine_weights(v: [&WinVertex; 3]) -> bool {
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     let (lo, hi) = (w[0].min(w[1]).min(w[2]), w[0].max(w[1]).max(w[2]));
     if !(lo > 0.0) {
-        return;
+        return false;
     }
     let spread = (hi - lo) / lo;
     let change = |f: fn(&WinVertex) -> Vec4| {
-        let (a, b, c) = (f(&v[0]), f(&v[1]), f(&v[2]));
+        let (a, b, c) = (f(v[0]), f(v[1]), f(v[2]));
         (a - b)
             .abs()
             .max((a - c).abs())
@@ -750,10 +784,7 @@ fn nearly_affine(v: &mut [WinVertex; 3]) {
             .max_element()
     };
     let dc = change(|x| x.color).max(change(|x| x.secondary));
-    if spread * dc <= AFFINE_MAX_ERROR {
-        v[1].inv_w = w[0];
-        v[2].inv_w = w[0];
-    }
+    spread * dc <= AFFINE_MAX_ERROR
 }
 
 fn polygon_area(v: &[WinVertex]) -> f64 {

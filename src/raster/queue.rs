@@ -143,21 +143,91 @@ impl FragmentProbe for PixelProbe {
 
 #[derive(Clone, Copy, Debug)]
 struct Queued {
-    prim: RasterPrim,
+    item: Item,
     /// Index into `RasterQueue::states`.
     state: u32,
     /// A pixel-mode triangle: index into `RasterQueue::phong`; `NOT_PHONG` otherwise.
     phong: u32,
 }
 
-/// Queued items moved in whole by `RasterQueue::append`: a T&L thread's primitives join the
-/// queue without being copied (serial time, between the parallel phases).
+/// What a queue entry holds: the common smooth-shaded triangle by the indices of its
+/// vertices in its run's `verts` (a draw's projected vertices go there once, shared by the
+/// triangles of its strips and fans), anything else whole in the run's `others`. An entry is
+/// 32 bytes instead of a 240-byte `RasterPrim`: less to write and read per triangle.
+#[derive(Clone, Copy, Debug)]
+enum Item {
+    /// GL_SMOOTH, filled: `TriangleShading::Smooth { secondary }`. `affine`: the vertices'
+    /// 1/w are all taken as the first's (fast mode, see `pipeline::nearly_affine`).
+    Triangle {
+        v: [u32; 3],
+        secondary: bool,
+        affine: bool,
+        offset: Option<DepthOffset>,
+    },
+    Other(u32),
+}
+
+/// Queued items, in order, with the vertices and primitives they refer to. Runs are moved in
+/// whole by `RasterQueue::append`: a T&L thread's primitives join the queue without being
+/// copied (serial time, between the parallel phases).
 #[derive(Default)]
 struct Run {
     items: Vec<Queued>,
+    /// Window rows each item can touch, inclusive (conservative): apart from the items, so
+    /// binning reads 8 bytes per primitive.
     rows: Vec<(i32, i32)>,
+    verts: Vec<WinVertex>,
+    others: Vec<RasterPrim>,
     /// Where the items' `state` indices start in `RasterQueue::states`.
     state_base: u32,
+}
+
+impl Run {
+    fn clear(&mut self) {
+        self.items.clear();
+        self.rows.clear();
+        self.verts.clear();
+        self.others.clear();
+        self.state_base = 0;
+    }
+
+    fn reserve(&mut self, n: usize) {
+        self.items.reserve(n);
+        self.rows.reserve(n);
+        self.verts.reserve(n);
+    }
+
+    /// Item `i`'s primitive as the rasterizers draw it.
+    fn prim(&self, q: &Queued) -> RasterPrim {
+        match q.item {
+            Item::Triangle {
+                v,
+                secondary,
+                affine,
+                offset,
+            } => RasterPrim::Triangle {
+                v: self.triangle(v, affine),
+                shading: TriangleShading::Smooth { secondary },
+                offset,
+            },
+            Item::Other(i) => self.others[i as usize],
+        }
+    }
+
+    /// The vertices of an indexed triangle, with one 1/w when `affine`.
+    #[inline(always)]
+    fn triangle(&self, v: [u32; 3], affine: bool) -> [WinVertex; 3] {
+        let mut t = [
+            self.verts[v[0] as usize],
+            self.verts[v[1] as usize],
+            self.verts[v[2] as usize],
+        ];
+        if affine {
+            t[1].inv_w = t[0].inv_w;
+            t[2].inv_w = t[0].inv_w;
+        }
+        t
+    }
 }
 
 const NOT_PHONG: u32 = u32::MAX;
@@ -180,6 +250,8 @@ impl RunPool {
     fn bytes(r: &Run) -> usize {
         r.items.capacity() * std::mem::size_of::<Queued>()
             + r.rows.capacity() * std::mem::size_of::<(i32, i32)>()
+            + r.verts.capacity() * std::mem::size_of::<WinVertex>()
+            + r.others.capacity() * std::mem::size_of::<RasterPrim>()
     }
 
     fn give(r: Run) {
@@ -203,11 +275,8 @@ impl RunPool {
 
 #[derive(Default)]
 pub struct RasterQueue {
-    /// The queue is `runs` (in order), then `items`: where pushes go.
-    items: Vec<Queued>,
-    /// Window rows each of `items` can touch, inclusive (conservative): apart from the
-    /// items, so binning reads 8 bytes per primitive.
-    rows: Vec<(i32, i32)>,
+    /// The queue is `runs` (in order), then `current`: where pushes go.
+    current: Run,
     runs: Vec<Run>,
     /// Items in `runs`.
     run_len: usize,
@@ -222,7 +291,7 @@ pub struct RasterQueue {
 
 impl RasterQueue {
     pub fn len(&self) -> usize {
-        self.run_len + self.items.len()
+        self.run_len + self.current.items.len()
     }
 
     pub fn is_empty(&self) -> bool {
@@ -232,44 +301,38 @@ impl RasterQueue {
     /// Makes room for `n` more primitives at once (a T&L job knows about how many it will
     /// queue: growing a fresh queue by doubling copied and page-faulted ~10 % of a frame).
     pub fn reserve(&mut self, n: usize) {
-        if self.items.capacity() < n && self.items.is_empty() {
+        if self.current.items.capacity() < n && self.current.items.is_empty() {
             if let Some(run) = RunPool::take(n) {
-                (self.items, self.rows) = (run.items, run.rows);
+                self.current = run;
             }
         }
-        self.items.reserve(n);
-        self.rows.reserve(n);
+        self.current.reserve(n);
     }
 
     /// Ends the run `items` belongs to (with states from 0), starting an empty one.
     fn seal(&mut self) {
-        if self.items.is_empty() {
+        if self.current.items.is_empty() {
             return;
         }
-        let mut spare = RunPool::take(self.items.len()).unwrap_or_default();
+        let n = self.current.items.len();
+        let mut spare = RunPool::take(n).unwrap_or_default();
         // The next run is likely as long as this one: room for it up front, so pushes do
-        // not regrow (and copy) the vector.
-        let n = self.items.len();
-        spare.items.reserve(n);
-        spare.rows.reserve(n);
-        let run = Run {
-            items: std::mem::replace(&mut self.items, spare.items),
-            rows: std::mem::replace(&mut self.rows, spare.rows),
-            state_base: 0,
-        };
+        // not regrow (and copy) the vectors.
+        spare.reserve(n);
+        let run = std::mem::replace(&mut self.current, spare);
         self.run_len += run.items.len();
         self.runs.push(run);
     }
 
-    /// Item `i` (since the last flush) and the base of its state index.
-    fn item(&self, mut i: usize) -> Option<(&Queued, u32)> {
-        for r in &self.runs {
+    /// Item `i` (since the last flush) and its run.
+    fn item(&self, mut i: usize) -> Option<(&Queued, &Run)> {
+        for r in self.runs.iter().chain(std::iter::once(&self.current)) {
             if i < r.items.len() {
-                return Some((&r.items[i], r.state_base));
+                return Some((&r.items[i], r));
             }
             i -= r.items.len();
         }
-        self.items.get(i).map(|q| (q, 0))
+        None
     }
 
     /// Moves `other`'s primitives after this queue's, in order (their states come along).
@@ -317,7 +380,7 @@ impl RasterQueue {
         debug_assert!(matches!(prim, RasterPrim::Triangle { .. }));
         self.push(prim);
         self.phong.push(attrs);
-        if let Some(q) = self.items.last_mut() {
+        if let Some(q) = self.current.items.last_mut() {
             q.phong = (self.phong.len() - 1) as u32;
         }
     }
@@ -331,22 +394,60 @@ impl RasterQueue {
 
     #[inline(always)]
     pub fn push(&mut self, prim: RasterPrim) {
+        let rows = rows_of(&prim);
+        let i = self.current.others.len() as u32;
+        self.current.others.push(prim);
+        self.push_item(Item::Other(i), rows);
+    }
+
+    #[inline(always)]
+    fn push_item(&mut self, item: Item, rows: (i32, i32)) {
         if self.states.is_empty() {
             // A clear before any draw: the state doesn't matter to it, but an index must exist.
             self.states.push(FragmentState::default());
         }
-        self.rows.push(rows_of(&prim));
+        self.current.rows.push(rows);
         let state = self.states.len().saturating_sub(1) as u32;
-        self.items.push(Queued {
-            prim,
+        self.current.items.push(Queued {
+            item,
             state,
             phong: NOT_PHONG,
         });
     }
 
+    /// Keeps a draw's window vertices for `push_triangle`; returns the index of the first.
+    pub fn push_vertices(&mut self, v: &[WinVertex]) -> u32 {
+        let base = self.current.verts.len() as u32;
+        self.current.verts.extend_from_slice(v);
+        base
+    }
+
+    /// Queues the filled, smooth-shaded triangle of vertices `v` (indices `push_vertices`
+    /// gave since the last draw began), interpolating secondary colours when `secondary`,
+    /// with one 1/w when `affine`.
+    #[inline(always)]
+    pub fn push_triangle(
+        &mut self,
+        v: [u32; 3],
+        secondary: bool,
+        affine: bool,
+        offset: Option<DepthOffset>,
+    ) {
+        let verts = &self.current.verts;
+        let y = v.map(|i| verts[i as usize].y);
+        let rows = span(y[0].min(y[1]).min(y[2]), y[0].max(y[1]).max(y[2]), 1.0);
+        let item = Item::Triangle {
+            v,
+            secondary,
+            affine,
+            offset,
+        };
+        self.push_item(item, rows);
+    }
+
     /// The primitive queued as item `i` (since the last flush).
-    pub fn prim(&self, i: usize) -> Option<&RasterPrim> {
-        self.item(i).map(|(q, _)| &q.prim)
+    pub fn prim(&self, i: usize) -> Option<RasterPrim> {
+        self.item(i).map(|(q, run)| run.prim(q))
     }
 
     /// Rasterizes everything queued into `fb`, then empties the queue (keeping its memory).
@@ -386,15 +487,12 @@ impl RasterQueue {
         let segs: Vec<Seg<'_>> = self
             .runs
             .iter()
-            .map(|r| (&r.items[..], &r.rows[..], r.state_base))
-            .chain(std::iter::once((&self.items[..], &self.rows[..], 0)))
-            .map(|(items, rows, state_base)| {
-                first += items.len();
+            .chain(std::iter::once(&self.current))
+            .map(|run| {
+                first += run.items.len();
                 Seg {
-                    items,
-                    rows,
-                    state_base,
-                    first: first - items.len(),
+                    run,
+                    first: first - run.items.len(),
                 }
             })
             .collect();
@@ -471,11 +569,11 @@ impl RasterQueue {
                 after,
                 mask,
             } => {
-                let (q, state_base) = self.item(item as usize).expect("a queued item");
+                let (q, run) = self.item(item as usize).expect("a queued item");
                 PixelWrite::Fragment {
                     item: item as usize,
-                    prim: q.prim,
-                    state: self.states[(state_base + q.state) as usize],
+                    prim: run.prim(q),
+                    state: self.states[(run.state_base + q.state) as usize],
                     z,
                     color,
                     before,
@@ -485,11 +583,9 @@ impl RasterQueue {
             }
             Seen::Clear { color, mask } => PixelWrite::Clear { color, mask },
         });
-        self.items.clear();
-        self.rows.clear();
+        self.current.clear();
         for mut r in self.runs.drain(..) {
-            r.items.clear();
-            r.rows.clear();
+            r.clear();
             RunPool::give(r);
         }
         self.run_len = 0;
@@ -511,9 +607,7 @@ struct PixelTables<'a> {
 
 /// A run of the queue as a flush reads it: items `first..` in queue order.
 struct Seg<'a> {
-    items: &'a [Queued],
-    rows: &'a [(i32, i32)],
-    state_base: u32,
+    run: &'a Run,
     first: usize,
 }
 
@@ -530,7 +624,8 @@ fn bin_bands(
     work.iter_mut().for_each(|(_, bin)| bin.clear());
     let items = segs.iter().flat_map(|seg| {
         let first = seg.first;
-        seg.rows
+        seg.run
+            .rows
             .iter()
             .enumerate()
             .map(move |(j, &rows)| ((first + j) as u32, rows))
@@ -589,27 +684,46 @@ fn draw_band<P: FragmentProbe>(
     // The bin is in queue order: walk the runs alongside it.
     let mut s = 0;
     let mut seg_of = |i: usize| {
-        while i >= segs[s].first + segs[s].items.len() {
+        while i >= segs[s].first + segs[s].run.items.len() {
             s += 1;
         }
         let seg = &segs[s];
-        (&seg.items[i - seg.first], seg.state_base)
+        (&seg.run.items[i - seg.first], seg.run)
     };
-    let (q, base) = seg_of(first as usize);
-    let mut current = base + q.state;
+    let (q, run) = seg_of(first as usize);
+    let mut current = run.state_base + q.state;
     let mut ops = FragmentOps::with_probe(band, &states[current as usize], probe);
     // Colour-material scratch of pixel mode, made at the first Phong triangle.
     let mut lighter: Option<FragmentLighter> = None;
     for &i in bin {
-        let (q, base) = seg_of(i as usize);
-        if base + q.state != current {
-            current = base + q.state;
+        let (q, run) = seg_of(i as usize);
+        if run.state_base + q.state != current {
+            current = run.state_base + q.state;
             ops.set_state(&states[current as usize]);
         }
         ops.probe.begin(i);
+        let prim = match q.item {
+            Item::Triangle {
+                v,
+                secondary,
+                affine,
+                offset,
+            } => {
+                let shading = TriangleShading::Smooth { secondary };
+                if affine {
+                    let t = run.triangle(v, true);
+                    rasterize_triangle([&t[0], &t[1], &t[2]], shading, offset, &mut ops);
+                } else {
+                    let t = v.map(|k| &run.verts[k as usize]);
+                    rasterize_triangle(t, shading, offset, &mut ops);
+                }
+                continue;
+            }
+            Item::Other(k) => &run.others[k as usize],
+        };
         if q.phong != NOT_PHONG {
             // Pixel mode (checked apart, so the ordinary match below stays as it was).
-            if let RasterPrim::Triangle { v, offset, .. } = &q.prim {
+            if let RasterPrim::Triangle { v, offset, .. } = prim {
                 let p = &tables.prims[q.phong as usize];
                 let l = &tables.lightings[p.lighting as usize];
                 let lighter = lighter.get_or_insert_with(Default::default);
@@ -618,7 +732,7 @@ fn draw_band<P: FragmentProbe>(
             }
         }
         // (By reference: a triangle is 240 bytes, copied out of the queue otherwise.)
-        match &q.prim {
+        match prim {
             RasterPrim::Triangle { v, shading, offset } => {
                 rasterize_triangle([&v[0], &v[1], &v[2]], *shading, *offset, &mut ops)
             }
@@ -767,20 +881,14 @@ mod tests {
         }
     }
 
-    /// Pixel mode's index must fit in what was padding: the hot queue entry keeps its size.
+    /// The hot queue entry stays small: an indexed triangle, its state and pixel-mode index.
     #[test]
-    fn pixel_mode_does_not_grow_the_queue_entry() {
-        #[allow(dead_code)]
-        struct Before {
-            prim: RasterPrim,
-            state: u32,
-            rows: (i32, i32),
-        }
-        assert_eq!(std::mem::size_of::<Queued>(), std::mem::size_of::<Before>());
+    fn queue_entries_are_small() {
         println!(
             "RasterPrim {} bytes, Queued {} bytes",
             std::mem::size_of::<RasterPrim>(),
             std::mem::size_of::<Queued>()
         );
+        assert!(std::mem::size_of::<Queued>() <= 40);
     }
 }
