@@ -189,9 +189,14 @@ impl DepthBuffer {
 
 /// A window depth as a stored value of a buffer whose largest value is `max`: clamped to
 /// [0, 1] and rounded to nearest (unsigned normalized conversion; NaN → 0).
+///
+/// That is `(z.clamp(0.0, 1.0) * max + 0.5) as u32`, with the clamp done on the integer
+/// instead (cheaper per fragment: the cast saturates anyway): for z in [0, 1] the same
+/// operations; below 0 (or NaN) the scaled value is under ½ and truncates to 0; above 1 it
+/// is at least max + ½ (rounding is monotonic) and truncates, or saturates, to max or more.
 #[inline(always)]
 pub fn quantize_depth(z: f64, max: u32) -> u32 {
-    (z.clamp(0.0, 1.0) * max as f64 + 0.5) as u32
+    ((z * max as f64 + 0.5) as u32).min(max)
 }
 
 /// The drawable: what OSMesaMakeCurrent binds. Empty until a buffer is bound.
@@ -463,6 +468,69 @@ impl Framebuffer {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `quantize_depth` equals the formula it replaced, clamping the float first, for every
+    /// depth buffer size on edge cases (NaN, infinities, ±0, values around 0, 1 and the
+    /// rounding points) and a sweep of pseudo-random doubles.
+    #[test]
+    fn quantize_depth_equals_clamping_first() {
+        let old = |z: f64, max: u32| (z.clamp(0.0, 1.0) * max as f64 + 0.5) as u32;
+        let mut zs = vec![
+            f64::NAN,
+            -f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            0.0,
+            -0.0,
+            1.0,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            1e300,
+            -1e300,
+        ];
+        let maxes = [0xffff, 0xff_ffff, u32::MAX, 1, 255];
+        for &max in &maxes {
+            for k in [0u64, 1, 2, max as u64 / 2, max as u64 - 1, max as u64] {
+                let z = (k as f64 + 0.5) / max as f64;
+                let mut lo = z;
+                let mut hi = z;
+                for _ in 0..4 {
+                    lo = f64::from_bits(lo.to_bits() - 1);
+                    hi = f64::from_bits(hi.to_bits() + 1);
+                    zs.extend([lo, hi, -lo, 1.0 + lo, 1.0 - lo]);
+                }
+                zs.push(z);
+            }
+        }
+        for e in [0.0f64, 1.0] {
+            let mut lo = e;
+            let mut hi = e;
+            for _ in 0..8 {
+                lo = lo.next_down();
+                hi = hi.next_up();
+                zs.extend([lo, hi]);
+            }
+        }
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            // Mostly near [0, 1], now and then any bit pattern.
+            zs.push(if seed.is_multiple_of(8) {
+                f64::from_bits(seed)
+            } else {
+                (seed >> 11) as f64 / (1u64 << 53) as f64 * 1.2 - 0.1
+            });
+        }
+        for &max in &maxes {
+            for &z in &zs {
+                assert_eq!(quantize_depth(z, max), old(z, max), "z {z:e} max {max}");
+            }
+        }
+    }
 
     #[test]
     fn formats_place_channels() {

@@ -1,7 +1,7 @@
 //! Per-fragment operations (section 4.1): scissor (as a rectangle the rasterizers stay in),
 //! alpha test, depth test, blending, colour mask, and the write — into one band of rows.
 
-use glam::Vec4;
+use glam::{Vec4, Vec4Swizzles};
 
 use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand};
 use crate::gl::GL_NONE;
@@ -279,26 +279,26 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         let Some(cb) = self.color.as_mut() else {
             return;
         };
-        let pixels = cb.span_mut(at.color, n).chunks_exact_mut(4);
+        let (pixels, _) = cb.span_mut(at.color, n).as_chunks_mut::<4>();
         if TEST {
             let Some(db) = self.depth.as_mut() else {
                 return;
             };
             let max = db.max;
-            for (px, stored) in pixels.zip(db.span_mut(at.depth, n)) {
+            for (px, stored) in pixels.iter_mut().zip(db.span_mut(at.depth, n)) {
                 let incoming = quantize_depth(z, max); // (it clamps)
                 if func.test(incoming, *stored) {
                     if WRITE {
                         *stored = incoming;
                     }
-                    px.copy_from_slice(&colors.pixel().to_le_bytes());
+                    *px = colors.pixel().to_le_bytes();
                 }
                 z += dz;
                 colors.step();
             }
         } else {
             for px in pixels {
-                px.copy_from_slice(&colors.pixel().to_le_bytes());
+                *px = colors.pixel().to_le_bytes();
                 colors.step();
             }
         }
@@ -446,16 +446,20 @@ pub fn in_memory_order(c: Vec4, lanes: [usize; 4]) -> Vec4 {
 }
 
 /// `pack_pixel(to_unorm8(c), packing)` for a colour already in memory order (lane i is byte
-/// i), cheaper: SSE2 converts the four scaled channels to integers rounding to nearest with
-/// ties to even (the default rounding mode, as `to_unorm8`) and narrows them to bytes with
-/// saturation, so no per-channel cast or shift is needed. That needs the clamp to map NaN to
-/// 0, as SSE2's `maxps` (glam's `max` there) does; other targets take `to_unorm8`.
+/// i), cheaper: two bytes per f32 lane instead of four casts and shifts. Odd lanes are scaled
+/// by 256 more (exact: a power of two), so adding 256·2^23 to them and 2^23 to even lanes
+/// rounds each to 256·k or 2^23 + k, k = round-to-nearest-even(c·255) as `to_unorm8`; then
+/// even + (odd − 256·2^23) is 2^23 + k_even + 256·k_odd, exact below 2^24, whose low 16
+/// mantissa bits are two bytes of the pixel. The clamp maps NaN to 0 (glam's `max`).
 #[inline(always)]
 pub fn pack_in_order(c: Vec4) -> u32 {
     const MAGIC: f32 = 8388608.0;
-    let v = c.clamp(Vec4::ZERO, Vec4::ONE) * 255.0 + Vec4::splat(MAGIC);
-    let [r, g, b, a] = v.to_array().map(|x| x.to_bits() as u8);
-    u32::from_le_bytes([r, g, b, a])
+    const HI: f32 = 256.0 * MAGIC;
+    let v = c.clamp(Vec4::ZERO, Vec4::ONE) * Vec4::new(255.0, 65280.0, 255.0, 65280.0)
+        + Vec4::new(MAGIC, HI, MAGIC, HI);
+    let odd = v - Vec4::new(0.0, HI, 0.0, HI);
+    let [lo, _, hi, _] = (odd + odd.yyww()).to_array();
+    (lo.to_bits() & 0xffff) | hi.to_bits() << 16
 }
 
 /// [0, 1] float → 8-bit unsigned normalized, rounding to nearest with ties to even (as Mesa
