@@ -126,8 +126,9 @@ pub fn rasterize_phong(
     let z_at0 = a.z + z_offset + dzdx * ox + dzdy * oy;
 
     // Lighting inputs: attribute/w and 1/w (relative to the first vertex's), as colours are.
-    let (perspective, q) = perspective_q([a, b, c]);
-    let plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], q);
+    let weights = perspective_q([a, b, c]);
+    let perspective = weights.is_some();
+    let plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], weights);
     let eye_plane = plane(pa.eye, pb.eye, pc.eye);
     let normal_plane = plane(pa.normal, pb.normal, pc.normal);
     // q and the fog coordinate share one plane (x: q, y: fog·q).

@@ -34,19 +34,40 @@ pub struct DepthOffset {
     pub units: f32,
 }
 
+/// Window coordinates beyond ±2^40 sub-pixels cannot occur after clipping to a viewport of
+/// at most 16384 pixels; `to_fixed` clamps anyway so a wild value never overflows the edge
+/// products.
+const FIXED_LIMIT: i64 = 1_000_000_000_000;
+
+/// `v` in sub-pixels, rounded half away from zero, clamped to ±`FIXED_LIMIT`; NaN → 0.
 #[inline]
 pub(super) fn to_fixed(v: f32) -> i64 {
-    // Window coordinates beyond ±2^40 sub-pixels cannot occur after clipping to a viewport of
-    // at most 16384 pixels; clamp anyway so a wild value never overflows the edge products.
-    // (Rounding half away from zero without a libm call: this runs per vertex.)
-    let f = (v as f64 * SUBPIXEL as f64).clamp(-1e12, 1e12);
-    (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i64
+    // Without a libm call (this runs per vertex), and clamped on the integer: the same as
+    // clamping the float first, since the limit is an integer and rounding is monotonic
+    // (and cheaper, the cast saturating anyway). Adding ±½ by the sign bit is `f ± 0.5` as
+    // `f >= 0.0` chooses it, but for −0, which gives 0 either way.
+    let f = v as f64 * SUBPIXEL as f64;
+    ((f + 0.5f64.copysign(f)) as i64).clamp(-FIXED_LIMIT, FIXED_LIMIT)
 }
 
 /// Twice the signed area of the triangle in window coordinates (> 0: counter-clockwise).
 pub fn signed_area(a: &WinVertex, b: &WinVertex, c: &WinVertex) -> f64 {
     let (ax, ay) = (a.x as f64, a.y as f64);
     (b.x as f64 - ax) * (c.y as f64 - ay) - (c.x as f64 - ax) * (b.y as f64 - ay)
+}
+
+/// The first pixel whose centre is at or right of (above) sub-pixel coordinate `v`:
+/// ⌈(v − ½) / step⌉, as an arithmetic shift (a floor division by 2^8).
+#[inline(always)]
+fn ceil_px(v: i64) -> i64 {
+    const _: () = assert!(SUBPIXEL == 1 << 8);
+    (v - HALF + SUBPIXEL - 1) >> 8
+}
+
+/// The last pixel whose centre is at or left of (below) `v`: ⌊(v − ½) / step⌋.
+#[inline(always)]
+fn floor_px(v: i64) -> i64 {
+    (v - HALF) >> 8
 }
 
 /// One edge a→b of a counter-clockwise triangle: E(p) = (b−a) × (p−a) is ≥ 0 inside.
@@ -116,8 +137,8 @@ impl Plane<Vec4> {
 /// the pixel-mode rasterizers share, so that they cover exactly the same pixels.
 #[derive(Clone, Copy)]
 pub(super) struct Snapped {
-    pub(super) fx: [i64; 3],
-    pub(super) fy: [i64; 3],
+    /// Whether the coordinates are small enough for the fast path (`fits_fast`).
+    pub(super) fits_fast: bool,
     /// Whether vertices 1 and 2 traded places (the triangle was clockwise).
     pub(super) swapped: bool,
     /// The first pixel of the unclipped bounding box: planes are anchored there, so a pixel's
@@ -148,11 +169,16 @@ pub(super) struct Planes {
 
 impl Planes {
     /// The plane of a Vec4 attribute with values `v` at the vertices, each weighted by its
-    /// vertex's `q` (see `perspective_q`). A method, not a closure, so it is inlined: the
-    /// linker had folded two closures of this shape and every triangle called one.
+    /// vertex's `q` (see `perspective_q`; None: all 1, where skipping the product changes no
+    /// value). A method, not a closure, so it is inlined: the linker had folded two closures
+    /// of this shape and every triangle called one.
     #[inline(always)]
-    pub(super) fn vec4(&self, [v0, v1, v2]: [Vec4; 3], [q0, q1, q2]: [f64; 3]) -> Plane<Vec4> {
-        let (v0, v1, v2) = (v0.as_dvec4() * q0, v1.as_dvec4() * q1, v2.as_dvec4() * q2);
+    pub(super) fn vec4(&self, v: [Vec4; 3], q: Option<[f64; 3]>) -> Plane<Vec4> {
+        let [v0, v1, v2] = v.map(|v| v.as_dvec4());
+        let (v0, v1, v2) = match q {
+            Some([q0, q1, q2]) => (v0 * q0, v1 * q1, v2 * q2),
+            None => (v0, v1, v2),
+        };
         let (d1, d2) = (v1 - v0, v2 - v0);
         let dx = (d1 * self.y2 - d2 * self.y1) * self.inv_area;
         let dy = (d2 * self.x1 - d1 * self.x2) * self.inv_area;
@@ -191,18 +217,13 @@ impl Snapped {
             area = -area;
         }
         // Pixel range whose centres (p + ½) lie within the bounding box, cut to `rect`.
-        let ceil_px = |v: i64| {
-            (v - HALF).div_euclid(SUBPIXEL) + ((v - HALF).rem_euclid(SUBPIXEL) != 0) as i64
-        };
-        let floor_px = |v: i64| (v - HALF).div_euclid(SUBPIXEL);
-        let (bx0, by0) = (
-            ceil_px(*fx.iter().min().unwrap()),
-            ceil_px(*fy.iter().min().unwrap()),
-        );
+        let (min_x, max_x) = (fx[0].min(fx[1]).min(fx[2]), fx[0].max(fx[1]).max(fx[2]));
+        let (min_y, max_y) = (fy[0].min(fy[1]).min(fy[2]), fy[0].max(fy[1]).max(fy[2]));
+        let (bx0, by0) = (ceil_px(min_x), ceil_px(min_y));
         let px0 = bx0.max(rect.x0 as i64);
-        let px1 = floor_px(*fx.iter().max().unwrap()).min(rect.x1 as i64 - 1);
+        let px1 = floor_px(max_x).min(rect.x1 as i64 - 1);
         let py0 = by0.max(rect.y0 as i64);
-        let py1 = floor_px(*fy.iter().max().unwrap()).min(rect.y1 as i64 - 1);
+        let py1 = floor_px(max_y).min(rect.y1 as i64 - 1);
         if px0 > px1 || py0 > py1 {
             return None;
         }
@@ -225,8 +246,7 @@ impl Snapped {
             oy: (by0 * SUBPIXEL + HALF - fy[0]) as f64 * s,
         };
         Some(Snapped {
-            fx,
-            fy,
+            fits_fast: fits_fast(min_x, max_x) && fits_fast(min_y, max_y),
             swapped,
             bx0,
             by0,
@@ -251,19 +271,13 @@ impl Snapped {
 }
 
 /// Perspective-correct interpolation weights: attributes are interpolated as attribute·q
-/// and q, with q = 1/w relative to the first vertex's (to stay in range); all 1 — and false —
-/// when every 1/w is equal (orthographic), where plain linear interpolation is exact.
+/// and q, with q = 1/w relative to the first vertex's (to stay in range); None when every
+/// 1/w is equal (orthographic), where plain linear interpolation (q = 1) is exact.
 #[inline(always)]
-pub(super) fn perspective_q([a, b, c]: [&WinVertex; 3]) -> (bool, [f64; 3]) {
+pub(super) fn perspective_q([a, b, c]: [&WinVertex; 3]) -> Option<[f64; 3]> {
     let perspective = !(a.inv_w == b.inv_w && b.inv_w == c.inv_w);
-    let rel = |w: f32| {
-        if perspective {
-            (w / a.inv_w) as f64
-        } else {
-            1.0
-        }
-    };
-    (perspective, [1.0, rel(b.inv_w), rel(c.inv_w)])
+    let rel = |w: f32| (w / a.inv_w) as f64;
+    perspective.then(|| [1.0, rel(b.inv_w), rel(c.inv_w)])
 }
 
 /// Rasterizes one triangle into `ops`.
@@ -278,8 +292,6 @@ pub fn rasterize_triangle(
     };
     let [a, b, c] = t.order(verts);
     let Snapped {
-        fx,
-        fy,
         bx0,
         by0,
         px0,
@@ -294,7 +306,7 @@ pub fn rasterize_triangle(
     let fast = ops.fast_spans().filter(|_| {
         ops.fog.is_none()
             && !matches!(shading, TriangleShading::Smooth { secondary: true })
-            && fits_fast(&fx, &fy)
+            && t.fits_fast
     });
 
     let Planes { ox, oy, .. } = t.planes;
@@ -309,14 +321,18 @@ pub fn rasterize_triangle(
     };
 
     // Colours: perspective-correct unless every 1/w is equal (orthographic).
-    let (perspective, q) = perspective_q([a, b, c]);
-    let [q0, q1, q2] = q;
-    let vec_plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], q);
-    let (dqdx, dqdy) = gradient(q1 - q0, q2 - q0);
-    let q_plane = Plane {
-        at0: (q0 + dqdx * ox + dqdy * oy) as f32,
-        dx: dqdx as f32,
-        dy: dqdy as f32,
+    let weights = perspective_q([a, b, c]);
+    let perspective = weights.is_some();
+    let vec_plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], weights);
+    // The plane of q, used only under perspective (constant 1 otherwise).
+    let q_plane = || {
+        let [q0, q1, q2] = weights.unwrap_or([1.0; 3]);
+        let (dqdx, dqdy) = gradient(q1 - q0, q2 - q0);
+        Plane {
+            at0: (q0 + dqdx * ox + dqdy * oy) as f32,
+            dx: dqdx as f32,
+            dy: dqdy as f32,
+        }
     };
     let (color_plane, secondary_plane) = match shading {
         TriangleShading::Flat(col) => (
@@ -337,6 +353,7 @@ pub fn rasterize_triangle(
     // the factor computed per fragment, as Mesa does.
     let fog = ops.fog;
     let fog_plane = fog.map(|_| {
+        let [q0, q1, q2] = weights.unwrap_or([1.0; 3]);
         let (f0, f1, f2) = (a.fog as f64 * q0, b.fog as f64 * q1, c.fog as f64 * q2);
         let (dx, dy) = gradient(f1 - f0, f2 - f0);
         Plane {
@@ -368,7 +385,6 @@ pub fn rasterize_triangle(
             dx: in_memory_order(cp.dx, fast.lanes),
             dy: in_memory_order(cp.dy, fast.lanes),
         };
-        let qp = q_plane;
         match shading {
             TriangleShading::Flat(_) => {
                 // The colour planes have zero derivatives: every fragment's colour is
@@ -377,6 +393,7 @@ pub fn rasterize_triangle(
                 fast_rows(&rows, ops, fast, |_, _| FlatColors(px));
             }
             TriangleShading::Smooth { .. } if divide => {
+                let qp = q_plane();
                 fast_rows(&rows, ops, fast, |fyf, fxf| PerspectiveColors {
                     col: cp.at0 + cp.dy * fyf + cp.dx * fxf,
                     dx: cp.dx,
@@ -394,6 +411,7 @@ pub fn rasterize_triangle(
         return;
     }
 
+    let q_plane = q_plane();
     for py in py0..=py1 {
         let row = py - by0;
         let (mut lo, mut hi) = (0, px1 - px0);
@@ -440,13 +458,13 @@ pub fn rasterize_triangle(
     }
 }
 
-/// Whether fixed-point vertex coordinates are small enough (below 2^26 sub-pixels, 2^18
-/// pixels: any real viewport) for the fast path: then no edge product overflows, and
-/// `fast_span_of` computes exactly the spans `Edge::clip_span` does.
+/// Whether fixed-point vertex coordinates from `min` to `max` are small enough (below 2^26
+/// sub-pixels in magnitude, 2^18 pixels: any real viewport) for the fast path: then no edge
+/// product overflows, and `fast_span_of` computes exactly the spans `Edge::clip_span` does.
 #[inline(always)]
-fn fits_fast(fx: &[i64; 3], fy: &[i64; 3]) -> bool {
+fn fits_fast(min: i64, max: i64) -> bool {
     const LIMIT: i64 = 1 << 26;
-    fx.iter().chain(fy).all(|v| v.abs() < LIMIT)
+    min > -LIMIT && max < LIMIT
 }
 
 /// The span [lo, hi] of pixel offsets in [0, width] inside all three edges on the current
@@ -750,6 +768,76 @@ mod tests {
         assert!(cov.iter().all(|&c| c == 0));
         let cov = coverage(&[[v(-10.0, -10.0), v(-5.0, -10.0), v(-5.0, -5.0)]], 8, 8);
         assert!(cov.iter().all(|&c| c == 0));
+    }
+
+    /// `to_fixed` equals the formula it replaced (float clamp, then ±½ by `f >= 0.0`) on edge
+    /// cases — NaN, infinities, ±0, the clamp limit, halves, the largest floats — and a sweep
+    /// of pseudo-random floats, mostly window-sized.
+    #[test]
+    fn to_fixed_equals_clamping_the_float() {
+        let old = |v: f32| {
+            let f = (v as f64 * SUBPIXEL as f64).clamp(-1e12, 1e12);
+            (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i64
+        };
+        let limit = 1e12f32 / SUBPIXEL as f32;
+        let mut vs = vec![
+            f32::NAN,
+            -f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            0.0,
+            -0.0,
+            f32::MAX,
+            f32::MIN,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            f32::from_bits(1),
+            -f32::from_bits(1),
+        ];
+        for x in [limit, 0.5 / 256.0, 1.5 / 256.0, 0.5, 100.5 / 256.0, 16384.0] {
+            let (mut lo, mut hi) = (x, x);
+            for _ in 0..4 {
+                lo = lo.next_down();
+                hi = hi.next_up();
+                vs.extend([lo, hi, -lo, -hi]);
+            }
+            vs.extend([x, -x]);
+        }
+        let mut seed = 0x2545_f491u32;
+        for _ in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            vs.push(if seed.is_multiple_of(8) {
+                f32::from_bits(seed)
+            } else {
+                seed as f32 / u32::MAX as f32 * 40000.0 - 20000.0
+            });
+        }
+        for v in vs {
+            assert_eq!(to_fixed(v), old(v), "{v:e}");
+        }
+    }
+
+    /// `ceil_px` and `floor_px` equal the Euclidean divisions they replaced over the whole
+    /// range `to_fixed` returns.
+    #[test]
+    fn pixel_rounding_equals_euclidean_division() {
+        let mut vs: Vec<i64> = (-2000..2000).collect();
+        vs.extend([-FIXED_LIMIT, FIXED_LIMIT, -FIXED_LIMIT + 1, FIXED_LIMIT - 1]);
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..100_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            vs.push((seed % (2 * FIXED_LIMIT as u64 + 1)) as i64 - FIXED_LIMIT);
+        }
+        for v in vs {
+            let ceil =
+                (v - HALF).div_euclid(SUBPIXEL) + ((v - HALF).rem_euclid(SUBPIXEL) != 0) as i64;
+            assert_eq!(ceil_px(v), ceil, "{v}");
+            assert_eq!(floor_px(v), (v - HALF).div_euclid(SUBPIXEL), "{v}");
+        }
     }
 
     /// A probe that watches nothing but is active: it turns the fast span path off, so the
