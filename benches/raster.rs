@@ -168,7 +168,10 @@ fn bench_raster(c: &mut Criterion) {
         for depth in [false, true] {
             for smooth in [true, false] {
                 let shading = if smooth {
-                    TriangleShading::Smooth { secondary: false }
+                    TriangleShading::Smooth {
+                        secondary: false,
+                        linear: false,
+                    }
                 } else {
                     TriangleShading::Flat(Vec4::new(0.8, 0.4, 0.2, 1.0))
                 };

@@ -454,7 +454,7 @@ fn explain_primitive(
                     row(o, "  colour", &v4(c).to_array());
                     Some(v4(c))
                 }
-                TriangleShading::Smooth { secondary } => {
+                TriangleShading::Smooth { secondary, .. } => {
                     let w = match w {
                         Some(w) => w,
                         None => {

@@ -619,6 +619,7 @@ impl PrimitiveRasterizer<'_, '_> {
         };
         let shading = TriangleShading::Smooth {
             secondary: self.secondary,
+            linear: false,
         };
         for k in 1..win.len() - 1 {
             let prim = RasterPrim::Triangle {
@@ -642,6 +643,7 @@ impl PrimitiveRasterizer<'_, '_> {
             Some(c) => TriangleShading::Flat(c),
             None => TriangleShading::Smooth {
                 secondary: self.secondary,
+                linear: false,
             },
         }
     }

@@ -156,12 +156,12 @@ struct Queued {
 /// 32 bytes instead of a 240-byte `RasterPrim`: less to write and read per triangle.
 #[derive(Clone, Copy, Debug)]
 enum Item {
-    /// GL_SMOOTH, filled: `TriangleShading::Smooth { secondary }`. `affine`: the vertices'
-    /// 1/w are all taken as the first's (fast mode, see `pipeline::nearly_affine`).
+    /// GL_SMOOTH, filled: `TriangleShading::Smooth { secondary, linear }` (`linear`: fast
+    /// mode, see `pipeline::nearly_affine`).
     Triangle {
         v: [u32; 3],
         secondary: bool,
-        affine: bool,
+        linear: bool,
         offset: Option<DepthOffset>,
     },
     Other(u32),
@@ -203,30 +203,15 @@ impl Run {
             Item::Triangle {
                 v,
                 secondary,
-                affine,
+                linear,
                 offset,
             } => RasterPrim::Triangle {
-                v: self.triangle(v, affine),
-                shading: TriangleShading::Smooth { secondary },
+                v: v.map(|k| self.verts[k as usize]),
+                shading: TriangleShading::Smooth { secondary, linear },
                 offset,
             },
             Item::Other(i) => self.others[i as usize],
         }
-    }
-
-    /// The vertices of an indexed triangle, with one 1/w when `affine`.
-    #[inline(always)]
-    fn triangle(&self, v: [u32; 3], affine: bool) -> [WinVertex; 3] {
-        let mut t = [
-            self.verts[v[0] as usize],
-            self.verts[v[1] as usize],
-            self.verts[v[2] as usize],
-        ];
-        if affine {
-            t[1].inv_w = t[0].inv_w;
-            t[2].inv_w = t[0].inv_w;
-        }
-        t
     }
 }
 
@@ -423,14 +408,13 @@ impl RasterQueue {
     }
 
     /// Queues the filled, smooth-shaded triangle of vertices `v` (indices `push_vertices`
-    /// gave since the last draw began), interpolating secondary colours when `secondary`,
-    /// with one 1/w when `affine`.
+    /// gave since the last draw began) with `TriangleShading::Smooth { secondary, linear }`.
     #[inline(always)]
     pub fn push_triangle(
         &mut self,
         v: [u32; 3],
         secondary: bool,
-        affine: bool,
+        linear: bool,
         offset: Option<DepthOffset>,
     ) {
         let verts = &self.current.verts;
@@ -439,7 +423,7 @@ impl RasterQueue {
         let item = Item::Triangle {
             v,
             secondary,
-            affine,
+            linear,
             offset,
         };
         self.push_item(item, rows);
@@ -706,17 +690,12 @@ fn draw_band<P: FragmentProbe>(
             Item::Triangle {
                 v,
                 secondary,
-                affine,
+                linear,
                 offset,
             } => {
-                let shading = TriangleShading::Smooth { secondary };
-                if affine {
-                    let t = run.triangle(v, true);
-                    rasterize_triangle([&t[0], &t[1], &t[2]], shading, offset, &mut ops);
-                } else {
-                    let t = v.map(|k| &run.verts[k as usize]);
-                    rasterize_triangle(t, shading, offset, &mut ops);
-                }
+                let shading = TriangleShading::Smooth { secondary, linear };
+                let t = v.map(|k| &run.verts[k as usize]);
+                rasterize_triangle(t, shading, offset, &mut ops);
                 continue;
             }
             Item::Other(k) => &run.others[k as usize],

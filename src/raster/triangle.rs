@@ -23,8 +23,10 @@ pub(super) const HALF: i64 = SUBPIXEL / 2;
 pub enum TriangleShading {
     /// GL_FLAT: the provoking vertex's colour (already summed with its secondary colour).
     Flat(Vec4),
-    /// GL_SMOOTH: interpolate primary (and, when `secondary`, secondary) colours.
-    Smooth { secondary: bool },
+    /// GL_SMOOTH: interpolate primary (and, when `secondary`, secondary) colours —
+    /// perspective-correctly unless `linear` (as if every 1/w were the first vertex's: the
+    /// `fast` mode's choice where that moves no colour by half a level).
+    Smooth { secondary: bool, linear: bool },
 }
 
 /// glPolygonOffset for this triangle: factor and units (section 3.5.5).
@@ -305,7 +307,13 @@ pub fn rasterize_triangle(
     // The fast path's conditions (see below).
     let fast = ops.fast_spans().filter(|_| {
         ops.fog.is_none()
-            && !matches!(shading, TriangleShading::Smooth { secondary: true })
+            && !matches!(
+                shading,
+                TriangleShading::Smooth {
+                    secondary: true,
+                    ..
+                }
+            )
             && t.fits_fast
     });
 
@@ -321,7 +329,12 @@ pub fn rasterize_triangle(
     };
 
     // Colours: perspective-correct unless every 1/w is equal (orthographic).
-    let weights = perspective_q([a, b, c]);
+    let linear = matches!(shading, TriangleShading::Smooth { linear: true, .. });
+    let weights = if linear {
+        None
+    } else {
+        perspective_q([a, b, c])
+    };
     let perspective = weights.is_some();
     let vec_plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], weights);
     // The plane of q, used only under perspective (constant 1 otherwise).
@@ -343,7 +356,7 @@ pub fn rasterize_triangle(
             },
             None,
         ),
-        TriangleShading::Smooth { secondary } => (
+        TriangleShading::Smooth { secondary, .. } => (
             vec_plane(a.color, b.color, c.color),
             secondary.then(|| vec_plane(a.secondary, b.secondary, c.secondary)),
         ),
@@ -893,7 +906,10 @@ mod tests {
             let shading = if i % 5 == 0 {
                 TriangleShading::Flat(t[0].color)
             } else {
-                TriangleShading::Smooth { secondary: false }
+                TriangleShading::Smooth {
+                    secondary: false,
+                    linear: false,
+                }
             };
             tris.push((t, shading));
         }
