@@ -72,6 +72,7 @@ c_program_tests! {
     polygon_mode => "polygon_mode.c",
     fill_rule => "fill_rule.c",
     lines_points => "lines_points.c",
+    line_stipple => "line_stipple.c",
     cpp_triangle => "cpp_triangle.cpp",
     light_cube => "light_cube.c",
     light_spheres => "light_spheres.c",

@@ -14,7 +14,7 @@ use crate::lighting::LightingState;
 use crate::raster::clip::{
     clip_line, clip_polygon, clip_triangle, outcode, Outcode, UserPlanes, MAX_CLIPPED,
 };
-use crate::raster::line::LineShading;
+use crate::raster::line::{line_fragments, LineShading};
 use crate::raster::phong::{PhongClipVertex, PhongPrim, PhongVertex};
 use crate::raster::queue::{RasterPrim, RasterQueue};
 use crate::raster::triangle::{
@@ -206,6 +206,11 @@ pub fn rasterize_with(
         sh,
         projected,
         indexed,
+        stipple: StippleCounter {
+            count: 0,
+            reset_each_line: mode == PrimitiveMode::Lines,
+            polygon: None,
+        },
         raster: inputs.raster,
         vt,
         queue,
@@ -237,6 +242,7 @@ struct PrimitiveRasterizer<'a, 'e> {
     projected: &'a Projected,
     /// Where the queue keeps this draw's window vertices, when it does (`push_triangle`).
     indexed: Option<u32>,
+    stipple: StippleCounter,
     raster: &'a RasterState,
     vt: ViewportTransform,
     queue: &'a mut RasterQueue,
@@ -253,6 +259,26 @@ struct PrimitiveRasterizer<'a, 'e> {
     explain: Option<ExplainSink<'e>>,
     /// Pixel mode: filled triangles are lit per fragment.
     pixel: Option<PixelDraw<'a>>,
+}
+
+/// The line stipple counter of a draw (section 3.4.2): 0 at glBegin, carried from segment to
+/// segment of a strip or loop and from edge to edge of a polygon drawn as lines, reset before
+/// every segment of GL_LINES and at the first edge of every polygon.
+struct StippleCounter {
+    count: u32,
+    reset_each_line: bool,
+    /// The provoking vertex of the polygon whose edges are being drawn (the triangles a quad
+    /// or polygon is cut into share it).
+    polygon: Option<u32>,
+}
+
+impl StippleCounter {
+    /// The counter at the start of segment a→b, advanced past it.
+    fn segment(&mut self, a: &WinVertex, b: &WinVertex) -> u32 {
+        let s = self.count;
+        self.count = s.wrapping_add(line_fragments(a, b));
+        s
+    }
 }
 
 /// A pixel-mode draw: its inputs, and its lighting's index in the queue once a triangle
@@ -411,12 +437,19 @@ impl PrimitiveRasterizer<'_, '_> {
             provoking: b,
             clipped: !inside,
         };
+        let stipple = self.raster.line_stipple.map(|st| {
+            if self.stipple.reset_each_line {
+                self.stipple.count = 0;
+            }
+            (st, self.stipple.segment(&wa, &wb))
+        });
         let prim = RasterPrim::Line {
             a: wa,
             b: wb,
             width: self.raster.line_width,
             shading,
             z_offset: 0.0,
+            stipple,
         };
         self.push(prim, src, true, [0, 1, 1]);
     }
@@ -703,15 +736,23 @@ impl PrimitiveRasterizer<'_, '_> {
                         secondary: self.secondary,
                     },
                 };
-                for k in 0..n {
+                if self.stipple.polygon != Some(src.provoking) {
+                    self.stipple.polygon = Some(src.provoking);
+                    self.stipple.count = 0;
+                }
+                // Edges from the closing one (n−1 → 0) on, as Mesa orders them: it decides
+                // where the stipple pattern starts and which edge writes a shared corner last.
+                for k in (0..n).map(|j| (j + n - 1) % n) {
                     if flags[k] {
                         let (a, b) = (win[k], win[(k + 1) % n]);
+                        let stipple = r.line_stipple.map(|st| (st, self.stipple.segment(&a, &b)));
                         let prim = RasterPrim::Line {
                             a,
                             b,
                             width: r.line_width,
                             shading,
                             z_offset: z_off,
+                            stipple,
                         };
                         self.push(prim, src, front, [k, (k + 1) % n, 0]);
                     }

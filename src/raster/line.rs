@@ -7,6 +7,7 @@ use glam::Vec4;
 use super::fragment::{FragmentOps, FragmentProbe};
 use super::triangle::sum_colors;
 use super::WinVertex;
+use crate::state::LineStipple;
 
 /// How the segment is coloured: flat (provoking colour, summed) or interpolated.
 #[derive(Clone, Copy, Debug)]
@@ -15,53 +16,111 @@ pub enum LineShading {
     Smooth { secondary: bool },
 }
 
+/// Where a segment's fragments lie along its major axis: pixel indices `first..=last`
+/// (before clipping to any rectangle), the direction, and the line's parameters.
+struct Steps {
+    x_major: bool,
+    forward: bool,
+    first: i64,
+    last: i64,
+    m0: f64,
+    m1: f64,
+    n0: f64,
+    slope: f64,
+}
+
+impl Steps {
+    fn of(a: &WinVertex, b: &WinVertex) -> Option<Steps> {
+        let (dx, dy) = (b.x as f64 - a.x as f64, b.y as f64 - a.y as f64);
+        if dx == 0.0 && dy == 0.0 || !(dx.is_finite() && dy.is_finite()) {
+            return None;
+        }
+        let x_major = dx.abs() >= dy.abs();
+        // Major-axis coordinates of the ends, and the minor coordinate as a function of major.
+        let (m0, m1, n0, slope) = if x_major {
+            (a.x as f64, b.x as f64, a.y as f64, dy / dx)
+        } else {
+            (a.y as f64, b.y as f64, a.x as f64, dx / dy)
+        };
+        // Pixel centres c = i + ½ with c in [m0, m1) (or (m1, m0] going backwards) — then
+        // the diamond-exit rule at the ends: a start inside a pixel's diamond (|Δmajor| +
+        // |Δminor| < ½ from its centre) leaves that diamond, so its pixel is drawn; an end
+        // inside one never leaves it, so its pixel is not.
+        let (n1, forward) = (n0 + (m1 - m0) * slope, m1 > m0);
+        let in_diamond = |m: f64, n: f64| {
+            let (i, j) = (m.floor(), n.floor());
+            ((m - i - 0.5).abs() + (n - j - 0.5).abs() < 0.5).then_some(i as i64)
+        };
+        let (mut first, mut last) = if forward {
+            ((m0 - 0.5).ceil() as i64, (m1 - 0.5).ceil() as i64 - 1)
+        } else {
+            ((m1 - 0.5).floor() as i64 + 1, (m0 - 0.5).floor() as i64)
+        };
+        if let Some(i) = in_diamond(m0, n0) {
+            if forward {
+                first = first.min(i)
+            } else {
+                last = last.max(i)
+            }
+        }
+        if let Some(i) = in_diamond(m1, n1) {
+            if forward {
+                last = last.min(i - 1)
+            } else {
+                first = first.max(i + 1)
+            }
+        }
+        Some(Steps {
+            x_major,
+            forward,
+            first,
+            last,
+            m0,
+            m1,
+            n0,
+            slope,
+        })
+    }
+}
+
+/// What segment a→b advances the line stipple counter by: ⌈its length along the major
+/// axis⌉, as Mesa counts. (Section 3.4.2 counts the fragments the segment produces; the two
+/// differ by at most one per segment, and Mesa's count keeps stippled strips, loops and
+/// polygon outlines pixel for pixel what Mesa — and every test written against it — draws.)
+/// (In f32, as Mesa computes it: 34.2 − 2.2 is 32 there, 32.0000007 in f64.)
+pub fn line_fragments(a: &WinVertex, b: &WinVertex) -> u32 {
+    let length = (b.x - a.x).abs().max((b.y - a.y).abs());
+    if length.is_finite() {
+        length.ceil() as u32
+    } else {
+        0
+    }
+}
+
+/// Rasterizes segment a→b. `stipple`: the line stipple and the counter at the segment's
+/// first fragment (fragments are counted from a towards b).
 pub fn rasterize_line(
     a: &WinVertex,
     b: &WinVertex,
     width: f32,
     shading: LineShading,
     z_offset: f64,
+    stipple: Option<(LineStipple, u32)>,
     ops: &mut FragmentOps<'_, impl FragmentProbe>,
 ) {
-    let (dx, dy) = (b.x as f64 - a.x as f64, b.y as f64 - a.y as f64);
-    if dx == 0.0 && dy == 0.0 || !(dx.is_finite() && dy.is_finite()) {
+    let Some(Steps {
+        x_major,
+        forward,
+        first,
+        last,
+        m0,
+        m1,
+        n0,
+        slope,
+    }) = Steps::of(a, b)
+    else {
         return;
-    }
-    let x_major = dx.abs() >= dy.abs();
-    // Major-axis coordinates of the ends, and the minor coordinate as a function of major.
-    let (m0, m1, n0, slope) = if x_major {
-        (a.x as f64, b.x as f64, a.y as f64, dy / dx)
-    } else {
-        (a.y as f64, b.y as f64, a.x as f64, dx / dy)
     };
-    // Pixel centres c = i + ½ with c in [m0, m1) (or (m1, m0] going backwards) — then the
-    // diamond-exit rule at the ends: a start inside a pixel's diamond (|Δmajor| + |Δminor|
-    // < ½ from its centre) leaves that diamond, so its pixel is drawn; an end inside one
-    // never leaves it, so its pixel is not.
-    let (n1, forward) = (n0 + (m1 - m0) * slope, m1 > m0);
-    let in_diamond = |m: f64, n: f64| {
-        let (i, j) = (m.floor(), n.floor());
-        ((m - i - 0.5).abs() + (n - j - 0.5).abs() < 0.5).then_some(i as i64)
-    };
-    let (mut first, mut last) = if forward {
-        ((m0 - 0.5).ceil() as i64, (m1 - 0.5).ceil() as i64 - 1)
-    } else {
-        ((m1 - 0.5).floor() as i64 + 1, (m0 - 0.5).floor() as i64)
-    };
-    if let Some(i) = in_diamond(m0, n0) {
-        if forward {
-            first = first.min(i)
-        } else {
-            last = last.max(i)
-        }
-    }
-    if let Some(i) = in_diamond(m1, n1) {
-        if forward {
-            last = last.min(i - 1)
-        } else {
-            first = first.max(i + 1)
-        }
-    }
     let w = (width.round() as i64).max(1);
     let below = (w - 1) / 2;
     let rect = ops.rect;
@@ -73,6 +132,13 @@ pub fn rasterize_line(
     let perspective = a.inv_w != b.inv_w;
     let length = m1 - m0;
     for i in first.max(lo)..=last.min(hi) {
+        if let Some((st, s0)) = stipple {
+            // The counter of this fragment: steps from the segment's start at a.
+            let k = if forward { i - first } else { last - i };
+            if !st.produces(s0.wrapping_add(k as u32)) {
+                continue;
+            }
+        }
         let centre = i as f64 + 0.5;
         let t = ((centre - m0) / length).clamp(0.0, 1.0);
         let minor = (n0 + (centre - m0) * slope).floor() as i64;
@@ -104,5 +170,92 @@ pub fn rasterize_line(
                 ops.fragment(x as i32, y as i32, z, color);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::{ColorBuffer, Framebuffer};
+    use crate::state::FragmentState;
+
+    fn v(x: f32, y: f32) -> WinVertex {
+        WinVertex {
+            x,
+            y,
+            z: 0.5,
+            inv_w: 1.0,
+            color: Vec4::ONE,
+            secondary: Vec4::ZERO,
+            fog: 0.0,
+        }
+    }
+
+    /// The columns of row `y` a white line a→b lights with `stipple`, on a 40 × 8 window.
+    fn lit(a: WinVertex, b: WinVertex, stipple: Option<(LineStipple, u32)>, y: usize) -> String {
+        let mut fb = Framebuffer {
+            color: Some(ColorBuffer::owned(40, 8)),
+            depth: None,
+        };
+        for band in fb.bands(3) {
+            let mut ops = FragmentOps::new(band, &FragmentState::default());
+            rasterize_line(
+                &a,
+                &b,
+                1.0,
+                LineShading::Flat(Vec4::ONE),
+                0.0,
+                stipple,
+                &mut ops,
+            );
+        }
+        let cb = fb.color.as_ref().expect("colour");
+        (0..40)
+            .map(|x| if cb.get(x, y)[0] == 255 { '#' } else { '.' })
+            .collect()
+    }
+
+    #[test]
+    fn the_pattern_is_read_from_bit_zero_each_bit_repeated_factor_times() {
+        let st = LineStipple {
+            factor: 3,
+            pattern: 0b0110,
+        };
+        let on: Vec<bool> = (0..14).map(|s| st.produces(s)).collect();
+        let expect = [0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0].map(|b| b == 1);
+        assert_eq!(on, expect);
+        // The bit index wraps every 16 · factor.
+        assert_eq!(st.produces(3), st.produces(3 + 48));
+    }
+
+    #[test]
+    fn stippled_lines_count_from_their_first_vertex() {
+        let dashes = LineStipple {
+            factor: 1,
+            pattern: 0x00FF,
+        };
+        // Pixel centres 2.5 … 33.5: 32 fragments, 8 on, 8 off from the left.
+        let (a, b) = (v(2.2, 4.5), v(34.2, 4.5));
+        assert_eq!(lit(a, b, None, 4), format!("..{}......", "#".repeat(32)));
+        let forward = lit(a, b, Some((dashes, 0)), 4);
+        assert_eq!(
+            forward,
+            format!("..{0}{1}{0}{1}......", "#".repeat(8), ".".repeat(8))
+        );
+        // Drawn from the right, the pattern starts at the right end.
+        let backward = lit(b, a, Some((dashes, 0)), 4);
+        assert_eq!(
+            backward,
+            format!("...{1}{0}{1}{0}.....", "#".repeat(8), ".".repeat(8))
+        );
+        // A segment starting at counter 4 (the middle of a strip) is shifted by four.
+        let shifted = lit(a, b, Some((dashes, 4)), 4);
+        assert_eq!(
+            shifted,
+            format!("..####{1}{0}{1}####......", "#".repeat(8), ".".repeat(8))
+        );
+        assert_eq!(line_fragments(&a, &b), 32);
+        assert_eq!(line_fragments(&v(1.0, 1.0), &v(3.5, 9.25)), 9);
+        assert_eq!(line_fragments(&a, &a), 0);
     }
 }

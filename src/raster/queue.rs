@@ -16,7 +16,7 @@ use super::WinVertex;
 use crate::framebuffer::{Band, Framebuffer};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 use crate::pipeline::threads::configured_threads;
-use crate::state::FragmentState;
+use crate::state::{FragmentState, LineStipple};
 
 /// Rows per band: small enough to balance two threads on any scene, large enough that a
 /// triangle rarely straddles bands (each band a primitive touches repeats its setup).
@@ -40,6 +40,8 @@ pub enum RasterPrim {
         width: f32,
         shading: LineShading,
         z_offset: f64,
+        /// The line stipple and the stipple counter at the segment's first fragment.
+        stipple: Option<(LineStipple, u32)>,
     },
     Point {
         x: f32,
@@ -721,7 +723,8 @@ fn draw_band<P: FragmentProbe>(
                 width,
                 shading,
                 z_offset,
-            } => rasterize_line(a, b, width, shading, z_offset, &mut ops),
+                stipple,
+            } => rasterize_line(a, b, width, shading, z_offset, stipple, &mut ops),
             &RasterPrim::Point {
                 x,
                 y,

@@ -53,6 +53,14 @@ impl Default for MiscState {
 }
 
 impl MiscState {
+    /// The line stipple lines are drawn with: None when disabled or all ones.
+    pub fn active_line_stipple(&self) -> Option<super::LineStipple> {
+        (self.line_stipple && self.line_stipple_pattern != 0xffff).then_some(super::LineStipple {
+            factor: self.line_stipple_factor.clamp(1, 256) as u32,
+            pattern: self.line_stipple_pattern,
+        })
+    }
+
     /// glGet* of this state; None for other pnames.
     pub fn get(&self, pname: u32) -> Option<GetValue> {
         if let Some(v) = self.raster_pos.get(pname) {

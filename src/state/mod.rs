@@ -117,6 +117,23 @@ impl TransformState {
     }
 }
 
+/// glLineStipple's pattern and repeat factor, while GL_LINE_STIPPLE is enabled.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineStipple {
+    /// 1..=256.
+    pub factor: u32,
+    pub pattern: u16,
+}
+
+impl LineStipple {
+    /// Whether the fragment at stipple counter `s` is produced (section 3.4.2): bit
+    /// ⌊s / factor⌋ mod 16 of the pattern, bit 0 the least significant.
+    #[inline]
+    pub fn produces(self, s: u32) -> bool {
+        self.pattern >> ((s / self.factor) % 16) & 1 != 0
+    }
+}
+
 /// Polygon, line and point rasterization state (tables 6.9–6.11).
 #[derive(Clone, Copy, Debug)]
 pub struct RasterState {
@@ -132,6 +149,8 @@ pub struct RasterState {
     pub offset_line: bool,
     pub offset_point: bool,
     pub line_width: f32,
+    /// Taken from `MiscState` when a draw is recorded (`MiscState::active_line_stipple`).
+    pub line_stipple: Option<LineStipple>,
     pub point_size: f32,
     pub point_smooth: bool,
     pub line_smooth: bool,
@@ -153,6 +172,7 @@ impl Default for RasterState {
             offset_line: false,
             offset_point: false,
             line_width: 1.0,
+            line_stipple: None,
             point_size: 1.0,
             point_smooth: false,
             line_smooth: false,

@@ -111,10 +111,11 @@ impl Context {
     /// Records `self.batch` as a draw of `mode` for deferred T&L (see `pipeline::deferred`),
     /// with a copy of the state it will be shaded and rasterized with.
     fn record_draw(&mut self, mode: PrimitiveMode) {
+        let raster = self.draw_raster();
         let state = DrawState {
             transform: self.draw_transform(),
             lighting: &self.lighting,
-            raster: &self.raster,
+            raster: &raster,
             fragment: &self.fragment,
             viewport: &self.transform.viewport,
             clip_planes: self.user_clip_planes(),
@@ -129,10 +130,19 @@ impl Context {
         }
     }
 
+    /// The rasterization state a draw takes, the line stipple included.
+    fn draw_raster(&self) -> crate::state::RasterState {
+        crate::state::RasterState {
+            line_stipple: self.misc.active_line_stipple(),
+            ..self.raster
+        }
+    }
+
     /// Rasterizes the fully shaded batch as `mode` (into the raster queue).
     pub fn draw_shaded(&mut self, mode: PrimitiveMode) {
+        let raster = self.draw_raster();
         let inputs = RasterInputs {
-            raster: &self.raster,
+            raster: &raster,
             fragment: &self.fragment,
             viewport: &self.transform.viewport,
             clip_planes: self.user_clip_planes(),
