@@ -310,10 +310,24 @@ impl ColorBand<'_> {
         })
     }
 
-    /// The bytes of `n` pixels from offset `o` (a run of one row).
+    /// For a 4-byte format (None otherwise): the band's pixels, the index among them of
+    /// window pixel (0, y) — y in the band — and how that index changes from row y to row
+    /// y + 1 (as a wrapping add: minus the row length when rows go down in memory). Span
+    /// loops borrow this once per primitive and step it per row.
     #[inline(always)]
-    pub fn span_mut(&mut self, o: usize, n: usize) -> &mut [u8] {
-        &mut self.bytes[o..o + n * self.bpp]
+    pub fn pixel_rows(&mut self, y: usize) -> Option<(&mut [[u8; 4]], usize, usize)> {
+        if self.bpp != 4 {
+            return None;
+        }
+        // (The row stride is the row length times 4: a whole number of pixels.)
+        let row_length = self.row_stride / 4;
+        let (row, step) = if self.y_up {
+            (y - self.y_origin, row_length)
+        } else {
+            (self.y_origin - y, row_length.wrapping_neg())
+        };
+        let (pixels, _) = self.bytes.as_chunks_mut::<4>();
+        Some((pixels, row * row_length, step))
     }
 
     /// RGBA as the 4 bytes of a 4-byte format, in memory order.
@@ -374,10 +388,11 @@ impl DepthBand<'_> {
     pub fn set(&mut self, i: usize, v: u32) {
         self.data[i] = v;
     }
-    /// The `n` depth values from index `i` (a run of one row).
+    /// The band's depth values, the index of window pixel (0, y) — y in the band — and how
+    /// that index changes from one row to the next (see `ColorBand::pixel_rows`).
     #[inline(always)]
-    pub fn span_mut(&mut self, i: usize, n: usize) -> &mut [u32] {
-        &mut self.data[i..i + n]
+    pub fn rows(&mut self, y: usize) -> (&mut [u32], usize, usize) {
+        (&mut *self.data, (y - self.y0) * self.width, self.width)
     }
     pub fn fill(&mut self, i: usize, n: usize, v: u32) {
         self.data[i..i + n].fill(v);

@@ -110,7 +110,7 @@ pub struct FragmentOps<'a, P = NoProbe> {
 }
 
 /// The common per-fragment state — no alpha test, blending, fog or probe; every channel of a
-/// 4-byte colour buffer written — for which rasterizers fill whole spans with `fill_span`,
+/// 4-byte colour buffer written — for which rasterizers fill whole spans with `SpanTarget::fill_span`,
 /// its depth test and pixel layout decided once per primitive instead of per fragment.
 #[derive(Clone, Copy, Debug)]
 pub struct FastSpans {
@@ -122,13 +122,75 @@ pub struct FastSpans {
     pub lanes: [usize; 4],
 }
 
-/// The colours of a span's fragments, left to right, for `FragmentOps::fill_span`.
+/// The colours of a span's fragments, left to right, for `SpanTarget::fill_span`.
 pub trait SpanColors {
     /// The current fragment's packed pixel (asked only for fragments that pass the depth
     /// test, as `fragment_at` evaluates its colour).
     fn pixel(&self) -> u32;
     /// On to the next fragment (after every fragment, written or not).
     fn step(&mut self);
+}
+
+/// The colour and depth buffers of a band as the fast span path writes them, positioned on
+/// one row (`FragmentOps::span_target`, `next_row`).
+pub struct SpanTarget<'b> {
+    pixels: &'b mut [[u8; 4]],
+    /// Empty without a depth buffer (then no span tests depth).
+    depth: &'b mut [u32],
+    max: u32,
+    /// Indices of the row's pixel x = 0 and their change to the next row (wrapping adds).
+    color_row: usize,
+    color_step: usize,
+    depth_row: usize,
+    depth_step: usize,
+}
+
+impl SpanTarget<'_> {
+    /// `n` fragments from column `x` of the current row rightwards (`func` the depth
+    /// function when `TEST`, `WRITE` its depth writes): window depths `z`, `z + dz`, …
+    /// accumulated as the rasterizers step them, colours from `colors`. Writes exactly what
+    /// `FragmentOps::fragment_at` would for each fragment in turn.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool>(
+        &mut self,
+        x: usize,
+        n: usize,
+        mut z: f64,
+        dz: f64,
+        func: D,
+        colors: &mut impl SpanColors,
+    ) {
+        let c = self.color_row.wrapping_add(x);
+        let pixels = &mut self.pixels[c..c + n];
+        if TEST {
+            let d = self.depth_row + x;
+            let max = self.max;
+            for (px, stored) in pixels.iter_mut().zip(&mut self.depth[d..d + n]) {
+                let incoming = quantize_depth(z, max); // (it clamps)
+                if func.test(incoming, *stored) {
+                    if WRITE {
+                        *stored = incoming;
+                    }
+                    *px = colors.pixel().to_le_bytes();
+                }
+                z += dz;
+                colors.step();
+            }
+        } else {
+            for px in pixels {
+                *px = colors.pixel().to_le_bytes();
+                colors.step();
+            }
+        }
+    }
+
+    /// On to the row above.
+    #[inline(always)]
+    pub fn next_row(&mut self) {
+        self.color_row = self.color_row.wrapping_add(self.color_step);
+        self.depth_row = self.depth_row.wrapping_add(self.depth_step);
+    }
 }
 
 /// A depth comparison `fill_span` is compiled for: the common ones as their own types, so the
@@ -261,47 +323,33 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         self.fast
     }
 
-    /// `n` fragments from `at` rightwards through the fast path (`fast_spans` must be Some,
-    /// `func` its depth function when `TEST`, `WRITE` its depth writes): window depths `z`,
-    /// `z + dz`, … accumulated as the rasterizers step them, colours from `colors`. Writes
-    /// exactly what `fragment_at` would for each fragment in turn.
+    /// The buffers the fast span path writes, from row `y` (in `rect`) up (`fast_spans` must
+    /// be Some): borrowed once per primitive, so a span costs no option checks or address
+    /// arithmetic beyond its row's. None when there is no 4-byte colour buffer, or no depth
+    /// buffer under a depth test (`fast_spans` is None then anyway).
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool>(
-        &mut self,
-        at: Cursor,
-        n: usize,
-        mut z: f64,
-        dz: f64,
-        func: D,
-        colors: &mut impl SpanColors,
-    ) {
-        let Some(cb) = self.color.as_mut() else {
-            return;
+    pub fn span_target(&mut self, y: i32) -> Option<SpanTarget<'_>> {
+        debug_assert!(self.fast.is_some() && y >= self.rect.y0 && y < self.rect.y1);
+        let y = y as usize;
+        let (pixels, color_row, color_step) = self.color.as_mut()?.pixel_rows(y)?;
+        let (depth, depth_row, depth_step, max) = match self.depth.as_mut() {
+            Some(d) => {
+                let max = d.max;
+                let (data, row, step) = d.rows(y);
+                (data, row, step, max)
+            }
+            None if self.depth_test.is_some() => return None,
+            None => (&mut [][..], 0, 0, 0),
         };
-        let (pixels, _) = cb.span_mut(at.color, n).as_chunks_mut::<4>();
-        if TEST {
-            let Some(db) = self.depth.as_mut() else {
-                return;
-            };
-            let max = db.max;
-            for (px, stored) in pixels.iter_mut().zip(db.span_mut(at.depth, n)) {
-                let incoming = quantize_depth(z, max); // (it clamps)
-                if func.test(incoming, *stored) {
-                    if WRITE {
-                        *stored = incoming;
-                    }
-                    *px = colors.pixel().to_le_bytes();
-                }
-                z += dz;
-                colors.step();
-            }
-        } else {
-            for px in pixels {
-                *px = colors.pixel().to_le_bytes();
-                colors.step();
-            }
-        }
+        Some(SpanTarget {
+            pixels,
+            depth,
+            max,
+            color_row,
+            color_step,
+            depth_row,
+            depth_step,
+        })
     }
 
     /// glClear of this band's part of `rect` (already cut to the scissor box by the caller).

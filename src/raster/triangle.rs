@@ -607,20 +607,23 @@ fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors
     func: D,
     start: impl Fn(f32, f32) -> C,
 ) {
+    let Some(mut target) = ops.span_target(rows.py0 as i32) else {
+        return;
+    };
     let mut edges = rows.edges;
     let width = rows.px1 - rows.px0;
     let z = &rows.z;
-    for py in rows.py0..=rows.py1 {
+    for py in rows.py0..rows.py1 + 1 {
         let (lo, hi) = fast_span_of(&edges, width);
         if lo <= hi {
             // The same start values as the general loop, in the same order of operations.
             let (row, col) = (py - rows.by0, rows.px0 - rows.bx0 + lo);
             let z0 = z.at0 + z.dy * row as f64 + z.dx * col as f64;
             let mut colors = start(row as f32, col as f32);
-            let at = ops.cursor((rows.px0 + lo) as i32, py as i32);
-            let n = (hi - lo + 1) as usize;
-            ops.fill_span::<D, TEST, WRITE>(at, n, z0, z.dx, func, &mut colors);
+            let (x, n) = ((rows.px0 + lo) as usize, (hi - lo + 1) as usize);
+            target.fill_span::<D, TEST, WRITE>(x, n, z0, z.dx, func, &mut colors);
         }
+        target.next_row();
         for e in &mut edges {
             e.row_start += e.step_y;
         }
