@@ -116,10 +116,46 @@ pub struct FragmentOps<'a, P = NoProbe> {
 pub struct FastSpans {
     /// The depth test (None: off, or no depth buffer) and whether it writes.
     pub depth: Option<(CompareFunc, bool)>,
-    /// Bit shifts of R, G, B and A in a stored pixel (`ColorBand::packing`).
-    pub packing: [u32; 4],
-    /// The same layout as the channel of each byte (`memory_lanes`).
-    pub lanes: [usize; 4],
+    /// The channel of each byte of a stored pixel (`memory_lanes`), with the common layouts
+    /// as their own cases: decided once per state, so a triangle permutes its colour planes
+    /// with a swizzle (or not at all) instead of indexing by a runtime layout.
+    pub order: MemoryOrder,
+}
+
+/// The channel of each byte of a stored pixel (`lanes[byte] = channel`, see `memory_lanes`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MemoryOrder {
+    /// Lanes 0, 1, 2, 3 (GL_RGBA, OSMesa's default): colours are in memory order already.
+    Rgba,
+    /// Lanes 2, 1, 0, 3 (GL_BGRA).
+    Bgra,
+    /// Any other byte permutation (each lane below 4).
+    Lanes([u8; 4]),
+}
+
+impl MemoryOrder {
+    /// The order of a 4-byte layout's lanes (`memory_lanes`).
+    pub fn new(lanes: [usize; 4]) -> MemoryOrder {
+        match lanes {
+            [0, 1, 2, 3] => MemoryOrder::Rgba,
+            [2, 1, 0, 3] => MemoryOrder::Bgra,
+            l => MemoryOrder::Lanes(l.map(|i| i as u8)),
+        }
+    }
+
+    /// `in_memory_order(c, lanes)` for the lanes this order was made from.
+    #[inline(always)]
+    pub fn apply(self, c: Vec4) -> Vec4 {
+        match self {
+            MemoryOrder::Rgba => c,
+            MemoryOrder::Bgra => c.zyxw(),
+            MemoryOrder::Lanes(l) => {
+                let a = c.to_array();
+                let at = |i: u8| a[(i & 3) as usize];
+                Vec4::new(at(l[0]), at(l[1]), at(l[2]), at(l[3]))
+            }
+        }
+    }
 }
 
 /// The colours of a span's fragments, left to right, for `SpanTarget::fill_span`.
@@ -309,8 +345,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             (Some(c), true) => c.packing().and_then(|packing| {
                 memory_lanes(packing).map(|lanes| FastSpans {
                     depth: self.depth_test,
-                    packing,
-                    lanes,
+                    order: MemoryOrder::new(lanes),
                 })
             }),
             _ => None,
@@ -621,7 +656,22 @@ mod tests {
             let lanes = memory_lanes(p).expect("a byte permutation");
             let packed = pack_in_order(in_memory_order(c, lanes));
             assert_eq!(packed, pack_pixel(to_unorm8(c), p), "{c:?} {p:?}");
+            // The per-state order's swizzles permute alike (bit for bit, NaN included).
+            let ordered = MemoryOrder::new(lanes)
+                .apply(c)
+                .to_array()
+                .map(f32::to_bits);
+            assert_eq!(
+                ordered,
+                in_memory_order(c, lanes).to_array().map(f32::to_bits)
+            );
         }
+        assert_eq!(MemoryOrder::new([0, 1, 2, 3]), MemoryOrder::Rgba);
+        assert_eq!(MemoryOrder::new([2, 1, 0, 3]), MemoryOrder::Bgra);
+        assert_eq!(
+            MemoryOrder::new([1, 2, 3, 0]),
+            MemoryOrder::Lanes([1, 2, 3, 0])
+        );
         assert_eq!(memory_lanes([0, 8, 16, 16]), None);
         assert_eq!(memory_lanes([0, 8, 16, 32]), None);
     }

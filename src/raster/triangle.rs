@@ -8,8 +8,8 @@
 use glam::Vec4;
 
 use super::fragment::{
-    in_memory_order, pack_in_order, pack_pixel, to_unorm8, DepthCompare, DepthLess, DepthLessEqual,
-    FastSpans, FragmentOps, FragmentProbe, PixelRect, SpanColors,
+    pack_in_order, DepthCompare, DepthLess, DepthLessEqual, FastSpans, FragmentOps, FragmentProbe,
+    PixelRect, SpanColors,
 };
 use super::WinVertex;
 use crate::state::enums::CompareFunc;
@@ -392,20 +392,22 @@ pub fn rasterize_triangle(
             z: z_plane,
         };
         // Smooth colours with their channels in memory order: each fragment packs as is.
-        let cp = color_plane;
-        let cp = Plane {
-            at0: in_memory_order(cp.at0, fast.lanes),
-            dx: in_memory_order(cp.dx, fast.lanes),
-            dy: in_memory_order(cp.dy, fast.lanes),
+        let order = fast.order;
+        let in_order = || Plane {
+            at0: order.apply(color_plane.at0),
+            dx: order.apply(color_plane.dx),
+            dy: order.apply(color_plane.dy),
         };
         match shading {
             TriangleShading::Flat(_) => {
                 // The colour planes have zero derivatives: every fragment's colour is
-                // `at0` (up to the sign of a zero, which converts alike), converted once.
-                let px = pack_pixel(to_unorm8(color_plane.at0), fast.packing);
+                // `at0` (up to the sign of a zero, which converts alike), converted once —
+                // `pack_in_order` in memory order being `pack_pixel ∘ to_unorm8`.
+                let px = pack_in_order(order.apply(color_plane.at0));
                 fast_rows(&rows, ops, fast, |_, _| FlatColors(px));
             }
             TriangleShading::Smooth { .. } if divide => {
+                let cp = in_order();
                 let qp = q_plane();
                 fast_rows(&rows, ops, fast, |fyf, fxf| PerspectiveColors {
                     col: cp.at0 + cp.dy * fyf + cp.dx * fxf,
@@ -415,6 +417,7 @@ pub fn rasterize_triangle(
                 })
             }
             TriangleShading::Smooth { .. } => {
+                let cp = in_order();
                 fast_rows(&rows, ops, fast, |fyf, fxf| LinearColors {
                     col: cp.at0 + cp.dy * fyf + cp.dx * fxf,
                     dx: cp.dx,
