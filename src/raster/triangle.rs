@@ -52,6 +52,43 @@ pub(super) fn to_fixed(v: f32) -> i64 {
     ((f + 0.5f64.copysign(f)) as i64).clamp(-FIXED_LIMIT, FIXED_LIMIT)
 }
 
+/// `to_fixed` of the x and of the y coordinates of three vertices. When all six are below
+/// 2^14 pixels in magnitude (any real viewport), in f32 lanes, without float-to-integer
+/// conversions: g = |v|·256 is exact and below 2^22; n = (g + 2^23) − 2^23 rounds it to the
+/// nearest integer, ties to even, and d = g − n is exact, so n + (d = ½) is g + ½ rounded
+/// down, as the f64 formula has it (a tie d = −½ was rounded up already). With v's sign, an
+/// integer r of at most 2^22 in magnitude: r + 1.5·2^23 is exact, and its bits minus those
+/// of 1.5·2^23 are r. No clamp is needed.
+#[inline(always)]
+pub(super) fn snap_vertices([a, b, c]: [&WinVertex; 3]) -> ([i64; 3], [i64; 3]) {
+    const SMALL: f32 = 16384.0;
+    const MAGIC: f32 = 8388608.0;
+    const BIAS: f32 = 1.5 * MAGIC;
+    // x, y, x, y: pairs of adjacent fields.
+    let ab = Vec4::new(a.x, a.y, b.x, b.y);
+    let cc = Vec4::new(c.x, c.y, c.x, c.y);
+    let small = Vec4::splat(SMALL);
+    // (NaN compares false: the general path.)
+    if (ab.abs().cmplt(small) & cc.abs().cmplt(small)).all() {
+        let fixed = |v: Vec4| {
+            let g = v.abs() * SUBPIXEL as f32;
+            let n = (g + Vec4::splat(MAGIC)) - Vec4::splat(MAGIC);
+            let up = Vec4::select((g - n).cmpeq(Vec4::splat(0.5)), Vec4::ONE, Vec4::ZERO);
+            let r = (n + up).copysign(v) + Vec4::splat(BIAS);
+            r.to_array()
+                .map(|r| (r.to_bits() as i32 - BIAS.to_bits() as i32) as i64)
+        };
+        let [ax, ay, bx, by] = fixed(ab);
+        let [cx, cy, _, _] = fixed(cc);
+        ([ax, bx, cx], [ay, by, cy])
+    } else {
+        (
+            [to_fixed(a.x), to_fixed(b.x), to_fixed(c.x)],
+            [to_fixed(a.y), to_fixed(b.y), to_fixed(c.y)],
+        )
+    }
+}
+
 /// Twice the signed area of the triangle in window coordinates (> 0: counter-clockwise).
 pub fn signed_area(a: &WinVertex, b: &WinVertex, c: &WinVertex) -> f64 {
     let (ax, ay) = (a.x as f64, a.y as f64);
@@ -205,9 +242,7 @@ impl Snapped {
     /// None for a triangle of zero area or one with no pixel centre inside `rect`.
     #[inline(always)]
     pub(super) fn new(verts: [&WinVertex; 3], rect: PixelRect) -> Option<Snapped> {
-        let [a, b, c] = verts;
-        let mut fx = [to_fixed(a.x), to_fixed(b.x), to_fixed(c.x)];
-        let mut fy = [to_fixed(a.y), to_fixed(b.y), to_fixed(c.y)];
+        let (mut fx, mut fy) = snap_vertices(verts);
         let mut area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
         if area == 0 {
             return None;
@@ -835,6 +870,79 @@ mod tests {
         }
         for v in vs {
             assert_eq!(to_fixed(v), old(v), "{v:e}");
+        }
+    }
+
+    /// `snap_vertices` equals `to_fixed` per coordinate: on ±0, NaN, infinities, halves and
+    /// ties of sub-pixels at every scale up to and beyond the 2^14-pixel switch (and their
+    /// neighbouring floats), mixed with far coordinates, and a sweep of pseudo-random floats.
+    #[test]
+    fn snap_vertices_equals_to_fixed() {
+        let mut vs = vec![
+            0.0f32,
+            -0.0,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN_POSITIVE,
+            f32::from_bits(1),
+            32768.0,
+            1e12,
+        ];
+        for e in -10..=17 {
+            for k in [0.5f32, 1.0, 1.5, 2.5, 3.5, 0.75, 127.5, 255.5] {
+                let x = k * 2f32.powi(e) / SUBPIXEL as f32;
+                let x = x * SUBPIXEL as f32 / SUBPIXEL as f32;
+                let (mut lo, mut hi) = (x, x);
+                for _ in 0..3 {
+                    lo = lo.next_down();
+                    hi = hi.next_up();
+                    vs.extend([lo, hi]);
+                }
+                vs.push(x);
+            }
+        }
+        for x in [32768.0f32, 16384.0, 8192.0, 0.5 / 256.0] {
+            let (mut lo, mut hi) = (x, x);
+            for _ in 0..6 {
+                lo = lo.next_down();
+                hi = hi.next_up();
+                vs.extend([lo, hi]);
+            }
+        }
+        let n = vs.len();
+        for i in 0..n {
+            vs.push(-vs[i]);
+        }
+        let mut seed = 0x2545_f491u32;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        for _ in 0..300_000 {
+            let r = next();
+            vs.push(match r % 8 {
+                0 => f32::from_bits(next()),
+                1 => (next() as f32 / u32::MAX as f32 - 0.5) * 70000.0,
+                // Sub-pixel halves: exact ties.
+                2 => ((next() % 16_000_000) as f32 - 8e6 + 0.5) / SUBPIXEL as f32,
+                _ => (next() as f32 / u32::MAX as f32 - 0.5) * 5000.0,
+            });
+        }
+        let vert = |x: f32, y: f32| WinVertex {
+            x,
+            y,
+            ..v(0.0, 0.0)
+        };
+        for w in vs.windows(6) {
+            let t = [vert(w[0], w[1]), vert(w[2], w[3]), vert(w[4], w[5])];
+            let (fx, fy) = snap_vertices([&t[0], &t[1], &t[2]]);
+            let want_x = [w[0], w[2], w[4]].map(to_fixed);
+            let want_y = [w[1], w[3], w[5]].map(to_fixed);
+            assert_eq!((fx, fy), (want_x, want_y), "{w:?}");
         }
     }
 
