@@ -5,7 +5,7 @@
 //! produce each pixel exactly once. Colours are interpolated perspective-correctly (as the spec
 //! recommends and Mesa does); depth is interpolated linearly in window space.
 
-use glam::Vec4;
+use glam::{Vec4, Vec4Swizzles};
 
 use super::fragment::{
     pack_in_order, DepthCompare, DepthLess, DepthLessEqual, FastSpans, FragmentOps, FragmentProbe,
@@ -60,7 +60,7 @@ pub(super) fn to_fixed(v: f32) -> i64 {
 /// integer r of at most 2^22 in magnitude: r + 1.5·2^23 is exact, and its bits minus those
 /// of 1.5·2^23 are r. No clamp is needed.
 #[inline(always)]
-pub(super) fn snap_vertices([a, b, c]: [&WinVertex; 3]) -> ([i64; 3], [i64; 3]) {
+pub(super) fn snap_vertices([a, b, c]: [&WinVertex; 3]) -> SnappedVertices {
     const SMALL: f32 = 16384.0;
     const MAGIC: f32 = 8388608.0;
     const BIAS: f32 = 1.5 * MAGIC;
@@ -74,19 +74,47 @@ pub(super) fn snap_vertices([a, b, c]: [&WinVertex; 3]) -> ([i64; 3], [i64; 3]) 
             let g = v.abs() * SUBPIXEL as f32;
             let n = (g + Vec4::splat(MAGIC)) - Vec4::splat(MAGIC);
             let up = Vec4::select((g - n).cmpeq(Vec4::splat(0.5)), Vec4::ONE, Vec4::ZERO);
-            let r = (n + up).copysign(v) + Vec4::splat(BIAS);
-            r.to_array()
+            (n + up).copysign(v)
+        };
+        let bits = |r: Vec4| {
+            (r + Vec4::splat(BIAS))
+                .to_array()
                 .map(|r| (r.to_bits() as i32 - BIAS.to_bits() as i32) as i64)
         };
-        let [ax, ay, bx, by] = fixed(ab);
-        let [cx, cy, _, _] = fixed(cc);
-        ([ax, bx, cx], [ay, by, cy])
+        let (rab, rcc) = (fixed(ab), fixed(cc));
+        // The bounding box of the integers, as floats (exact; a zero's sign is lost to
+        // the bias): lanes 0 and 1 of the lane-wise minimum and maximum over all six.
+        let (lo, hi) = (rab.min(rcc), rab.max(rcc));
+        let (lo, hi) = (lo.min(lo.zwxy()), hi.max(hi.zwxy()));
+        let [ax, ay, bx, by] = bits(rab);
+        let [cx, cy, _, _] = bits(rcc);
+        let [min_x, min_y, max_x, max_y] = bits(Vec4::new(lo.x, lo.y, hi.x, hi.y));
+        SnappedVertices {
+            fx: [ax, bx, cx],
+            fy: [ay, by, cy],
+            min: [min_x, min_y],
+            max: [max_x, max_y],
+        }
     } else {
-        (
-            [to_fixed(a.x), to_fixed(b.x), to_fixed(c.x)],
-            [to_fixed(a.y), to_fixed(b.y), to_fixed(c.y)],
-        )
+        let fx = [to_fixed(a.x), to_fixed(b.x), to_fixed(c.x)];
+        let fy = [to_fixed(a.y), to_fixed(b.y), to_fixed(c.y)];
+        SnappedVertices {
+            fx,
+            fy,
+            min: [fx[0].min(fx[1]).min(fx[2]), fy[0].min(fy[1]).min(fy[2])],
+            max: [fx[0].max(fx[1]).max(fx[2]), fy[0].max(fy[1]).max(fy[2])],
+        }
     }
+}
+
+/// Vertex coordinates in sub-pixels (`snap_vertices`) and their bounding box.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct SnappedVertices {
+    pub(super) fx: [i64; 3],
+    pub(super) fy: [i64; 3],
+    /// The least and the greatest x and y.
+    pub(super) min: [i64; 2],
+    pub(super) max: [i64; 2],
 }
 
 /// Twice the signed area of the triangle in window coordinates (> 0: counter-clockwise).
@@ -242,7 +270,12 @@ impl Snapped {
     /// None for a triangle of zero area or one with no pixel centre inside `rect`.
     #[inline(always)]
     pub(super) fn new(verts: [&WinVertex; 3], rect: PixelRect) -> Option<Snapped> {
-        let (mut fx, mut fy) = snap_vertices(verts);
+        let SnappedVertices {
+            mut fx,
+            mut fy,
+            min: [min_x, min_y],
+            max: [max_x, max_y],
+        } = snap_vertices(verts);
         let mut area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
         if area == 0 {
             return None;
@@ -254,8 +287,6 @@ impl Snapped {
             area = -area;
         }
         // Pixel range whose centres (p + ½) lie within the bounding box, cut to `rect`.
-        let (min_x, max_x) = (fx[0].min(fx[1]).min(fx[2]), fx[0].max(fx[1]).max(fx[2]));
-        let (min_y, max_y) = (fy[0].min(fy[1]).min(fy[2]), fy[0].max(fy[1]).max(fy[2]));
         let (bx0, by0) = (ceil_px(min_x), ceil_px(min_y));
         let px0 = bx0.max(rect.x0 as i64);
         let px1 = floor_px(max_x).min(rect.x1 as i64 - 1);
@@ -873,7 +904,8 @@ mod tests {
         }
     }
 
-    /// `snap_vertices` equals `to_fixed` per coordinate: on ±0, NaN, infinities, halves and
+    /// `snap_vertices` equals `to_fixed` per coordinate, and its bounding box the integer
+    /// minima and maxima: on ±0, NaN, infinities, halves and
     /// ties of sub-pixels at every scale up to and beyond the 2^14-pixel switch (and their
     /// neighbouring floats), mixed with far coordinates, and a sweep of pseudo-random floats.
     #[test]
@@ -939,10 +971,16 @@ mod tests {
         };
         for w in vs.windows(6) {
             let t = [vert(w[0], w[1]), vert(w[2], w[3]), vert(w[4], w[5])];
-            let (fx, fy) = snap_vertices([&t[0], &t[1], &t[2]]);
-            let want_x = [w[0], w[2], w[4]].map(to_fixed);
-            let want_y = [w[1], w[3], w[5]].map(to_fixed);
-            assert_eq!((fx, fy), (want_x, want_y), "{w:?}");
+            let got = snap_vertices([&t[0], &t[1], &t[2]]);
+            let x = [w[0], w[2], w[4]].map(to_fixed);
+            let y = [w[1], w[3], w[5]].map(to_fixed);
+            let want = SnappedVertices {
+                fx: x,
+                fy: y,
+                min: [x[0].min(x[1]).min(x[2]), y[0].min(y[1]).min(y[2])],
+                max: [x[0].max(x[1]).max(x[2]), y[0].max(y[1]).max(y[2])],
+            };
+            assert_eq!(got, want, "{w:?}");
         }
     }
 
