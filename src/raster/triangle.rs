@@ -371,16 +371,16 @@ pub fn rasterize_triangle(
     } = t;
 
     // The fast path's conditions (see below).
+    // (`FastSpans` implies no fog.)
+    debug_assert!(ops.fast_spans().is_none() || ops.fog.is_none());
     let fast = ops.fast_spans().filter(|_| {
-        ops.fog.is_none()
-            && !matches!(
-                shading,
-                TriangleShading::Smooth {
-                    secondary: true,
-                    ..
-                }
-            )
-            && t.fits_fast
+        !matches!(
+            shading,
+            TriangleShading::Smooth {
+                secondary: true,
+                ..
+            }
+        ) && t.fits_fast
     });
 
     let Planes { ox, oy, .. } = t.planes;
