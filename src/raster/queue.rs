@@ -166,6 +166,7 @@ enum Item {
         linear: bool,
         offset: Option<DepthOffset>,
     },
+    /// `others[i]` of the run.
     Other(u32),
 }
 
@@ -199,7 +200,7 @@ impl Run {
         self.verts.reserve(n);
     }
 
-    /// Item `i`'s primitive as the rasterizers draw it.
+    /// The primitive `q` (an item of this run) stands for.
     fn prim(&self, q: &Queued) -> RasterPrim {
         match q.item {
             Item::Triangle {
