@@ -73,6 +73,7 @@ c_program_tests! {
     fill_rule => "fill_rule.c",
     lines_points => "lines_points.c",
     line_stipple => "line_stipple.c",
+    polygon_stipple => "polygon_stipple.c",
     cpp_triangle => "cpp_triangle.cpp",
     light_cube => "light_cube.c",
     light_spheres => "light_spheres.c",

@@ -7,7 +7,7 @@ use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand};
 use crate::gl::GL_NONE;
 use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc};
 use crate::state::fog::Fog;
-use crate::state::FragmentState;
+use crate::state::{FragmentState, PolygonStipple};
 
 /// A pixel's addresses in the colour and depth buffers of a band.
 #[derive(Clone, Copy, Debug)]
@@ -107,6 +107,8 @@ pub struct FragmentOps<'a, P = NoProbe> {
     pub probe: P,
     /// The state's fast span path, when it has one (see `FastSpans`).
     fast: Option<FastSpans>,
+    /// GL_POLYGON_STIPPLE: the rasterizers of filled polygons drop the fragments it masks.
+    polygon_stipple: Option<PolygonStipple>,
 }
 
 /// The common per-fragment state — no alpha test, blending, fog or probe; every channel of a
@@ -304,6 +306,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             fog: None,
             probe,
             fast: None,
+            polygon_stipple: None,
         };
         ops.set_state(s);
         ops
@@ -336,7 +339,9 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         } else {
             s.color_mask
         };
+        self.polygon_stipple = s.polygon_stipple;
         let plain = !P::ACTIVE
+            && self.polygon_stipple.is_none()
             && self.alpha.is_none()
             && self.blend.is_none()
             && self.fog.is_none()
@@ -350,6 +355,13 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             }),
             _ => None,
         };
+    }
+
+    /// Whether a filled polygon's fragment at window pixel (x, y) is dropped by the polygon
+    /// stipple (section 3.5.2; lines and points are not stippled by it).
+    #[inline(always)]
+    pub fn polygon_stippled_out(&self, x: i64, y: i64) -> bool {
+        self.polygon_stipple.is_some_and(|p| !p.keeps(x, y))
     }
 
     /// The fast span path of the current state, if it has one.

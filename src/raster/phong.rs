@@ -158,23 +158,25 @@ pub fn rasterize_phong(
             let mut at = ops.cursor((px0 + lo) as i32, py as i32);
             for k in lo..=hi {
                 let fxf = (px0 - bx0 + k) as f32;
-                ops.fragment_at(at, z.clamp(0.0, 1.0), || {
-                    let qf = qf_plane.at(fxf, fyf);
-                    let inv_q = if perspective { 1.0 / qf.x } else { 1.0 };
-                    let eye = eye_plane.at(fxf, fyf) * inv_q;
-                    let nl = normal_plane.at(fxf, fyf) * inv_q;
-                    let color = color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
-                    let lit = lighter.light(setup, front, eye, renormalized(nl), color);
-                    let out = if separate {
-                        sum_colors(lit.primary, lit.secondary)
-                    } else {
-                        lit.primary
-                    };
-                    match fog {
-                        Some(f) => f.apply(out, qf.y * inv_q),
-                        None => out,
-                    }
-                });
+                if !ops.polygon_stippled_out(px0 + k, py) {
+                    ops.fragment_at(at, z.clamp(0.0, 1.0), || {
+                        let qf = qf_plane.at(fxf, fyf);
+                        let inv_q = if perspective { 1.0 / qf.x } else { 1.0 };
+                        let eye = eye_plane.at(fxf, fyf) * inv_q;
+                        let nl = normal_plane.at(fxf, fyf) * inv_q;
+                        let color = color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
+                        let lit = lighter.light(setup, front, eye, renormalized(nl), color);
+                        let out = if separate {
+                            sum_colors(lit.primary, lit.secondary)
+                        } else {
+                            lit.primary
+                        };
+                        match fog {
+                            Some(f) => f.apply(out, qf.y * inv_q),
+                            None => out,
+                        }
+                    });
+                }
                 at = at.next();
                 z += dzdx;
             }

@@ -509,19 +509,21 @@ pub fn rasterize_triangle(
             let mut q = q_plane.at0 + q_plane.dy * fyf + q_plane.dx * fxf;
             let mut fq = fog_plane.map_or(0.0, |p| p.at0 + p.dy * fyf + p.dx * fxf);
             let mut at = ops.cursor((px0 + lo) as i32, py as i32);
-            for _ in lo..=hi {
+            for k in lo..=hi {
                 let (c, s, q_, fq_) = (col, sec, q, fq);
-                ops.fragment_at(at, z.clamp(0.0, 1.0), || {
-                    let inv_q = if divide { 1.0 / q_ } else { 1.0 };
-                    let color = match s {
-                        Some(sv) => sum_colors(c * inv_q, sv * inv_q),
-                        None => c * inv_q,
-                    };
-                    match fog {
-                        Some(f) => f.apply(color, if perspective { fq_ / q_ } else { fq_ }),
-                        None => color,
-                    }
-                });
+                if !ops.polygon_stippled_out(px0 + k, py) {
+                    ops.fragment_at(at, z.clamp(0.0, 1.0), || {
+                        let inv_q = if divide { 1.0 / q_ } else { 1.0 };
+                        let color = match s {
+                            Some(sv) => sum_colors(c * inv_q, sv * inv_q),
+                            None => c * inv_q,
+                        };
+                        match fog {
+                            Some(f) => f.apply(color, if perspective { fq_ / q_ } else { fq_ }),
+                            None => color,
+                        }
+                    });
+                }
                 at = at.next();
                 z += z_plane.dx;
                 col += color_plane.dx;

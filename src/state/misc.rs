@@ -61,6 +61,21 @@ impl MiscState {
         })
     }
 
+    /// The polygon stipple filled polygons are drawn with: None when disabled or all ones.
+    pub fn active_polygon_stipple(&self) -> Option<super::PolygonStipple> {
+        let mask = &self.polygon_stipple_mask;
+        (self.polygon_stipple && mask.iter().any(|&b| b != 0xff)).then(|| super::PolygonStipple {
+            rows: std::array::from_fn(|r| {
+                u32::from_be_bytes([
+                    mask[4 * r],
+                    mask[4 * r + 1],
+                    mask[4 * r + 2],
+                    mask[4 * r + 3],
+                ])
+            }),
+        })
+    }
+
     /// glGet* of this state; None for other pnames.
     pub fn get(&self, pname: u32) -> Option<GetValue> {
         if let Some(v) = self.raster_pos.get(pname) {
@@ -92,5 +107,34 @@ mod tests {
         assert_eq!(m.get(GL_MAX_CLIP_PLANES), Some(GetValue::int(6)));
         assert!(m.polygon_stipple_mask.iter().all(|&b| b == 0xff));
         assert_eq!(m.get(GL_DRAW_BUFFER), None);
+    }
+
+    /// The pattern's first byte is the bottom row's leftmost 8 pixels, most significant bit
+    /// first; the window position repeats every 32 pixels; all ones or disabled is no stipple.
+    #[test]
+    fn polygon_stipple_reads_rows_bottom_first_msb_leftmost() {
+        let mut m = MiscState::default();
+        assert_eq!(m.active_polygon_stipple(), None);
+        m.polygon_stipple = true;
+        assert_eq!(m.active_polygon_stipple(), None);
+        m.polygon_stipple_mask[0] = 0b1000_0001; // row 0: x = 0 and x = 7 of the first byte
+        m.polygon_stipple_mask[4 * 31 + 3] = 0x7f; // row 31: x = 24 cleared, 25..31 set
+        let p = m.active_polygon_stipple().expect("a pattern");
+        for (x, y, kept) in [
+            (0, 0, true),
+            (1, 0, false),
+            (7, 0, true),
+            (8, 0, true),
+            (32, 32, true),
+            (33, -32, false),
+            (24, 31, false),
+            (25, 31, true),
+            (-8, -1, false),
+            (-7, -1, true),
+        ] {
+            assert_eq!(p.keeps(x, y), kept, "({x}, {y})");
+        }
+        m.polygon_stipple = false;
+        assert_eq!(m.active_polygon_stipple(), None);
     }
 }

@@ -210,6 +210,24 @@ pub struct FragmentState {
     /// Fog (section 3.10) is applied to each fragment's colour before these operations; it
     /// travels with them so the deferred rasterizer applies the fog of the draw's time.
     pub fog: fog::Fog,
+    /// GL_POLYGON_STIPPLE's pattern while it is enabled (taken from `MiscState` when a draw
+    /// is recorded); applies to filled polygons only.
+    pub polygon_stipple: Option<PolygonStipple>,
+}
+
+/// A 32 × 32 polygon stipple: row `y mod 32` (bottom first), bit 31 − (x mod 32) for column
+/// `x mod 32` (the pattern's bytes are read most significant bit leftmost).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolygonStipple {
+    pub rows: [u32; 32],
+}
+
+impl PolygonStipple {
+    /// Whether the fragment at window pixel (x, y) is kept (section 3.5.2).
+    #[inline]
+    pub fn keeps(&self, x: i64, y: i64) -> bool {
+        self.rows[(y & 31) as usize] >> (31 - (x & 31)) & 1 != 0
+    }
 }
 
 impl Default for FragmentState {
@@ -235,6 +253,7 @@ impl Default for FragmentState {
             color_sum: false,
             draw_buffer: crate::gl::GL_FRONT,
             fog: fog::Fog::default(),
+            polygon_stipple: None,
         }
     }
 }

@@ -112,11 +112,12 @@ impl Context {
     /// with a copy of the state it will be shaded and rasterized with.
     fn record_draw(&mut self, mode: PrimitiveMode) {
         let raster = self.draw_raster();
+        let fragment = self.draw_fragment();
         let state = DrawState {
             transform: self.draw_transform(),
             lighting: &self.lighting,
             raster: &raster,
-            fragment: &self.fragment,
+            fragment: &fragment,
             viewport: &self.transform.viewport,
             clip_planes: self.user_clip_planes(),
             depth_bits: self.framebuffer.depth.as_ref().map_or(24, |d| d.bits),
@@ -138,12 +139,21 @@ impl Context {
         }
     }
 
+    /// The per-fragment state a draw takes, the polygon stipple included.
+    fn draw_fragment(&self) -> crate::state::FragmentState {
+        crate::state::FragmentState {
+            polygon_stipple: self.misc.active_polygon_stipple(),
+            ..self.fragment
+        }
+    }
+
     /// Rasterizes the fully shaded batch as `mode` (into the raster queue).
     pub fn draw_shaded(&mut self, mode: PrimitiveMode) {
         let raster = self.draw_raster();
+        let fragment = self.draw_fragment();
         let inputs = RasterInputs {
             raster: &raster,
-            fragment: &self.fragment,
+            fragment: &fragment,
             viewport: &self.transform.viewport,
             clip_planes: self.user_clip_planes(),
             affine: self.quality == crate::context::Quality::Fast,
