@@ -74,6 +74,7 @@ c_program_tests! {
     lines_points => "lines_points.c",
     line_stipple => "line_stipple.c",
     polygon_stipple => "polygon_stipple.c",
+    lines_integer => "lines_integer.c",
     cpp_triangle => "cpp_triangle.cpp",
     light_cube => "light_cube.c",
     light_spheres => "light_spheres.c",

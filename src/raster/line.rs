@@ -131,6 +131,7 @@ pub fn rasterize_line(
     };
     let perspective = a.inv_w != b.inv_w;
     let length = m1 - m0;
+    let up_ties = x_major && slope > 0.0;
     for i in first.max(lo)..=last.min(hi) {
         if let Some((st, s0)) = stipple {
             // The counter of this fragment: steps from the segment's start at a.
@@ -141,7 +142,17 @@ pub fn rasterize_line(
         }
         let centre = i as f64 + 0.5;
         let t = ((centre - m0) / length).clamp(0.0, 1.0);
-        let minor = (n0 + (centre - m0) * slope).floor() as i64;
+        // The pixel whose interval holds the minor coordinate. A coordinate exactly on a
+        // pixel boundary (a line at an integer y, as integer glOrtho coordinates give) is a
+        // tie the spec's open diamonds leave undecided; it goes where Mesa's llvmpipe puts it
+        // (it draws a line as a one-pixel-wide parallelogram under the polygon fill rule):
+        // below, except for a rising x-major line (above), and left for y-major lines.
+        let n = n0 + (centre - m0) * slope;
+        let minor = if up_ties {
+            n.floor() as i64
+        } else {
+            n.ceil() as i64 - 1
+        };
         let z = (a.z + (b.z - a.z) * t + z_offset).clamp(0.0, 1.0);
         let mut tf = t as f32;
         if perspective {
