@@ -5,7 +5,9 @@
  * diamond rule leaves the choice to the implementation.  This scene checks the choice on
  * every kind of tie: a grid of horizontal and vertical lines, a box as a GL_LINE_LOOP,
  * rising and falling lines of slope 1/2 and 2 through pixel corners, 45-degree diagonals,
- * lines of width 2 and 3, and points of size 1-3 at integer positions.
+ * lines of width 2 and 3, and points of size 1-3 at integer positions.  Last, lines of
+ * even widths (2 and 4) off the grid: their columns of fragments are centred on the line
+ * (section 3.4.2), which puts the extra row below for a line just above a pixel centre.
  */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -87,6 +89,21 @@ int main(int argc, char **argv)
     glVertex2i(90, 52);
     glVertex2i(110, 30);
     glVertex2i(110, 58);
+    glEnd();
+    glColor3f(1.0f, 0.8f, 0.4f);
+    glLineWidth(2.0f);
+    glBegin(GL_LINES);
+    glVertex2f(4.3f, 33.2f);
+    glVertex2f(44.6f, 33.2f);
+    glVertex2f(4.3f, 36.3f);
+    glVertex2f(44.6f, 44.4f);
+    glEnd();
+    glLineWidth(4.0f);
+    glBegin(GL_LINES);
+    glVertex2f(118.2f, 30.3f);
+    glVertex2f(118.2f, 60.6f);
+    glVertex2f(60.3f, 60.2f);
+    glVertex2f(86.6f, 58.1f);
     glEnd();
     glLineWidth(1.0f);
     glColor3f(1.0f, 0.6f, 1.0f);

@@ -122,7 +122,9 @@ pub fn rasterize_line(
         return;
     };
     let w = (width.round() as i64).max(1);
-    let below = (w - 1) / 2;
+    // A column of w fragments centred on the line (section 3.4.2): the pixels whose centres
+    // lie within w/2 of it along the minor axis.
+    let half = w as f64 / 2.0;
     let rect = ops.rect;
     let (lo, hi) = if x_major {
         (rect.x0 as i64, rect.x1 as i64 - 1)
@@ -148,10 +150,10 @@ pub fn rasterize_line(
         // (it draws a line as a one-pixel-wide parallelogram under the polygon fill rule):
         // below, except for a rising x-major line (above), and left for y-major lines.
         let n = n0 + (centre - m0) * slope;
-        let minor = if up_ties {
-            n.floor() as i64
+        let lowest = if up_ties {
+            (n - half + 0.5).floor() as i64
         } else {
-            n.ceil() as i64 - 1
+            (n - half - 0.5).ceil() as i64
         };
         let z = (a.z + (b.z - a.z) * t + z_offset).clamp(0.0, 1.0);
         let mut tf = t as f32;
@@ -175,7 +177,7 @@ pub fn rasterize_line(
             None => color,
         };
         for k in 0..w {
-            let n = minor - below + k;
+            let n = lowest + k;
             let (x, y) = if x_major { (i, n) } else { (n, i) };
             if rect.contains(x as i32, y as i32) {
                 ops.fragment(x as i32, y as i32, z, color);
