@@ -192,7 +192,8 @@ pub fn rasterize_with(
         } else {
             QuadSplit::PairOnLast
         };
-    // Filled smooth triangles refer to the draw's window vertices, kept once in the queue.
+    // Filled smooth triangles refer to the draw's window vertices, kept once in the queue
+    // (only where the draw can have such triangles: the copy is wasted otherwise).
     let polygonal = !matches!(
         mode,
         PrimitiveMode::Points
@@ -200,8 +201,14 @@ pub fn rasterize_with(
             | PrimitiveMode::LineLoop
             | PrimitiveMode::LineStrip
     );
-    let indexed = (polygonal && explain.is_none() && pixel.is_none())
-        .then(|| queue.push_vertices(&projected.window));
+    let fills =
+        r.polygon_mode_front == PolygonMode::Fill || r.polygon_mode_back == PolygonMode::Fill;
+    let indexed = (polygonal
+        && fills
+        && r.shade_model == ShadeModel::Smooth
+        && explain.is_none()
+        && pixel.is_none())
+    .then(|| queue.push_vertices(&projected.window));
     let mut prims = PrimitiveRasterizer {
         sh,
         projected,
@@ -505,32 +512,17 @@ impl PrimitiveRasterizer<'_, '_> {
                 return;
             }
             let back = !front;
-            let fill = self.mode_of(front) == PolygonMode::Fill;
-            if let Some(base) = self.indexed.filter(|_| {
-                fill && !self.flat && !(back && self.two_sided) && self.explain.is_none()
-            }) {
+            // (`indexed` is set only for smooth shading without explain mode.)
+            if let Some(base) = self
+                .indexed
+                .filter(|_| self.mode_of(front) == PolygonMode::Fill && !(back && self.two_sided))
+            {
                 // The common case: the queue refers to the projected vertices.
                 let affine =
                     self.affine && self.fog.is_none() && nearly_affine_weights([w[0], w[1], w[2]]);
                 let offset = self.fill_offset();
                 self.queue
                     .push_triangle(v.map(|i| base + i), self.secondary, affine, offset);
-                return;
-            }
-            if self.explain.is_none() && fill {
-                // Queued straight from the projected vertices (`polygon` would copy them
-                // twice more on the way).
-                let mut win = per_vertex(v, |i| self.window_vertex(i, back));
-                let flat = self.flat.then(|| self.flat_color(provoking, back));
-                if self.affine && flat.is_none() && self.fog.is_none() {
-                    nearly_affine(&mut win);
-                }
-                let prim = RasterPrim::Triangle {
-                    v: win,
-                    shading: self.fill_shading(flat),
-                    offset: self.fill_offset(),
-                };
-                self.queue.push(prim);
                 return;
             }
             let win = per_vertex(v, |i| self.window_vertex(i, back));

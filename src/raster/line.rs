@@ -192,17 +192,7 @@ mod tests {
     use crate::framebuffer::{ColorBuffer, Framebuffer};
     use crate::state::FragmentState;
 
-    fn v(x: f32, y: f32) -> WinVertex {
-        WinVertex {
-            x,
-            y,
-            z: 0.5,
-            inv_w: 1.0,
-            color: Vec4::ONE,
-            secondary: Vec4::ZERO,
-            fog: 0.0,
-        }
-    }
+    use crate::raster::test_vertex as v;
 
     /// The columns of row `y` a white line a→b lights with `stipple`, on a 40 × 8 window.
     fn lit(a: WinVertex, b: WinVertex, stipple: Option<(LineStipple, u32)>, y: usize) -> String {

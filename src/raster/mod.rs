@@ -56,6 +56,20 @@ pub struct WinVertex {
     pub fog: f32,
 }
 
+/// A white vertex at window (x, y), depth ½, w = 1: what the rasterizers' unit tests draw.
+#[cfg(test)]
+pub(crate) fn test_vertex(x: f32, y: f32) -> WinVertex {
+    WinVertex {
+        x,
+        y,
+        z: 0.5,
+        inv_w: 1.0,
+        color: Vec4::ONE,
+        secondary: Vec4::ZERO,
+        fog: 0.0,
+    }
+}
+
 /// The viewport transformation (section 2.11.1), with f32 → window coordinates.
 #[derive(Clone, Copy, Debug)]
 pub struct ViewportTransform {

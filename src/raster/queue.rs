@@ -421,8 +421,7 @@ impl RasterQueue {
         offset: Option<DepthOffset>,
     ) {
         let verts = &self.current.verts;
-        let y = v.map(|i| verts[i as usize].y);
-        let rows = span(y[0].min(y[1]).min(y[2]), y[0].max(y[1]).max(y[2]), 1.0);
+        let rows = triangle_span(v.map(|i| verts[i as usize].y));
         let item = Item::Triangle {
             v,
             secondary,
@@ -763,6 +762,12 @@ fn span(lo: f32, hi: f32, pad: f32) -> (i32, i32) {
     (floor_i32(lo), ceil_i32(hi))
 }
 
+/// The pixels a triangle with these vertex coordinates (along one axis) may touch.
+#[inline]
+fn triangle_span(c: [f32; 3]) -> (i32, i32) {
+    span(c[0].min(c[1]).min(c[2]), c[0].max(c[1]).max(c[2]), 1.0)
+}
+
 /// `x.floor()` as an i32, saturating (x not NaN) — `f32::floor` is a libm call on baseline
 /// x86-64, made per queued primitive. Truncation is exact wherever x is not already an
 /// integer (|x| < 2^23), and saturates as the float-to-int cast does.
@@ -790,11 +795,7 @@ fn ceil_i32(x: f32) -> i32 {
 /// The columns a primitive may write, as `rows_of` the rows.
 fn cols_of(p: &RasterPrim) -> (i32, i32) {
     match p {
-        RasterPrim::Triangle { v, .. } => {
-            let lo = v[0].x.min(v[1].x).min(v[2].x);
-            let hi = v[0].x.max(v[1].x).max(v[2].x);
-            span(lo, hi, 1.0)
-        }
+        RasterPrim::Triangle { v, .. } => triangle_span([v[0].x, v[1].x, v[2].x]),
         RasterPrim::Line { a, b, width, .. } => span(a.x.min(b.x), a.x.max(b.x), width / 2.0 + 1.0),
         RasterPrim::Point { x, size, .. } => span(*x, *x, size / 2.0 + 1.0),
         RasterPrim::Clear { rect, .. } => (rect.x0, rect.x1 - 1),
@@ -804,11 +805,7 @@ fn cols_of(p: &RasterPrim) -> (i32, i32) {
 /// The rows a primitive may write, with a margin for rounding and wide lines/points.
 fn rows_of(p: &RasterPrim) -> (i32, i32) {
     match p {
-        RasterPrim::Triangle { v, .. } => {
-            let lo = v[0].y.min(v[1].y).min(v[2].y);
-            let hi = v[0].y.max(v[1].y).max(v[2].y);
-            span(lo, hi, 1.0)
-        }
+        RasterPrim::Triangle { v, .. } => triangle_span([v[0].y, v[1].y, v[2].y]),
         RasterPrim::Line { a, b, width, .. } => span(a.y.min(b.y), a.y.max(b.y), width / 2.0 + 1.0),
         RasterPrim::Point { y, size, .. } => span(*y, *y, size / 2.0 + 1.0),
         RasterPrim::Clear { rect, .. } => (rect.y0, rect.y1 - 1),

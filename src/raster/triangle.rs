@@ -728,17 +728,7 @@ mod tests {
     use crate::framebuffer::{ColorBuffer, DepthBuffer, Framebuffer};
     use crate::state::FragmentState;
 
-    fn v(x: f32, y: f32) -> WinVertex {
-        WinVertex {
-            x,
-            y,
-            z: 0.5,
-            inv_w: 1.0,
-            color: Vec4::ONE,
-            secondary: Vec4::ZERO,
-            fog: 0.0,
-        }
-    }
+    use crate::raster::test_vertex as v;
 
     fn framebuffer(w: usize, h: usize) -> Framebuffer {
         Framebuffer {
