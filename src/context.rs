@@ -6,33 +6,17 @@ use crate::error::{debug_enabled, ErrorKind, GlError};
 use crate::framebuffer::Framebuffer;
 use crate::lighting::LightingState;
 use crate::lists::DisplayLists;
+use crate::pipeline::path::DrawPath;
+use crate::quality::Quality;
 use crate::state::arrays::ClientArrays;
 use crate::state::attrib::AttribStacks;
 use crate::state::enums::PrimitiveMode;
 use crate::state::{CurrentAttribs, FragmentState, Hints, PixelStore, RasterState, TransformState};
-use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
-/// softgl's speed/accuracy modes (GL_LIGHTING_QUALITY_HINT_SOFTGL, `SOFTGL_QUALITY`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Quality {
-    /// f64 everywhere: the oracle's picture.
-    Reference,
-    /// f32 that keeps every lit colour within one level of `Reference` (the default).
-    #[default]
-    Exact,
-    /// Approximations that pay for themselves, each with a measured bound.
-    Fast,
-    /// Per-fragment (Phong) evaluation of the lighting equation; beyond OpenGL 1.x.
-    Pixel,
-}
-
-/// The glBegin/glEnd recording in progress.
+/// The glBegin/glEnd recording in progress (its vertices are in `DrawPath::batch`).
 #[derive(Debug)]
 pub struct Immediate {
     pub mode: PrimitiveMode,
-    /// How many vertices of `Context::batch` have been transformed and shaded already
-    /// (a glMaterial inside glBegin/glEnd shades the earlier vertices with the old material).
-    pub shaded: usize,
 }
 
 pub struct Context {
@@ -49,15 +33,8 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     /// Inside glBegin/glEnd: the mode and progress.
     pub immediate: Option<Immediate>,
-    /// Vertices of the primitive being specified (immediate mode) — reused allocations.
-    pub batch: VertexBatch,
-    pub shaded: ShadedVertices,
-    /// Per-vertex window positions and outcodes of the draw being rasterized (reused).
-    pub projected: crate::pipeline::Projected,
-    /// Primitives drawn but not yet rasterized (see `raster::queue`).
-    pub raster_queue: crate::raster::queue::RasterQueue,
-    /// Draws recorded but not yet transformed and lit (see `pipeline::deferred`).
-    pub deferred: crate::pipeline::deferred::Deferred,
+    /// The drawing machinery: recording, recorded draws, the raster queue (no GL state).
+    pub draw: DrawPath,
     /// Whether the viewport has been set by the first OSMesaMakeCurrent (GL sets it then).
     pub viewport_initialized: bool,
     /// Client-side vertex arrays (glVertexPointer, glEnableClientState, …).
@@ -92,11 +69,7 @@ impl Context {
             quality: Quality::from_env().unwrap_or_default(),
             framebuffer: Framebuffer::default(),
             immediate: None,
-            batch: VertexBatch::default(),
-            shaded: ShadedVertices::default(),
-            projected: Default::default(),
-            raster_queue: Default::default(),
-            deferred: Default::default(),
+            draw: DrawPath::default(),
             viewport_initialized: false,
             arrays: ClientArrays::default(),
             lists: DisplayLists::default(),
@@ -125,52 +98,19 @@ impl Context {
     pub fn flush_raster(&mut self) {
         self.run_deferred();
         match self.explain.as_deref_mut() {
-            None => self.raster_queue.flush(&mut self.framebuffer),
-            Some(e) => e.flush(&mut self.raster_queue, &mut self.framebuffer),
+            None => self.draw.queue.flush(&mut self.framebuffer),
+            Some(e) => e.flush(&mut self.draw.queue, &mut self.framebuffer),
         }
     }
 
     /// Transforms, lights and queues the recorded draws (before anything that must come
     /// after them in the raster queue, such as a glClear).
     pub fn run_deferred(&mut self) {
-        if !self.deferred.is_empty() {
-            self.deferred.run(
-                &mut self.raster_queue,
-                &mut self.shaded,
-                &mut self.projected,
-            );
-        }
+        self.draw.run_deferred();
     }
 
     pub fn in_begin_end(&self) -> bool {
         self.immediate.is_some()
-    }
-}
-
-impl Quality {
-    /// `SOFTGL_QUALITY=reference|exact|fast|pixel`.
-    pub fn from_env() -> Option<Quality> {
-        let v = std::env::var("SOFTGL_QUALITY").ok()?;
-        Quality::from_name(&v)
-    }
-
-    pub fn from_name(name: &str) -> Option<Quality> {
-        match name.trim().to_ascii_lowercase().as_str() {
-            "reference" => Some(Quality::Reference),
-            "exact" => Some(Quality::Exact),
-            "fast" => Some(Quality::Fast),
-            "pixel" => Some(Quality::Pixel),
-            _ => None,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Quality::Reference => "reference",
-            Quality::Exact => "exact",
-            Quality::Fast => "fast",
-            Quality::Pixel => "pixel",
-        }
     }
 }
 

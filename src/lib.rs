@@ -47,6 +47,7 @@ pub mod lighting;
 pub mod lists;
 pub mod output;
 pub mod pipeline;
+pub mod quality;
 pub mod raster;
 pub mod state;
 pub mod tools;

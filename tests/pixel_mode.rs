@@ -618,7 +618,7 @@ fn the_hint_selects_pixel_mode_and_reads_back() {
         GL_SOFTGL_QUALITY_PIXEL
     );
     let ctx = unsafe { &*softgl::context::current_ptr() };
-    assert_eq!(ctx.quality, softgl::context::Quality::Pixel);
+    assert_eq!(ctx.quality, softgl::quality::Quality::Pixel);
     set_quality(false);
     assert_eq!(
         integer(GL_LIGHTING_QUALITY_HINT_SOFTGL) as u32,

@@ -135,7 +135,7 @@ impl Context {
         }
         // The clear comes after every draw recorded before it.
         self.run_deferred();
-        self.raster_queue.push(RasterPrim::Clear {
+        self.draw.queue.push(RasterPrim::Clear {
             rect,
             color,
             depth,

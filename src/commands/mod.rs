@@ -3,6 +3,7 @@
 
 pub mod enable;
 pub mod framebuffer;
+pub mod immediate;
 pub mod matrix;
 pub mod misc;
 pub mod query;

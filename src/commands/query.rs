@@ -146,7 +146,7 @@ impl Context {
 
     /// The value glGet returns for GL_LIGHTING_QUALITY_HINT_SOFTGL.
     pub fn quality_hint_value(&self) -> u32 {
-        use crate::context::Quality;
+        use crate::quality::Quality;
         match self.quality {
             Quality::Reference => GL_NICEST,
             Quality::Exact => GL_DONT_CARE,

@@ -78,7 +78,7 @@ impl Context {
     }
 
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) {
-        use crate::context::Quality;
+        use crate::quality::Quality;
         let h = &mut self.hints;
         match target {
             HintTarget::PerspectiveCorrection => h.perspective_correction = mode,

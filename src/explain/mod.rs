@@ -26,11 +26,13 @@ use std::sync::OnceLock;
 
 use glam::{Vec3, Vec4};
 
-use crate::context::{Context, Quality};
+use crate::context::Context;
 use crate::framebuffer::Framebuffer;
 use crate::lighting::state::Side;
 use crate::lighting::LightingState;
+use crate::pipeline::draw::{DrawInfo, DrawObserver};
 use crate::pipeline::{ExplainSink, PrimOrigin};
+use crate::quality::Quality;
 use crate::raster::queue::{PixelWrite, RasterQueue};
 use crate::state::enums::PrimitiveMode;
 use crate::state::Viewport;
@@ -334,15 +336,34 @@ impl Explainer {
     }
 }
 
-/// What `note_draw` reads of a draw.
-pub struct DrawInfo<'a> {
-    pub mode: PrimitiveMode,
-    pub batch: &'a crate::vertex::batch::VertexBatch,
-    pub shaded: &'a crate::vertex::batch::ShadedVertices,
-    pub lighting: &'a LightingState,
-    pub flat: bool,
-    pub quality: Quality,
-    pub viewport: &'a Viewport,
+/// An explainer watching the draws of a framebuffer `height` rows high.
+pub struct Watch<'a> {
+    explainer: &'a mut Explainer,
+    height: usize,
+}
+
+impl Explainer {
+    /// The observer the draw path runs draws with in explain mode.
+    pub fn observer(&mut self, height: usize) -> Watch<'_> {
+        Watch {
+            explainer: self,
+            height,
+        }
+    }
+}
+
+impl DrawObserver for Watch<'_> {
+    fn shading(&mut self, from: usize, lighting: &LightingState) {
+        self.explainer.shading(from, lighting);
+    }
+
+    fn sink(&mut self) -> ExplainSink<'_> {
+        self.explainer.sink(self.height)
+    }
+
+    fn drawn(&mut self, draw: DrawInfo<'_>) {
+        self.explainer.note_draw(draw);
+    }
 }
 
 /// Whether two lighting states light every vertex the same (the setup cache aside).
@@ -356,28 +377,6 @@ fn same_lighting(a: &LightingState, b: &LightingState) -> bool {
 }
 
 impl Context {
-    /// Explain mode: vertices from `from` on are shaded with the lighting state as it is now.
-    pub fn explain_shading(&mut self, from: usize) {
-        if let Some(e) = self.explain.as_deref_mut() {
-            e.shading(from, &self.lighting);
-        }
-    }
-
-    /// Explain mode: records for the primitives the last draw queued near the pixel.
-    pub fn explain_draw(&mut self, mode: PrimitiveMode) {
-        if let Some(e) = self.explain.as_deref_mut() {
-            e.note_draw(DrawInfo {
-                mode,
-                batch: &self.batch,
-                shaded: &self.shaded,
-                lighting: &self.lighting,
-                flat: self.raster.shade_model == crate::state::enums::ShadeModel::Flat,
-                quality: self.quality,
-                viewport: &self.transform.viewport,
-            });
-        }
-    }
-
     /// Explain mode: frame `frame` was written (to `picture`, if it was saved): explain the
     /// pixel as it is in it.
     pub fn explain_frame(&mut self, frame: usize, picture: Option<&str>) {

@@ -161,7 +161,7 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     gl_record("glHint", Inside::Forbidden, move |ctx| {
         let t = t.clone()?;
         if pixel && t == HintTarget::LightingQuality {
-            ctx.quality = crate::context::Quality::Pixel;
+            ctx.quality = crate::quality::Quality::Pixel;
             return Ok(());
         }
         ok!(ctx.hint(t, m.clone()?))

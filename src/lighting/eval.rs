@@ -73,9 +73,9 @@ fn shade_by(
     let setup = state.setup();
     match (kernel, &setup.plan) {
         (Some(accuracy), Some(plan)) => {
-            kernel::shade_plan(plan, &setup, accuracy, eye, eye_normal, color, out)
+            kernel::shade_plan(plan, setup, accuracy, eye, eye_normal, color, out)
         }
-        _ => shade_general_setup(&setup, eye, eye_normal, color, out),
+        _ => shade_general_setup(setup, eye, eye_normal, color, out),
     }
 }
 

@@ -3,7 +3,8 @@
 //! Every change goes through a method that bumps `generation`, so the precomputed
 //! `LightingSetup` is rebuilt only after the state really changed.
 
-use std::cell::{Cell, Ref, RefCell};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, OnceLock};
 
 use glam::{DMat3, DMat4, Vec3, Vec4};
 
@@ -201,11 +202,10 @@ const COMPONENTS: [Component; 4] = [
     Component::Specular,
 ];
 
-#[derive(Clone, Debug)]
-struct CachedSetup {
-    generation: u64,
-    setup: LightingSetup,
-}
+/// Generations are drawn from one counter for the whole process, so two states that differ
+/// never carry the same generation (a glPopAttrib restores a state with the generation it
+/// had; a later change cannot give a different state that number again).
+static NEXT_GENERATION: AtomicU64 = AtomicU64::new(1);
 
 /// All lighting state. `enabled` (GL_LIGHTING) is public because the pipeline reads it per
 /// draw and it does not affect the precomputed setup; everything else changes through methods.
@@ -218,11 +218,14 @@ pub struct LightingState {
     color_material: ColorMaterial,
     /// The last current colour the core reported (what colour material tracks).
     current_color: Vec4,
-    /// Bumped by every change the setup depends on.
+    /// Renewed by every change the setup depends on (unique in the process).
     generation: u64,
-    cache: RefCell<Option<CachedSetup>>,
-    /// How many times the setup was built (diagnostics and tests of the caching).
-    builds: Cell<u64>,
+    /// The setup of this generation, built on first use. A clone shares it (and the
+    /// draws that share one cloned state share one build); a change starts a new one.
+    cache: OnceLock<Arc<LightingSetup>>,
+    /// How many times a setup was built by this state and its clones (diagnostics and tests
+    /// of the caching).
+    builds: Arc<AtomicU64>,
 }
 
 impl Default for LightingState {
@@ -235,8 +238,8 @@ impl Default for LightingState {
             color_material: ColorMaterial::default(),
             current_color: Vec4::ONE,
             generation: 0,
-            cache: RefCell::new(None),
-            builds: Cell::new(0),
+            cache: OnceLock::new(),
+            builds: Arc::new(AtomicU64::new(0)),
         }
     }
 }
@@ -450,23 +453,17 @@ impl LightingState {
 
     /// The setup for the current state, rebuilt first if the state changed since the last
     /// build (checked by generation, so it is rebuilt at most once per change).
-    pub fn setup(&self) -> Ref<'_, LightingSetup> {
-        let stale = self
-            .cache
-            .borrow()
-            .as_ref()
-            .is_none_or(|c| c.generation != self.generation);
-        if stale {
-            let setup = LightingSetup::build(self);
-            self.builds.set(self.builds.get() + 1);
-            *self.cache.borrow_mut() = Some(CachedSetup {
-                generation: self.generation,
-                setup,
-            });
-        }
-        Ref::map(self.cache.borrow(), |c| {
-            &c.as_ref().expect("built just above").setup
+    pub fn setup(&self) -> &LightingSetup {
+        self.cache.get_or_init(|| {
+            self.builds.fetch_add(1, Ordering::Relaxed);
+            Arc::new(LightingSetup::build(self))
         })
+    }
+
+    /// The colour GL_COLOR_MATERIAL copies into the material (None while it is off): the
+    /// one part of the state a change of which leaves the generation as it is.
+    pub fn tracked_color(&self) -> Option<Vec4> {
+        self.color_material_enabled().then_some(self.current_color)
     }
 
     /// How many state changes the setup has seen (for tests of the caching).
@@ -476,11 +473,12 @@ impl LightingState {
 
     /// How many times the setup has been built.
     pub fn setup_builds(&self) -> u64 {
-        self.builds.get()
+        self.builds.load(Ordering::Relaxed)
     }
 
     fn touch(&mut self) {
-        self.generation = self.generation.wrapping_add(1);
+        self.generation = NEXT_GENERATION.fetch_add(1, Ordering::Relaxed);
+        self.cache = OnceLock::new();
     }
 
     fn apply_current_color(&mut self) {
@@ -594,11 +592,11 @@ mod tests {
     #[test]
     fn setup_is_rebuilt_only_after_changes() {
         let mut s = LightingState::default();
-        drop(s.setup());
-        drop(s.setup());
+        let _ = s.setup();
+        let _ = s.setup();
         assert_eq!(s.setup_builds(), 1);
         s.on_current_color(Vec4::ZERO);
-        drop(s.setup());
+        let _ = s.setup();
         assert_eq!(s.setup_builds(), 1, "glColor does not invalidate the setup");
         s.set_light_enabled(0, true);
         assert_eq!(s.setup().lights.len(), 1);

@@ -11,17 +11,11 @@
 use std::collections::VecDeque;
 use std::mem;
 
-use crate::context::Quality;
-use crate::lighting::LightingState;
-use crate::raster::clip::UserPlanes;
 use crate::raster::queue::RasterQueue;
-use crate::state::enums::PrimitiveMode;
-use crate::state::{FragmentState, RasterState, Viewport};
-use crate::vertex::batch::{ShadedVertices, VertexBatch};
+use crate::vertex::batch::VertexBatch;
 
+use super::draw::{Draw, Scratch};
 use super::threads::{configured_threads, Pending, Workers};
-use super::transform::{transform_and_shade, DrawTransform};
-use super::{rasterize_with, PixelInputs, Projected, RasterInputs};
 
 /// Recorded vertices at which they are handed to a worker thread (below, a program's draws
 /// are processed on its own thread: a small scene gains nothing from a worker).
@@ -29,56 +23,10 @@ const HAND_OFF_VERTICES: usize = 2048;
 /// Recorded vertices at which the next draw runs them (bounds the memory held).
 pub const RUN_AT: usize = 1 << 16;
 
-/// One recorded draw: its vertices and everything its T&L and primitive setup read.
-struct PendingDraw {
-    mode: PrimitiveMode,
-    batch: VertexBatch,
-    transform: DrawTransform,
-    lighting: LightingState,
-    raster: RasterState,
-    fragment: FragmentState,
-    viewport: Viewport,
-    clip_planes: UserPlanes,
-    depth_bits: u32,
-}
-
-impl PendingDraw {
-    /// Shades the draw and queues its primitives, with scratch space of the caller's.
-    fn run(&self, shaded: &mut ShadedVertices, projected: &mut Projected, queue: &mut RasterQueue) {
-        shaded.clear();
-        let n = self.batch.len();
-        transform_and_shade(&self.transform, &self.lighting, &self.batch, 0..n, shaded);
-        let inputs = RasterInputs {
-            raster: &self.raster,
-            fragment: &self.fragment,
-            viewport: &self.viewport,
-            clip_planes: self.clip_planes,
-            affine: self.transform.quality == Quality::Fast,
-        };
-        let pixel = (self.transform.quality == Quality::Pixel && self.lighting.enabled).then_some(
-            PixelInputs {
-                lighting: &self.lighting,
-                colors: &self.batch.color,
-            },
-        );
-        rasterize_with(
-            self.mode,
-            &self.batch,
-            shaded,
-            &inputs,
-            projected,
-            queue,
-            self.depth_bits,
-            None,
-            pixel,
-        );
-    }
-}
-
 /// The draws recorded since the last run.
 #[derive(Default)]
 pub struct Deferred {
-    draws: Vec<PendingDraw>,
+    draws: Vec<Draw>,
     /// Vertices recorded since the last run, handed off or not (bounds the memory held).
     vertices: usize,
     /// Vertices in `draws`, not yet handed to a worker.
@@ -88,18 +36,9 @@ pub struct Deferred {
     /// Started on the first hand-off (never with SOFTGL_THREADS=1).
     workers: Option<Workers>,
     /// Handed-off runs of draws, oldest first: their draws back, and their primitives.
-    in_flight: VecDeque<Pending<(Vec<PendingDraw>, RasterQueue)>>,
-}
-
-/// What `record` needs from the context, borrowed.
-pub struct DrawState<'a> {
-    pub transform: DrawTransform,
-    pub lighting: &'a LightingState,
-    pub raster: &'a RasterState,
-    pub fragment: &'a FragmentState,
-    pub viewport: &'a Viewport,
-    pub clip_planes: UserPlanes,
-    pub depth_bits: u32,
+    in_flight: VecDeque<Pending<(Vec<Draw>, RasterQueue)>>,
+    /// The calling thread's working space.
+    scratch: Scratch,
 }
 
 impl Deferred {
@@ -111,26 +50,31 @@ impl Deferred {
         self.vertices
     }
 
-    /// Records a draw of `batch`, which is taken (and replaced by an empty one).
-    pub fn record(&mut self, mode: PrimitiveMode, batch: &mut VertexBatch, s: DrawState<'_>) {
-        let fresh = self.spare.pop().unwrap_or_default();
-        let batch = mem::replace(batch, fresh);
-        self.vertices += batch.len();
-        self.local_vertices += batch.len();
-        self.draws.push(PendingDraw {
-            mode,
-            batch,
-            transform: s.transform,
-            lighting: s.lighting.clone(),
-            raster: *s.raster,
-            fragment: *s.fragment,
-            viewport: *s.viewport,
-            clip_planes: s.clip_planes,
-            depth_bits: s.depth_bits,
-        });
+    /// An emptied batch for the next draw to record into (no allocation once warm).
+    pub fn fresh_batch(&mut self) -> VertexBatch {
+        self.spare.pop().unwrap_or_default()
+    }
+
+    /// Records `draw` for transform and lighting later, on a worker thread or the caller's.
+    pub fn record(&mut self, draw: Draw) {
+        self.vertices += draw.batch.len();
+        self.local_vertices += draw.batch.len();
+        self.draws.push(draw);
         if self.local_vertices >= HAND_OFF_VERTICES {
             self.hand_off();
         }
+    }
+
+    /// Runs `draw` now, after every recorded one, watched by `observer` (explain mode).
+    pub fn run_now(
+        &mut self,
+        draw: Draw,
+        queue: &mut RasterQueue,
+        observer: &mut dyn super::draw::DrawObserver,
+    ) {
+        self.run(queue);
+        draw.run(&mut self.scratch, queue, Some(observer));
+        self.recycle(vec![draw]);
     }
 
     /// Gives the recorded draws to a worker thread, which transforms, lights and assembles
@@ -151,11 +95,11 @@ impl Deferred {
         let expected = self.local_vertices + self.local_vertices / 8;
         self.local_vertices = 0;
         self.in_flight.push_back(workers.submit(move || {
-            let (mut shaded, mut projected) = Default::default();
+            let mut scratch = Scratch::default();
             let mut queue = RasterQueue::default();
             queue.reserve(expected);
             for d in &draws {
-                d.run(&mut shaded, &mut projected, &mut queue);
+                d.run(&mut scratch, &mut queue, None);
             }
             (draws, queue)
         }));
@@ -164,22 +108,21 @@ impl Deferred {
     /// Transforms, lights and assembles every recorded draw into `queue`, in order: the
     /// handed-off runs first (the calling thread helps with those not yet started), then the
     /// draws recorded since the last hand-off.
-    pub fn run(
-        &mut self,
-        queue: &mut RasterQueue,
-        shaded: &mut ShadedVertices,
-        projected: &mut Projected,
-    ) {
+    pub fn run(&mut self, queue: &mut RasterQueue) {
+        if self.is_empty() {
+            return;
+        }
         let draws = mem::take(&mut self.draws);
+        let scratch = &mut self.scratch;
         if self.in_flight.is_empty() {
             for d in &draws {
-                d.run(shaded, projected, queue);
+                d.run(scratch, queue, None);
             }
         } else {
             // The last draws come after the handed-off ones: they go to a queue of their own.
             let mut tail = RasterQueue::default();
             for d in &draws {
-                d.run(shaded, projected, &mut tail);
+                d.run(scratch, &mut tail, None);
             }
             if let Some(w) = &self.workers {
                 w.help();
@@ -197,7 +140,7 @@ impl Deferred {
     }
 
     /// Keeps the draws' batches, emptied, for the next draws.
-    fn recycle(&mut self, draws: Vec<PendingDraw>) {
+    fn recycle(&mut self, draws: Vec<Draw>) {
         self.spare.extend(draws.into_iter().map(|d| {
             let mut b = d.batch;
             b.clear();

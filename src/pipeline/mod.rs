@@ -3,6 +3,8 @@
 //! module (`transform`, `crate::lighting`, `crate::vertex::assemble`, `crate::raster`).
 
 pub mod deferred;
+pub mod draw;
+pub mod path;
 pub mod threads;
 pub mod transform;
 
@@ -102,28 +104,12 @@ pub struct PixelInputs<'a> {
     pub colors: &'a [Vec4],
 }
 
-/// Assembles `mode` over the shaded vertices and rasterizes every primitive into `fb`.
-/// With `explain`, notes where each primitive that may touch its pixel came from.
+/// Assembles `mode` over the shaded vertices and queues every primitive into `queue`. With
+/// `explain`, notes where each primitive that may touch its pixel came from; with `pixel`,
+/// filled, smooth-shaded triangles are lit per fragment (lines, points and flat shading stay
+/// per-vertex; docs/pixel-mode.md).
 #[allow(clippy::too_many_arguments)]
 pub fn rasterize(
-    mode: PrimitiveMode,
-    batch: &VertexBatch,
-    sh: &ShadedVertices,
-    inputs: &RasterInputs,
-    projected: &mut Projected,
-    queue: &mut RasterQueue,
-    depth_bits: u32,
-    explain: Option<ExplainSink<'_>>,
-) {
-    rasterize_with(
-        mode, batch, sh, inputs, projected, queue, depth_bits, explain, None,
-    );
-}
-
-/// `rasterize`, in pixel mode when `pixel` is given: filled, smooth-shaded triangles are then
-/// lit per fragment (lines, points and flat shading stay per-vertex; docs/pixel-mode.md).
-#[allow(clippy::too_many_arguments)]
-pub fn rasterize_with(
     mode: PrimitiveMode,
     batch: &VertexBatch,
     sh: &ShadedVertices,

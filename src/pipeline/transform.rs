@@ -5,15 +5,16 @@ use std::ops::Range;
 
 use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4};
 
-use crate::context::Quality;
 use crate::lighting::eval::shade_with;
 use crate::lighting::kernel::Accuracy;
 use crate::lighting::reference::shade_reference;
 use crate::lighting::LightingState;
+use crate::quality::Quality;
 use crate::state::TransformState;
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
 /// The matrices one draw needs, derived once from the stacks.
+#[derive(Clone)]
 pub struct DrawTransform {
     pub modelview: Mat4,
     pub mvp: Mat4,

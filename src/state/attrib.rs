@@ -3,10 +3,11 @@
 //! for client state. Which state belongs to which group follows the "attribute" column of
 //! the spec's state tables (6.5–6.28); groups softgl has no state for save nothing.
 
-use crate::context::{Context, Quality};
+use crate::context::Context;
 use crate::error::{ErrorKind, GlError, GlResult};
 use crate::gl::*;
 use crate::lighting::LightingState;
+use crate::quality::Quality;
 use crate::state::arrays::ClientArrays;
 use crate::state::enums::{Capability, MatrixMode, ShadeModel, MAX_CLIP_PLANES, MAX_LIGHTS};
 use crate::state::get::GetValue;

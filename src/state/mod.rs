@@ -135,7 +135,7 @@ impl LineStipple {
 }
 
 /// Polygon, line and point rasterization state (tables 6.9–6.11).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RasterState {
     pub cull_enabled: bool,
     pub cull_face: Face,

@@ -222,12 +222,12 @@ impl Context {
             return;
         };
         let c = self.current;
-        self.batch.clear();
+        self.draw.begin();
         for (i, &p) in position.iter().enumerate() {
             let normal = v.normal.as_ref().map_or(c.normal, |n| n[i]);
             let color = v.color.as_ref().map_or(c.color, |col| col[i]);
             let edge = v.edge.as_ref().map_or(c.edge_flag, |e| e[i]);
-            self.batch.push(p, normal, color, edge);
+            self.draw.batch.push(p, normal, color, edge);
         }
         self.draw_batch(mode);
     }

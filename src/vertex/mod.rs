@@ -1,6 +1,5 @@
-//! Vertices before rasterization: the batch format, immediate-mode recording, assembly.
+//! Vertices before transformation: the batch format, vertex-array fetch, primitive assembly.
 
 pub mod assemble;
 pub mod batch;
 pub mod fetch;
-pub mod immediate;

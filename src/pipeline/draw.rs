@@ -1,0 +1,232 @@
+//! One draw and the one path it takes. Every draw — glEnd, glDrawArrays, glDrawElements,
+//! glRect, GLU and GLUT shapes — becomes a `Draw`: its vertices (`VertexBatch`) and the
+//! `DrawSnapshot` of the state it is drawn with. `Draw::run` takes it through transform →
+//! lighting → primitive assembly → clipping → the raster queue, on whichever thread runs
+//! it (`pipeline::deferred` decides). Explain mode watches a draw through `DrawObserver`;
+//! pixel mode is a variant chosen from the snapshot's quality. Nothing else draws.
+
+use std::sync::Arc;
+
+use glam::DMat4;
+
+use crate::lighting::LightingState;
+use crate::quality::Quality;
+use crate::raster::clip::UserPlanes;
+use crate::raster::queue::RasterQueue;
+use crate::state::enums::{PrimitiveMode, ShadeModel};
+use crate::state::{FragmentState, RasterState, TransformState, Viewport};
+use crate::vertex::batch::{ShadedVertices, VertexBatch};
+
+use super::transform::{transform_and_shade, DrawTransform};
+use super::{rasterize, ExplainSink, PixelInputs, Projected, RasterInputs};
+
+/// Everything a draw reads of the GL state, immutable. One is built per state change and
+/// shared by `Arc` between all the draws recorded until the state changes again (the
+/// context keeps the last one and asks `serves` before building another).
+pub struct DrawSnapshot {
+    pub transform: DrawTransform,
+    /// The lighting state with its set-up built once (`LightingState::setup`), shared by
+    /// every draw of this snapshot and every thread that runs them.
+    pub lighting: Arc<LightingState>,
+    pub raster: RasterState,
+    pub fragment: FragmentState,
+    pub viewport: Viewport,
+    /// The enabled user clip planes, in clip coordinates.
+    pub clip_planes: UserPlanes,
+    pub depth_bits: u32,
+    /// What the transform was derived from (to tell whether it still serves).
+    modelview: DMat4,
+    projection: DMat4,
+    normalize: bool,
+    rescale_normal: bool,
+}
+
+/// The state a snapshot is made from, borrowed from the context at the draw.
+pub struct SnapshotInputs<'a> {
+    pub transform: &'a TransformState,
+    pub quality: Quality,
+    pub lighting: &'a LightingState,
+    pub raster: RasterState,
+    pub fragment: FragmentState,
+    pub clip_planes: UserPlanes,
+    pub depth_bits: u32,
+}
+
+impl DrawSnapshot {
+    /// A snapshot of `s`, reusing what `previous` holds where it is still valid (the
+    /// lighting state and its set-up, the derived matrices).
+    pub fn build(s: &SnapshotInputs<'_>, previous: Option<&DrawSnapshot>) -> DrawSnapshot {
+        let lighting = match previous {
+            Some(p) if same_lighting(&p.lighting, s.lighting) => Arc::clone(&p.lighting),
+            _ => {
+                // Built here, once, so every clone (and every draw and thread) shares it.
+                let _ = s.lighting.setup();
+                Arc::new(s.lighting.clone())
+            }
+        };
+        let t = s.transform;
+        let transform = match previous {
+            Some(p) if p.same_matrices(t) => p.transform.clone(),
+            _ => DrawTransform::new(t),
+        }
+        .with_quality(s.quality)
+        .with_fog(s.fragment.fog.enabled);
+        DrawSnapshot {
+            transform,
+            lighting,
+            raster: s.raster,
+            fragment: s.fragment,
+            viewport: t.viewport,
+            clip_planes: s.clip_planes,
+            depth_bits: s.depth_bits,
+            modelview: *t.modelview(),
+            projection: *t.projection.top(),
+            normalize: t.normalize,
+            rescale_normal: t.rescale_normal,
+        }
+    }
+
+    /// Whether a draw with state `s` may use this snapshot as it is.
+    pub fn serves(&self, s: &SnapshotInputs<'_>) -> bool {
+        self.same_matrices(s.transform)
+            && self.transform.quality == s.quality
+            && self.viewport == s.transform.viewport
+            && same_lighting(&self.lighting, s.lighting)
+            && self.raster == s.raster
+            && self.fragment == s.fragment
+            && self.clip_planes == s.clip_planes
+            && self.depth_bits == s.depth_bits
+    }
+
+    fn same_matrices(&self, t: &TransformState) -> bool {
+        self.modelview == *t.modelview()
+            && self.projection == *t.projection.top()
+            && self.normalize == t.normalize
+            && self.rescale_normal == t.rescale_normal
+    }
+}
+
+/// Whether `snapshot` lights every vertex as `now` does: the same generation (every change
+/// the set-up depends on renews it), GL_LIGHTING, and the colour that colour material
+/// tracks (which glColor changes without a new generation).
+fn same_lighting(snapshot: &LightingState, now: &LightingState) -> bool {
+    snapshot.generation() == now.generation()
+        && snapshot.enabled == now.enabled
+        && snapshot.tracked_color() == now.tracked_color()
+}
+
+/// Vertices `..end` of a draw were specified before a glMaterial inside glBegin/glEnd (or
+/// the one before): they are lit with `lighting`, the state of their time (section 2.6.3).
+pub struct LitSegment {
+    pub end: usize,
+    pub lighting: Arc<LightingState>,
+}
+
+/// A draw: vertices, how they are assembled, and the state they are drawn with.
+pub struct Draw {
+    pub mode: PrimitiveMode,
+    pub batch: VertexBatch,
+    pub snapshot: Arc<DrawSnapshot>,
+    /// Leading parts lit with an earlier lighting state, in order; the vertices after the
+    /// last one are lit with the snapshot's.
+    pub segments: Vec<LitSegment>,
+}
+
+/// Per-thread working space of `Draw::run`, reused from draw to draw.
+#[derive(Default)]
+pub struct Scratch {
+    pub shaded: ShadedVertices,
+    pub projected: Projected,
+}
+
+/// What a draw reports to its observer once it is queued (explain mode).
+pub struct DrawInfo<'a> {
+    pub mode: PrimitiveMode,
+    pub batch: &'a VertexBatch,
+    pub shaded: &'a ShadedVertices,
+    pub lighting: &'a LightingState,
+    pub flat: bool,
+    pub quality: Quality,
+    pub viewport: &'a Viewport,
+}
+
+/// Watches draws as they run (explain mode, `crate::explain`): which lighting state each
+/// range of vertices is lit with, the primitives that may touch a pixel, the shaded draw.
+pub trait DrawObserver {
+    /// Vertices from `from` on are lit with `lighting`.
+    fn shading(&mut self, from: usize, lighting: &LightingState);
+    /// Where the draw notes the primitives that may touch the watched pixel.
+    fn sink(&mut self) -> ExplainSink<'_>;
+    /// The draw has been queued.
+    fn drawn(&mut self, draw: DrawInfo<'_>);
+}
+
+impl Draw {
+    /// Transforms, lights and assembles the draw, appending its primitives to `queue`.
+    pub fn run(
+        &self,
+        scratch: &mut Scratch,
+        queue: &mut RasterQueue,
+        mut observer: Option<&mut dyn DrawObserver>,
+    ) {
+        let s = &*self.snapshot;
+        let shaded = &mut scratch.shaded;
+        shaded.clear();
+        let n = self.batch.len();
+        let mut from = 0;
+        let last = LitSegment {
+            end: n,
+            lighting: Arc::clone(&s.lighting),
+        };
+        for seg in self.segments.iter().chain(std::iter::once(&last)) {
+            let to = seg.end.min(n);
+            if from < to {
+                if let Some(o) = observer.as_deref_mut() {
+                    o.shading(from, &seg.lighting);
+                }
+                transform_and_shade(&s.transform, &seg.lighting, &self.batch, from..to, shaded);
+                from = to;
+            }
+        }
+        let inputs = RasterInputs {
+            raster: &s.raster,
+            fragment: &s.fragment,
+            viewport: &s.viewport,
+            clip_planes: s.clip_planes,
+            affine: s.transform.quality == Quality::Fast,
+        };
+        // Pixel mode lights filled triangles per fragment with one lighting state: not a
+        // draw whose material changed between glBegin and glEnd (lit per vertex then).
+        let pixel = (s.transform.quality == Quality::Pixel
+            && s.lighting.enabled
+            && self.segments.is_empty()
+            && observer.is_none())
+        .then_some(PixelInputs {
+            lighting: &s.lighting,
+            colors: &self.batch.color,
+        });
+        let sink = observer.as_deref_mut().map(|o| o.sink());
+        rasterize(
+            self.mode,
+            &self.batch,
+            shaded,
+            &inputs,
+            &mut scratch.projected,
+            queue,
+            s.depth_bits,
+            sink,
+            pixel,
+        );
+        if let Some(o) = observer {
+            o.drawn(DrawInfo {
+                mode: self.mode,
+                batch: &self.batch,
+                shaded,
+                lighting: &s.lighting,
+                flat: s.raster.shade_model == ShadeModel::Flat,
+                quality: s.transform.quality,
+                viewport: &s.viewport,
+            });
+        }
+    }
+}

@@ -1,0 +1,94 @@
+//! The drawing machinery of one context — no GL state lives here: the vertices being
+//! recorded, the draws recorded and not yet run (`deferred`), the primitives queued and not
+//! yet rasterized (`queue`), and the last state snapshot (reused while the state stays).
+
+use std::sync::Arc;
+
+use crate::lighting::LightingState;
+use crate::raster::queue::{RasterQueue, FLUSH_AT};
+use crate::state::enums::PrimitiveMode;
+use crate::vertex::batch::VertexBatch;
+
+use super::deferred::{Deferred, RUN_AT};
+use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs};
+
+#[derive(Default)]
+pub struct DrawPath {
+    /// Vertices of the draw being specified (glBegin/glEnd) or fetched (vertex arrays).
+    pub batch: VertexBatch,
+    /// Parts of `batch` lit before a glMaterial inside glBegin/glEnd.
+    pub segments: Vec<LitSegment>,
+    /// Draws recorded but not yet transformed and lit.
+    pub deferred: Deferred,
+    /// Primitives drawn but not yet rasterized.
+    pub queue: RasterQueue,
+    snapshot: Option<Arc<DrawSnapshot>>,
+}
+
+impl DrawPath {
+    /// The snapshot of state `s`: the last one while it still serves, a new one otherwise.
+    pub fn snapshot(&mut self, s: &SnapshotInputs<'_>) -> Arc<DrawSnapshot> {
+        match &self.snapshot {
+            Some(last) if last.serves(s) => Arc::clone(last),
+            last => {
+                let new = Arc::new(DrawSnapshot::build(s, last.as_deref()));
+                self.snapshot = Some(Arc::clone(&new));
+                new
+            }
+        }
+    }
+
+    /// Starts recording a new draw.
+    pub fn begin(&mut self) {
+        self.batch.clear();
+        self.segments.clear();
+    }
+
+    /// The vertices recorded so far are lit with `lighting` (a glMaterial inside glBegin/glEnd
+    /// is about to change it).
+    pub fn end_segment(&mut self, lighting: &LightingState) {
+        let end = self.batch.len();
+        if self.segments.last().map_or(0, |s| s.end) < end {
+            let _ = lighting.setup();
+            self.segments.push(LitSegment {
+                end,
+                lighting: Arc::new(lighting.clone()),
+            });
+        }
+    }
+
+    /// Draws the recorded batch as `mode` with `snapshot`: recorded for later, or — with an
+    /// observer (explain mode) — run at once, after everything recorded before it.
+    /// Returns whether the queue is long enough that the caller should rasterize it now.
+    pub fn submit(
+        &mut self,
+        mode: PrimitiveMode,
+        snapshot: Arc<DrawSnapshot>,
+        observer: Option<&mut dyn DrawObserver>,
+    ) -> bool {
+        let fresh = self.deferred.fresh_batch();
+        let draw = Draw {
+            mode,
+            batch: std::mem::replace(&mut self.batch, fresh),
+            snapshot,
+            segments: std::mem::take(&mut self.segments),
+        };
+        match observer {
+            Some(o) => self.deferred.run_now(draw, &mut self.queue, o),
+            None => {
+                self.deferred.record(draw);
+                if self.deferred.vertices() < RUN_AT {
+                    return false;
+                }
+                self.deferred.run(&mut self.queue);
+            }
+        }
+        self.queue.len() >= FLUSH_AT
+    }
+
+    /// Transforms, lights and queues the recorded draws (before anything that must come after
+    /// them in the raster queue, such as a glClear).
+    pub fn run_deferred(&mut self) {
+        self.deferred.run(&mut self.queue);
+    }
+}
