@@ -6,17 +6,21 @@
 //! ```text
 //! ffi        C entry points: decode GLenums, read pointers, catch panics, record errors
 //!  │         (ffi::entry is the one path every call takes)
-//! commands   GL commands as safe methods on Context (matrix, enable, query, framebuffer, …)
-//! context    all GL state of one context (state::*), the current-context pointer
-//! vertex     immediate-mode recording into a VertexBatch; primitive assembly
-//! pipeline   deferred draws, T&L on worker threads (pipeline::threads): transform (eye/clip
-//!            positions, normals) → lighting::shade → primitives for the raster queue
+//! commands   GL commands as safe methods on Context (matrix, enable, query, glBegin/glEnd …)
+//! context    all GL state of one context (state::*, lighting::LightingState), the
+//!            drawing machinery beside it (pipeline::path::DrawPath), the current pointer
+//! vertex     the per-vertex input batch, vertex-array fetch, primitive assembly
+//! pipeline   one draw path: a Draw (batch + Arc<DrawSnapshot> of the state, built once
+//!            per state change) runs through Draw::run — transform (eye/clip positions,
+//!            normals) → lighting → assembly → clipping → raster queue; deferred on worker
+//!            threads (pipeline::deferred, pipeline::threads) or at once for an observer
 //! lighting   the lighting equation of section 2.14: a specialized lane kernel, the general
 //!            path, per-fragment lighting for `pixel`, and the f64 oracle (`reference`)
 //! raster     clipping, viewport, triangles/lines/points, per-fragment operations
 //! framebuffer colour (the caller's memory for OSMesa) and depth buffers
 //! output     PNG / PPM pictures of the colour buffer
-//! explain    `softgl run --explain X,Y`: which primitive wrote a pixel, and its lighting terms
+//! explain    `softgl run --explain X,Y`: a DrawObserver noting which primitive wrote a pixel
+//! quality    the speed/accuracy modes every stage reads (ground floor)
 //! ```
 //!
 //! On top of GL, as C libraries too (libGLU.so.1, libglut.so.3 are the same library):
@@ -26,6 +30,28 @@
 //! glut       headless GLUT: offscreen windows, the scripted main loop, freeglut's shapes
 //! tools      the `softgl` command (build and run a program, contact sheets, libdir)
 //! ```
+//!
+//! How a new stage joins the draw path (texturing, fog coordinates, stencil, logic op …):
+//!
+//! 1. **Its GL state** goes in `state/` (or a folder of its own, like `lighting/`), as typed
+//!    values decoded at the C boundary, with its glGet, glPushAttrib bit and display-list
+//!    recording beside the others; the commands that set it in `commands/`.
+//! 2. **What a draw reads of it** joins `pipeline::draw::DrawSnapshot` (`build` copies or
+//!    Arc-shares it, `serves` compares it): built once per state change, never per vertex.
+//! 3. **A per-vertex attribute** (texture coordinates, fog coordinate, secondary colour) is
+//!    one more column of `vertex::batch::VertexBatch` (filled by `commands::immediate` from
+//!    the current value and by `vertex::fetch` from its array) and, once transformed, of
+//!    `ShadedVertices` (`pipeline::transform`); a draw whose snapshot does not use it leaves
+//!    the column empty, so it costs nothing there.
+//! 4. **A per-fragment input** interpolated across a primitive travels the way pixel mode's
+//!    eye position and normal do (`raster::phong`): a `Clippable` vertex type wrapping
+//!    `ClipVertex` (cut by the same clipper), a side table of the raster queue indexed from
+//!    the queued primitive, and a rasterizer variant sharing `raster::triangle`'s coverage,
+//!    snapping and plane helpers — primitives that don't need it keep the fast paths.
+//! 5. **A per-fragment operation** joins `raster::fragment::FragmentOps` in the spec's order
+//!    (chapter 4: scissor, alpha, stencil, depth, blend, logic op, masks), configured from
+//!    `FragmentState` by `set_state`, and turns the fast span path off while it is enabled
+//!    (`fast_spans`) unless it has a span form of its own.
 
 // `!(x > 0.0)` is how softgl says "not positive, or NaN": deliberate, so allowed.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
