@@ -49,5 +49,6 @@ pub mod output;
 pub mod pipeline;
 pub mod raster;
 pub mod state;
+pub mod texture;
 pub mod tools;
 pub mod vertex;

@@ -1,0 +1,113 @@
+//! One texture image (a mipmap level, or a cube face's level): its texels at 8 bits per
+//! component in the (R, G, B, A) layout the environment reads (`BaseFormat::texel_from_rgba`),
+//! border included.
+
+use super::format::BaseFormat;
+
+/// A texel as stored: R, G, B, A bytes after Table 3.15's mapping.
+pub type Texel = [u8; 4];
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexImage {
+    /// Sizes without the border (ws, hs, ds of section 3.8.8); 0 for an empty image (which
+    /// makes its texture incomplete).
+    pub width: usize,
+    pub height: usize,
+    pub depth: usize,
+    /// 0 or 1.
+    pub border: usize,
+    /// The internalformat argument as given (GL_TEXTURE_INTERNAL_FORMAT).
+    pub internal_format: i32,
+    pub base: BaseFormat,
+    /// (width + 2b) × (height + 2b) × (depth + 2b) texels (only the dimensions the target
+    /// has carry a border), row by row from the bottom, the border's first.
+    texels: Vec<Texel>,
+    /// Stored sizes with the border.
+    full: [usize; 3],
+}
+
+/// Rounds a [0, 1] component to its byte.
+#[inline]
+pub fn to_byte(c: f32) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+impl TexImage {
+    /// An image from RGBA groups in [0, 1], `full` = sizes including the border of the
+    /// dimensions that have one (`dims` of them: 1, 2 or 3).
+    pub fn from_rgba(
+        full: [usize; 3],
+        dims: usize,
+        border: usize,
+        internal_format: i32,
+        base: BaseFormat,
+        rgba: &[[f32; 4]],
+    ) -> TexImage {
+        let n = full[0] * full[1] * full[2];
+        let texels = (0..n)
+            .map(|i| {
+                let c = rgba.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+                base.texel_from_rgba(c.map(to_byte), 0, 255)
+            })
+            .collect();
+        let inner = |k: usize| {
+            if k < dims {
+                full[k].saturating_sub(2 * border)
+            } else {
+                1
+            }
+        };
+        TexImage {
+            width: inner(0),
+            height: inner(1),
+            depth: inner(2),
+            border,
+            internal_format,
+            base,
+            texels,
+            full,
+        }
+    }
+
+    pub fn full_size(&self) -> [usize; 3] {
+        self.full
+    }
+
+    /// The texel at (i, j, k) of section 3.8.8's indexing, where −b … ws + b − 1 are valid
+    /// (the border is at −1 and ws). Out-of-range indices are clamped: callers index only
+    /// inside, this keeps a bug from reading outside the allocation.
+    #[inline]
+    pub fn texel(&self, i: i64, j: i64, k: i64) -> Texel {
+        let [fw, fh, fd] = self.full;
+        if self.texels.is_empty() {
+            return [0, 0, 0, 255];
+        }
+        let b = self.border as i64;
+        let ix = (i + if fw > self.width { b } else { 0 }).clamp(0, fw as i64 - 1) as usize;
+        let jy = (j + if fh > self.height { b } else { 0 }).clamp(0, fh as i64 - 1) as usize;
+        let kz = (k + if fd > self.depth { b } else { 0 }).clamp(0, fd as i64 - 1) as usize;
+        self.texels[(kz * fh + jy) * fw + ix]
+    }
+
+    /// Replaces the texels of a sub-region given in stored coordinates (border at 0).
+    pub fn write_region(&mut self, origin: [usize; 3], size: [usize; 3], rgba: &[[f32; 4]]) {
+        let [fw, fh, _] = self.full;
+        let mut n = 0;
+        for z in 0..size[2] {
+            for y in 0..size[1] {
+                for x in 0..size[0] {
+                    let at = ((origin[2] + z) * fh + origin[1] + y) * fw + origin[0] + x;
+                    if let (Some(t), Some(c)) = (self.texels.get_mut(at), rgba.get(n)) {
+                        *t = self.base.texel_from_rgba(c.map(to_byte), 0, 255);
+                    }
+                    n += 1;
+                }
+            }
+        }
+    }
+
+    /// Every stored texel as RGBA in [0, 1], border included (glGetTexImage reads them).
+    pub fn texels(&self) -> &[Texel] {
+        &self.texels
+    }
+}

@@ -1,0 +1,277 @@
+//! Sampling a complete texture (sections 3.8.8–3.8.9): level of detail, the min/mag switch,
+//! mipmap level selection, the wrap modes with border texels and the border colour, NEAREST
+//! and LINEAR filtering in 1, 2 and 3 dimensions, and cube map face selection (Table 3.21).
+//!
+//! Robustness: NaN coordinates sample as 0 and ±∞ as ±10^30 (so CLAMP modes give the edge);
+//! a NaN λ is taken as 0. Every texel index is wrapped or clamped into the image before it is
+//! read, and `TexImage::texel` clamps again, so no coordinate or LOD indexes out of range.
+
+use std::sync::Arc;
+
+use super::format::BaseFormat;
+use super::image::TexImage;
+use super::object::Target;
+use super::params::{MagFilter, MinFilter, TexParams, Wrap, MAX_LOD_BIAS};
+
+/// A complete texture as a unit samples it: levels base … q of each face, its parameters.
+#[derive(Clone, Debug)]
+pub struct CompleteTexture {
+    pub target: Target,
+    pub base: BaseFormat,
+    /// faces × `level_count` images, base level first.
+    levels: Vec<Arc<TexImage>>,
+    level_count: usize,
+    pub params: TexParams,
+    /// The border colour as the texture's format reads it (Table 3.15).
+    border: [f32; 4],
+    /// The min/mag switch point c (section 3.8.9).
+    c: f32,
+}
+
+/// Section 3.8.9: c = 0.5 when the magnification filter is LINEAR and the minification one
+/// NEAREST_MIPMAP_NEAREST or LINEAR_MIPMAP_NEAREST, else 0.
+pub fn switch_point(min: MinFilter, mag: MagFilter) -> f32 {
+    let nearest_mip = matches!(
+        min,
+        MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest
+    );
+    if mag == MagFilter::Linear && nearest_mip {
+        0.5
+    } else {
+        0.0
+    }
+}
+
+/// λ_base of section 3.8.8: log2 ρ with ρ = max(‖∂(u,v,w)/∂x‖, ‖∂(u,v,w)/∂y‖), where
+/// (u, v, w) = (s, t, r) × the base level's (width, height, depth) and the derivatives are
+/// those of the (q-divided) coordinates in window space. `size` holds 0 for the dimensions
+/// the target lacks. This is the spec's exact ρ, not one of the approximations it allows.
+pub fn lambda(d_dx: [f32; 3], d_dy: [f32; 3], size: [f32; 3]) -> f32 {
+    let len = |d: [f32; 3]| {
+        let (u, v, w) = (d[0] * size[0], d[1] * size[1], d[2] * size[2]);
+        (u * u + v * v + w * w).sqrt()
+    };
+    len(d_dx).max(len(d_dy)).log2()
+}
+
+/// A coordinate made finite (see the module comment).
+#[inline]
+fn finite(s: f32) -> f32 {
+    if s.is_nan() {
+        0.0
+    } else {
+        s.clamp(-1e30, 1e30)
+    }
+}
+
+/// The coordinate reduced before it is scaled to texels. Reductions that keep the texel
+/// indices and weights the spec's formulas give, but keep u small where f32 is exact:
+/// REPEAT keeps the fraction (the integer part is ignored), MIRRORED_REPEAT is 1.4's
+/// mirror(s) (frac s for even ⌊s⌋, 1 − frac s for odd), then clamped to the edge; the
+/// clamps clamp (CLAMP to [0, 1] as the spec says; the others to [−1, 2], which changes no
+/// clamped index).
+#[inline]
+fn reduce(s: f32, wrap: Wrap) -> f32 {
+    let s = finite(s);
+    match wrap {
+        Wrap::Repeat => s - s.floor(),
+        Wrap::MirroredRepeat => {
+            let m = s - 2.0 * (s * 0.5).floor();
+            if m > 1.0 {
+                2.0 - m
+            } else {
+                m
+            }
+        }
+        Wrap::Clamp => s.clamp(0.0, 1.0),
+        Wrap::ClampToEdge | Wrap::ClampToBorder => s.clamp(-1.0, 2.0),
+    }
+}
+
+/// The wrapped texel index (section 3.8.8; −1 and `size` are border texels).
+#[inline]
+fn wrap_index(i: i64, size: i64, wrap: Wrap, linear: bool) -> i64 {
+    match wrap {
+        Wrap::Repeat => i.rem_euclid(size),
+        Wrap::MirroredRepeat | Wrap::ClampToEdge => i.clamp(0, size - 1),
+        Wrap::ClampToBorder => i.clamp(-1, size),
+        // CLAMP: the coordinate is in [0, 1]; LINEAR reaches the border at the edges.
+        Wrap::Clamp if linear => i.clamp(-1, size),
+        Wrap::Clamp => i.clamp(0, size - 1),
+    }
+}
+
+#[inline]
+fn unorm(t: [u8; 4]) -> [f32; 4] {
+    t.map(|c| c as f32 / 255.0)
+}
+
+impl CompleteTexture {
+    pub fn new(
+        target: Target,
+        levels: Vec<Arc<TexImage>>,
+        level_count: usize,
+        params: TexParams,
+    ) -> Self {
+        let base = levels[0].base;
+        CompleteTexture {
+            target,
+            base,
+            border: base.texel_from_rgba(params.border_color, 0.0, 1.0),
+            c: switch_point(params.min_filter, params.mag_filter),
+            levels,
+            level_count,
+            params,
+        }
+    }
+
+    /// The base level's (width, height, depth) for `lambda`, 0 for missing dimensions.
+    pub fn size(&self) -> [f32; 3] {
+        let b = &self.levels[0];
+        let dims = self.target.dims();
+        let s = [b.width, b.height, b.depth];
+        std::array::from_fn(|k| if k < dims { s[k] as f32 } else { 0.0 })
+    }
+
+    pub fn level_count(&self) -> usize {
+        self.level_count
+    }
+
+    /// Level `base + d` of `face`.
+    pub fn level(&self, face: usize, d: usize) -> &TexImage {
+        &self.levels[face * self.level_count + d.min(self.level_count - 1)]
+    }
+
+    /// The border colour in the texture's format (Table 3.15).
+    pub fn border(&self) -> [f32; 4] {
+        self.border
+    }
+
+    /// The texture colour (Rt, Gt, Bt, At) at (s, t, r, q) for λ_base = `lambda`, with the
+    /// unit's TEXTURE_LOD_BIAS `unit_bias` (section 3.8.8's λ').
+    pub fn sample(&self, coord: [f32; 4], lambda: f32, unit_bias: f32) -> [f32; 4] {
+        let [s, t, r, q] = coord;
+        let (s, t, r) = (s / q, t / q, r / q);
+        let p = &self.params;
+        let bias = (p.lod_bias + unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
+        let lambda = if lambda.is_nan() { 0.0 } else { lambda };
+        let l = (lambda + bias).max(p.min_lod).min(p.max_lod);
+        let l = if l.is_nan() { 0.0 } else { l };
+        let (face, st) = if self.target == Target::CubeMap {
+            let (f, s, t) = cube_face(s, t, r);
+            (f, [s, t, 0.0])
+        } else {
+            (0, [s, t, r])
+        };
+        let n = self.level_count;
+        let level = |d: usize| &*self.levels[face * n + d.min(n - 1)];
+        if l <= self.c {
+            return self.filter(level(0), p.mag_filter == MagFilter::Linear, st);
+        }
+        let top = (n - 1) as f32;
+        match p.min_filter {
+            MinFilter::Nearest => self.filter(level(0), false, st),
+            MinFilter::Linear => self.filter(level(0), true, st),
+            MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => {
+                let linear = p.min_filter == MinFilter::LinearMipmapNearest;
+                // d = b for λ ≤ ½, b + ⌈λ + ½⌉ − 1 up to q.
+                let d = if l <= 0.5 {
+                    0
+                } else {
+                    ((l + 0.5).ceil() - 1.0).min(top) as usize
+                };
+                self.filter(level(d), linear, st)
+            }
+            MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => {
+                let linear = p.min_filter == MinFilter::LinearMipmapLinear;
+                if l >= top {
+                    return self.filter(level(n - 1), linear, st);
+                }
+                let d1 = l.floor();
+                let f = l - d1;
+                let a = self.filter(level(d1 as usize), linear, st);
+                let b = self.filter(level(d1 as usize + 1), linear, st);
+                std::array::from_fn(|k| (1.0 - f) * a[k] + f * b[k])
+            }
+        }
+    }
+
+    /// The texel (i, j, k) of `img` after wrapping: the image's texel, its border texel, or
+    /// the border colour for an index outside a borderless image.
+    #[inline]
+    fn fetch(&self, img: &TexImage, idx: [i64; 3], size: [i64; 3]) -> [f32; 4] {
+        let dims = self.target.dims();
+        let outside = (0..dims).any(|k| idx[k] < 0 || idx[k] >= size[k]);
+        if outside && img.border == 0 {
+            self.border
+        } else {
+            unorm(img.texel(idx[0], idx[1], idx[2]))
+        }
+    }
+
+    /// NEAREST or LINEAR filtering of one image at the reduced coordinates.
+    fn filter(&self, img: &TexImage, linear: bool, st: [f32; 3]) -> [f32; 4] {
+        let dims = self.target.dims();
+        let p = &self.params;
+        let size = [img.width as i64, img.height as i64, img.depth as i64];
+        let mut i0 = [0i64; 3];
+        let mut i1 = [0i64; 3];
+        let mut w = [0f32; 3];
+        for k in 0..dims {
+            let u = reduce(st[k], p.wrap[k]) * size[k] as f32;
+            if linear {
+                let x = u - 0.5;
+                let f = x.floor();
+                w[k] = x - f;
+                i0[k] = wrap_index(f as i64, size[k], p.wrap[k], true);
+                i1[k] = wrap_index(f as i64 + 1, size[k], p.wrap[k], true);
+            } else {
+                i0[k] = wrap_index(u.floor() as i64, size[k], p.wrap[k], false);
+            }
+        }
+        if !linear {
+            return self.fetch(img, i0, size);
+        }
+        let mut out = [0f32; 4];
+        // 2, 4 or 8 texels weighted by the products of (1 − α or α) per dimension.
+        for corner in 0..1usize << dims {
+            let mut idx = [0i64; 3];
+            let mut weight = 1.0;
+            for k in 0..dims {
+                let hi = corner >> k & 1 == 1;
+                idx[k] = if hi { i1[k] } else { i0[k] };
+                weight *= if hi { w[k] } else { 1.0 - w[k] };
+            }
+            let t = self.fetch(img, idx, size);
+            for c in 0..4 {
+                out[c] += weight * t[c];
+            }
+        }
+        out
+    }
+}
+
+/// Table 3.21: the face (0 … 5 = +X, −X, +Y, −Y, +Z, −Z) a direction selects and its (s, t).
+/// Ties go to X, then Y. A zero or NaN direction picks a face and samples its (0, 0) corner
+/// region (its s, t are NaN, read as 0).
+pub fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32) {
+    let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+    let (face, sc, tc, ma) = if ax >= ay && ax >= az {
+        if rx >= 0.0 {
+            (0, -rz, -ry, ax)
+        } else {
+            (1, rz, -ry, ax)
+        }
+    } else if ay >= az {
+        if ry >= 0.0 {
+            (2, rx, rz, ay)
+        } else {
+            (3, rx, -rz, ay)
+        }
+    } else if rz >= 0.0 {
+        (4, rx, -ry, az)
+    } else {
+        (5, -rx, -ry, az)
+    };
+    (face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0))
+}
