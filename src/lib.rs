@@ -76,5 +76,6 @@ pub mod pipeline;
 pub mod quality;
 pub mod raster;
 pub mod state;
+pub mod texture;
 pub mod tools;
 pub mod vertex;
