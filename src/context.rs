@@ -33,6 +33,8 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     /// Inside glBegin/glEnd: the mode and progress.
     pub immediate: Option<Immediate>,
+    /// Texture units, objects and environments (section 3.8).
+    pub texture: crate::texture::TextureState,
     /// The drawing machinery: recording, recorded draws, the raster queue (no GL state).
     pub draw: DrawPath,
     /// Whether the viewport has been set by the first OSMesaMakeCurrent (GL sets it then).
@@ -69,6 +71,7 @@ impl Context {
             quality: Quality::from_env().unwrap_or_default(),
             framebuffer: Framebuffer::default(),
             immediate: None,
+            texture: Default::default(),
             draw: DrawPath::default(),
             viewport_initialized: false,
             arrays: ClientArrays::default(),

@@ -12,13 +12,14 @@ use crate::error::{GlError, GlResult};
 use crate::pipeline::draw::{DrawSnapshot, SnapshotInputs};
 use crate::pipeline::transform::DrawTransform;
 use crate::state::enums::PrimitiveMode;
+use crate::vertex::batch::TexCoords;
 
 impl Context {
     pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
         if self.in_begin_end() {
             return Err(GlError::invalid_operation("glBegin inside glBegin/glEnd"));
         }
-        self.draw.begin();
+        self.draw.begin(self.texture.any_enabled());
         self.immediate = Some(Immediate { mode });
         Ok(())
     }
@@ -40,6 +41,10 @@ impl Context {
             self.draw
                 .batch
                 .push(position, c.normal, c.color, c.edge_flag);
+            if self.draw.textured {
+                let tex = self.current_tex_coords();
+                self.draw.batch.tex.push(tex);
+            }
         }
     }
 
@@ -84,6 +89,18 @@ impl Context {
         }
     }
 
+    /// The current texture coordinates of every unit.
+    pub fn current_tex_coords(&self) -> TexCoords {
+        let above = &self.texture.current_coords_above_0;
+        std::array::from_fn(|u| {
+            if u == 0 {
+                self.current.tex_coord
+            } else {
+                above[u - 1]
+            }
+        })
+    }
+
     /// The state snapshot a draw now takes (the last one again while nothing changed).
     pub fn draw_snapshot(&mut self) -> Arc<DrawSnapshot> {
         let inputs = SnapshotInputs {
@@ -100,6 +117,7 @@ impl Context {
             },
             clip_planes: self.user_clip_planes(),
             depth_bits: self.framebuffer.depth.as_ref().map_or(24, |d| d.bits),
+            texture: &self.texture,
         };
         self.draw.snapshot(&inputs)
     }

@@ -15,10 +15,12 @@ use crate::raster::clip::UserPlanes;
 use crate::raster::queue::RasterQueue;
 use crate::state::enums::{PrimitiveMode, ShadeModel};
 use crate::state::{FragmentState, RasterState, TransformState, Viewport};
+use crate::texture::TextureState;
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
+use super::texcoords::DrawTexture;
 use super::transform::{transform_and_shade, DrawTransform};
-use super::{rasterize, ExplainSink, PixelInputs, Projected, RasterInputs};
+use super::{rasterize, ExplainSink, FragmentInputs, PixelInputs, Projected, RasterInputs};
 
 /// Everything a draw reads of the GL state, immutable. One is built per state change and
 /// shared by `Arc` between all the draws recorded until the state changes again (the
@@ -34,6 +36,8 @@ pub struct DrawSnapshot {
     /// The enabled user clip planes, in clip coordinates.
     pub clip_planes: UserPlanes,
     pub depth_bits: u32,
+    /// The texture units a textured draw samples (None: untextured).
+    pub texture: Option<DrawTexture>,
     /// What the transform was derived from (to tell whether it still serves).
     modelview: DMat4,
     projection: DMat4,
@@ -50,6 +54,7 @@ pub struct SnapshotInputs<'a> {
     pub fragment: FragmentState,
     pub clip_planes: UserPlanes,
     pub depth_bits: u32,
+    pub texture: &'a TextureState,
 }
 
 impl DrawSnapshot {
@@ -79,6 +84,17 @@ impl DrawSnapshot {
             viewport: t.viewport,
             clip_planes: s.clip_planes,
             depth_bits: s.depth_bits,
+            texture: s
+                .texture
+                .any_enabled()
+                .then(|| {
+                    let m = *t.texture.top();
+                    DrawTexture::new(
+                        s.texture,
+                        std::array::from_fn(|u| if u == 0 { m } else { DMat4::IDENTITY }),
+                    )
+                })
+                .flatten(),
             modelview: *t.modelview(),
             projection: *t.projection.top(),
             normalize: t.normalize,
@@ -88,7 +104,11 @@ impl DrawSnapshot {
 
     /// Whether a draw with state `s` may use this snapshot as it is.
     pub fn serves(&self, s: &SnapshotInputs<'_>) -> bool {
-        self.same_matrices(s.transform)
+        // Texture state has no generation yet: a textured draw takes a snapshot of its own
+        // (sharing the lighting and the matrices of the last one).
+        self.texture.is_none()
+            && !s.texture.any_enabled()
+            && self.same_matrices(s.transform)
             && self.transform.quality == s.quality
             && self.viewport == s.transform.viewport
             && same_lighting(&self.lighting, s.lighting)
@@ -185,6 +205,9 @@ impl Draw {
                     o.shading(from, &seg.lighting);
                 }
                 transform_and_shade(&s.transform, &seg.lighting, &self.batch, from..to, shaded);
+                if let Some(tex) = &s.texture {
+                    tex.coords(&s.transform, &self.batch, from..to, shaded);
+                }
                 from = to;
             }
         }
@@ -197,7 +220,7 @@ impl Draw {
         };
         // Pixel mode lights filled triangles per fragment with one lighting state: not a
         // draw whose material changed between glBegin and glEnd (lit per vertex then).
-        let pixel = (s.transform.quality == Quality::Pixel
+        let lighting = (s.transform.quality == Quality::Pixel
             && s.lighting.enabled
             && self.segments.is_empty()
             && observer.is_none())
@@ -205,6 +228,10 @@ impl Draw {
             lighting: &s.lighting,
             colors: &self.batch.color,
         });
+        let per_fragment = FragmentInputs {
+            lighting,
+            texture: s.texture.as_ref().map(|t| &t.units),
+        };
         let sink = observer.as_deref_mut().map(|o| o.sink());
         rasterize(
             self.mode,
@@ -215,7 +242,7 @@ impl Draw {
             queue,
             s.depth_bits,
             sink,
-            pixel,
+            per_fragment,
         );
         if let Some(o) = observer {
             o.drawn(DrawInfo {

@@ -5,10 +5,13 @@
 pub mod deferred;
 pub mod draw;
 pub mod path;
+pub mod texcoords;
 pub mod threads;
 pub mod transform;
 
-use glam::Vec4;
+use std::sync::Arc;
+
+use glam::{Vec3, Vec4};
 
 use crate::framebuffer::DepthBuffer;
 use crate::lighting::per_fragment::PixelLighting;
@@ -25,6 +28,7 @@ use crate::raster::triangle::{
 use crate::raster::{ClipVertex, ViewportTransform, WinVertex};
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::state::{FragmentState, RasterState, Viewport};
+use crate::texture::{TextureSnapshot, MAX_TEXTURE_UNITS};
 use crate::vertex::assemble::{assemble, Primitive, QuadSplit};
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
@@ -105,9 +109,9 @@ pub struct PixelInputs<'a> {
 }
 
 /// Assembles `mode` over the shaded vertices and queues every primitive into `queue`. With
-/// `explain`, notes where each primitive that may touch its pixel came from; with `pixel`,
-/// filled, smooth-shaded triangles are lit per fragment (lines, points and flat shading stay
-/// per-vertex; docs/pixel-mode.md).
+/// `explain`, notes where each primitive that may touch its pixel came from; with
+/// `per_fragment`, filled triangles are lit per fragment (smooth shading only: lines, points
+/// and flat shading stay per-vertex; docs/pixel-mode.md) and/or textured.
 #[allow(clippy::too_many_arguments)]
 pub fn rasterize(
     mode: PrimitiveMode,
@@ -118,14 +122,18 @@ pub fn rasterize(
     queue: &mut RasterQueue,
     depth_bits: u32,
     explain: Option<ExplainSink<'_>>,
-    pixel: Option<PixelInputs<'_>>,
+    per_fragment: FragmentInputs<'_>,
 ) {
     let n = sh.clip.len();
     if n == 0 {
         return;
     }
     // Explain mode describes per-vertex shading: it keeps it.
-    let pixel = pixel.filter(|_| explain.is_none());
+    // Explain mode describes per-vertex shading (and untextured colours): it keeps them.
+    let pixel = per_fragment.lighting.filter(|_| explain.is_none());
+    let texture = per_fragment
+        .texture
+        .filter(|_| explain.is_none() && sh.tex.len() == n);
     let vt = ViewportTransform::new(inputs.viewport);
     projected.outcode.clear();
     projected.user_planes = inputs.clip_planes;
@@ -193,7 +201,8 @@ pub fn rasterize(
         && fills
         && r.shade_model == ShadeModel::Smooth
         && explain.is_none()
-        && pixel.is_none())
+        && pixel.is_none()
+        && texture.is_none())
     .then(|| queue.push_vertices(&projected.window));
     let mut prims = PrimitiveRasterizer {
         sh,
@@ -214,17 +223,20 @@ pub fn rasterize(
         affine: inputs.affine,
         fog: inputs.fragment.fog.enabled.then_some(inputs.fragment.fog),
         explain,
-        pixel: pixel
-            .filter(|p| {
+        pixel: {
+            let lit = pixel.filter(|p| {
                 inputs.raster.shade_model == ShadeModel::Smooth
                     && sh.eye.len() == n
                     && sh.eye_normal.len() == n
                     && p.colors.len() >= n
-            })
-            .map(|p| PixelDraw {
-                inputs: p,
+            });
+            (lit.is_some() || texture.is_some()).then_some(PixelDraw {
+                inputs: lit,
                 lighting: None,
-            }),
+                texture,
+                texture_index: None,
+            })
+        },
     };
     prims.queue.set_state(inputs.fragment);
     assemble(mode, n, &batch.edge, split, |p| prims.primitive(p));
@@ -250,7 +262,7 @@ struct PrimitiveRasterizer<'a, 'e> {
     /// lines fog each fragment in the rasterizer.
     fog: Option<crate::state::fog::Fog>,
     explain: Option<ExplainSink<'e>>,
-    /// Pixel mode: filled triangles are lit per fragment.
+    /// Pixel mode or texturing: filled triangles take per-fragment inputs.
     pixel: Option<PixelDraw<'a>>,
 }
 
@@ -274,11 +286,21 @@ impl StippleCounter {
     }
 }
 
-/// A pixel-mode draw: its inputs, and its lighting's index in the queue once a triangle
-/// needed it.
+/// A draw whose filled triangles take per-fragment inputs: pixel mode's lighting inputs
+/// and/or its texture units, with their indices in the queue once a triangle needed them.
 struct PixelDraw<'a> {
-    inputs: PixelInputs<'a>,
+    inputs: Option<PixelInputs<'a>>,
     lighting: Option<u32>,
+    texture: Option<&'a Arc<TextureSnapshot>>,
+    texture_index: Option<u32>,
+}
+
+/// What a draw's triangles take per fragment beyond their colours: `lighting` in pixel
+/// mode, `texture` when a unit textures.
+#[derive(Clone, Copy, Default)]
+pub struct FragmentInputs<'a> {
+    pub lighting: Option<PixelInputs<'a>>,
+    pub texture: Option<&'a Arc<TextureSnapshot>>,
 }
 
 impl PrimitiveRasterizer<'_, '_> {
@@ -482,7 +504,7 @@ impl PrimitiveRasterizer<'_, '_> {
     }
 
     fn triangle(&mut self, v: [u32; 3], provoking: u32, edges: [bool; 3]) {
-        if self.pixel.is_some() && self.phong_triangle(v, edges) {
+        if self.pixel.is_some() && self.phong_triangle(v, provoking, edges) {
             return;
         }
         let codes = per_vertex(v, |i| self.projected.outcode[i as usize]);
@@ -559,14 +581,23 @@ impl PrimitiveRasterizer<'_, '_> {
     fn phong_vertex(&self, i: u32) -> PhongVertex {
         let i = i as usize;
         let p = self.pixel.as_ref().expect("pixel mode");
-        PhongVertex::new(self.sh.eye[i], self.sh.eye_normal[i], p.inputs.colors[i])
+        let sh = self.sh;
+        let tex = sh
+            .tex
+            .get(i)
+            .copied()
+            .unwrap_or([Vec4::ZERO; MAX_TEXTURE_UNITS]);
+        match &p.inputs {
+            Some(inputs) => PhongVertex::new(sh.eye[i], sh.eye_normal[i], inputs.colors[i], tex),
+            None => PhongVertex::new(Vec4::ZERO, Vec3::ZERO, Vec4::ONE, tex),
+        }
     }
 
     /// Pixel mode: queues triangle `v` (clipped as `triangle` clips) to be lit per fragment.
     /// False when its facing's polygon mode is not GL_FILL: then the ordinary path draws it.
     /// (Not inlined: it would make the ordinary path's `triangle` bigger.)
     #[inline(never)]
-    fn phong_triangle(&mut self, v: [u32; 3], edges: [bool; 3]) -> bool {
+    fn phong_triangle(&mut self, v: [u32; 3], provoking: u32, edges: [bool; 3]) -> bool {
         let codes = v.map(|i| self.projected.outcode[i as usize]);
         if codes[0] & codes[1] & codes[2] != 0 {
             return true;
@@ -583,7 +614,7 @@ impl PrimitiveRasterizer<'_, '_> {
                 return false;
             }
             let win = v.map(|i| self.window_vertex(i, !front));
-            self.phong_fan(&win, &attr, front);
+            self.phong_fan(&win, &attr, front, provoking);
             return true;
         }
         let tri = [0, 1, 2].map(|k| PhongClipVertex {
@@ -607,26 +638,52 @@ impl PrimitiveRasterizer<'_, '_> {
         if self.mode_of(front) != PolygonMode::Fill {
             return false;
         }
-        self.phong_fan(&win[..n], &attrs[..n], front);
+        self.phong_fan(&win[..n], &attrs[..n], front, provoking);
         true
     }
 
     /// Queues a convex window-space polygon as a fan of pixel-mode triangles (the split the
     /// ordinary path makes). Explain mode draws through `rasterize`, never here.
-    fn phong_fan(&mut self, win: &[WinVertex], attr: &[PhongVertex], front: bool) {
+    fn phong_fan(&mut self, win: &[WinVertex], attr: &[PhongVertex], front: bool, provoking: u32) {
         let offset = self.fill_offset();
+        // Flat shading (lit per vertex): every vertex takes the provoking vertex's colours.
+        let flat = self.flat.then(|| self.clip_vertex(provoking, !front, true));
         let Some(p) = self.pixel.as_mut() else {
             return;
         };
-        let lighting = match p.lighting {
-            Some(i) => i,
-            None => {
+        let lighting = match (p.inputs, p.lighting) {
+            (None, _) => PhongPrim::NONE,
+            (Some(_), Some(i)) => i,
+            (Some(inputs), None) => {
                 let i = self
                     .queue
-                    .push_lighting(PixelLighting::new(p.inputs.lighting));
+                    .push_lighting(PixelLighting::new(inputs.lighting));
                 p.lighting = Some(i);
                 i
             }
+        };
+        let texture = match (p.texture, p.texture_index) {
+            (None, _) => PhongPrim::NONE,
+            (Some(_), Some(i)) => i,
+            (Some(t), None) => {
+                let i = self.queue.push_texture(Arc::clone(t));
+                p.texture_index = Some(i);
+                i
+            }
+        };
+        let mut win_flat = [win[0]; MAX_CLIPPED];
+        let win = match flat {
+            Some(f) => {
+                for (k, w) in win.iter().enumerate() {
+                    win_flat[k] = WinVertex {
+                        color: f.color,
+                        secondary: f.secondary,
+                        ..*w
+                    };
+                }
+                &win_flat[..win.len()]
+            }
+            None => win,
         };
         let shading = TriangleShading::Smooth {
             secondary: self.secondary,
@@ -641,6 +698,7 @@ impl PrimitiveRasterizer<'_, '_> {
             let attrs = PhongPrim {
                 v: [attr[0], attr[k], attr[k + 1]],
                 lighting,
+                texture,
                 front,
             };
             self.queue.push_phong(prim, attrs);

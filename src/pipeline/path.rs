@@ -23,6 +23,9 @@ pub struct DrawPath {
     /// Primitives drawn but not yet rasterized.
     pub queue: RasterQueue,
     snapshot: Option<Arc<DrawSnapshot>>,
+    /// Whether the draw being recorded is textured (fixed at glBegin: glEnable is not
+    /// allowed inside glBegin/glEnd), so its vertices carry texture coordinates.
+    pub textured: bool,
 }
 
 impl DrawPath {
@@ -38,10 +41,11 @@ impl DrawPath {
         }
     }
 
-    /// Starts recording a new draw.
-    pub fn begin(&mut self) {
+    /// Starts recording a new draw (`textured`: with texture coordinates).
+    pub fn begin(&mut self, textured: bool) {
         self.batch.clear();
         self.segments.clear();
+        self.textured = textured;
     }
 
     /// The vertices recorded so far are lit with `lighting` (a glMaterial inside glBegin/glEnd

@@ -1,16 +1,23 @@
-//! Triangles of the `pixel` quality mode: the lighting equation evaluated at each fragment
-//! (Phong shading) on the perspective-correctly interpolated eye position, normal and vertex
-//! colour. Coverage, fill rule and depth are `triangle::rasterize_triangle`'s, computed the
-//! same way from the same helpers, so pixel mode covers exactly the pixels exact mode does.
-//! The rules (renormalization, facing, what stays per-vertex) are in docs/pixel-mode.md.
+//! Triangles with per-fragment inputs: those of the `pixel` quality mode — the lighting
+//! equation evaluated at each fragment (Phong shading) on the perspective-correctly
+//! interpolated eye position, normal and vertex colour — and textured ones, whose texture
+//! coordinates are interpolated per fragment (section 3.8) and whose λ comes from their
+//! derivatives there. Coverage, fill rule and depth are `triangle::rasterize_triangle`'s,
+//! computed the same way from the same helpers, so these cover exactly the pixels the
+//! ordinary path does. Pixel mode's rules are in docs/pixel-mode.md.
 
 use glam::{Vec3, Vec4};
 
 use super::clip::Clippable;
 use super::fragment::{FragmentOps, FragmentProbe};
-use super::triangle::{depth_offset, perspective_q, sum_colors, DepthOffset, Planes, Snapped};
+use super::triangle::{
+    depth_offset, perspective_q, sum_colors, DepthOffset, Plane, Planes, Snapped,
+};
 use super::{ClipVertex, WinVertex};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
+use crate::texture::sampler::lambda;
+use crate::texture::{TextureSnapshot, MAX_TEXTURE_UNITS};
+use crate::vertex::batch::TexCoords;
 
 /// What per-fragment lighting interpolates from a vertex.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,10 +29,12 @@ pub struct PhongVertex {
     pub normal: Vec4,
     /// The vertex colour (what GL_COLOR_MATERIAL tracks).
     pub color: Vec4,
+    /// Texture coordinates of every unit (zero when the triangle is not textured).
+    pub tex: TexCoords,
 }
 
 impl PhongVertex {
-    pub fn new(eye: Vec4, normal: Vec3, color: Vec4) -> Self {
+    pub fn new(eye: Vec4, normal: Vec3, color: Vec4, tex: TexCoords) -> Self {
         // A non-finite normal lights as zero per vertex; keep it zero here.
         let n = if normal.is_finite() {
             normal
@@ -37,6 +46,7 @@ impl PhongVertex {
             eye,
             normal: n.extend(len),
             color,
+            tex,
         }
     }
 
@@ -46,6 +56,7 @@ impl PhongVertex {
             eye: self.eye + (o.eye - self.eye) * t,
             normal: self.normal + (o.normal - self.normal) * t,
             color: self.color + (o.color - self.color) * t,
+            tex: std::array::from_fn(|u| self.tex[u] + (o.tex[u] - self.tex[u]) * t),
         }
     }
 }
@@ -86,18 +97,27 @@ impl Clippable for PhongClipVertex {
 pub struct PhongPrim {
     /// In the order of the queued triangle's window vertices.
     pub v: [PhongVertex; 3],
-    /// Index of the draw's `PixelLighting` in the queue.
+    /// Index of the draw's `PixelLighting` in the queue (`NONE`: lit per vertex).
     pub lighting: u32,
+    /// Index of the draw's `TextureSnapshot` in the queue (`NONE`: untextured).
+    pub texture: u32,
     /// Facing (two-sided lighting lights back faces with the back material).
     pub front: bool,
 }
 
-/// Rasterizes one pixel-mode triangle into `ops`, lighting each fragment that passes the
-/// depth test.
+impl PhongPrim {
+    /// No lighting or texture index.
+    pub const NONE: u32 = u32::MAX;
+}
+
+/// Rasterizes one triangle with per-fragment inputs into `ops`: each fragment that passes
+/// the depth test is lit with `lighting` (or takes the interpolated vertex colours), then
+/// textured with `texture`, then gets the secondary colour and fog.
 pub fn rasterize_phong(
     verts: [&WinVertex; 3],
     prim: &PhongPrim,
-    lighting: &PixelLighting,
+    lighting: Option<&PixelLighting>,
+    texture: Option<&TextureSnapshot>,
     offset: Option<DepthOffset>,
     lighter: &mut FragmentLighter,
     ops: &mut FragmentOps<'_, impl FragmentProbe>,
@@ -137,10 +157,27 @@ pub fn rasterize_phong(
         Vec4::new(1.0, b.fog, 0.0, 0.0),
         Vec4::new(1.0, c.fog, 0.0, 0.0),
     );
-    let setup = lighting.for_facing(prim.front);
-    let tracked = setup.tracked != [None, None];
+    let setup = lighting.map(|l| l.for_facing(prim.front));
+    let tracked = setup.is_some_and(|s| s.tracked != [None, None]);
     let color_plane = tracked.then(|| plane(pa.color, pb.color, pc.color));
-    let separate = setup.separate_specular;
+    let separate = setup.is_some_and(|s| s.separate_specular);
+    // Lit per vertex: the window vertices' colours, interpolated as the ordinary path does.
+    let vertex_colors = setup.is_none().then(|| {
+        (
+            plane(a.color, b.color, c.color),
+            plane(a.secondary, b.secondary, c.secondary),
+        )
+    });
+    // Per textured unit: the plane of (s, t, r, q) (weighted like the colours) and the
+    // base level's size for λ.
+    let sizes = texture.map(|t| t.sizes());
+    let tex_planes: [Option<Plane<Vec4>>; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| {
+        let t = texture?;
+        t.units
+            .iter()
+            .any(|s| s.unit == u)
+            .then(|| plane(pa.tex[u], pb.tex[u], pc.tex[u]))
+    });
     let fog = ops.fog;
     let front = prim.front;
     lighter.begin();
@@ -165,11 +202,25 @@ pub fn rasterize_phong(
                         let eye = eye_plane.at(fxf, fyf) * inv_q;
                         let nl = normal_plane.at(fxf, fyf) * inv_q;
                         let color = color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
-                        let lit = lighter.light(setup, front, eye, renormalized(nl), color);
-                        let out = if separate {
-                            sum_colors(lit.primary, lit.secondary)
-                        } else {
-                            lit.primary
+                        let (primary, secondary) = match (setup, vertex_colors) {
+                            (Some(setup), _) => {
+                                let lit = lighter.light(setup, front, eye, renormalized(nl), color);
+                                (lit.primary, separate.then_some(lit.secondary))
+                            }
+                            (None, Some((p, s))) => {
+                                (p.at(fxf, fyf) * inv_q, Some(s.at(fxf, fyf) * inv_q))
+                            }
+                            (None, None) => (Vec4::ONE, None),
+                        };
+                        let primary = match (texture, sizes) {
+                            (Some(t), Some(sizes)) => {
+                                textured(t, &tex_planes, &sizes, fxf, fyf, primary)
+                            }
+                            _ => primary,
+                        };
+                        let out = match secondary {
+                            Some(s) => sum_colors(primary, s),
+                            None => primary,
                         };
                         match fog {
                             Some(f) => f.apply(out, qf.y * inv_q),
@@ -185,6 +236,37 @@ pub fn rasterize_phong(
             edge.row_start += edge.step_y;
         }
     }
+}
+
+/// Section 3.8.13 at one fragment: each unit's coordinates from its plane (the ratios
+/// s/q, t/q, r/q the sampler takes need no division by the perspective weight, which
+/// cancels), λ from their exact derivatives in window space, the environments applied to
+/// `primary` in unit order.
+#[inline(never)]
+fn textured(
+    t: &TextureSnapshot,
+    planes: &[Option<Plane<Vec4>>; MAX_TEXTURE_UNITS],
+    sizes: &[[f32; 3]; MAX_TEXTURE_UNITS],
+    fx: f32,
+    fy: f32,
+    primary: Vec4,
+) -> Vec4 {
+    let mut coords = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
+    let mut lambdas = [0.0f32; MAX_TEXTURE_UNITS];
+    for (u, p) in planes.iter().enumerate() {
+        let Some(p) = p else { continue };
+        let v = p.at(fx, fy);
+        coords[u] = v.to_array();
+        // d(v.xyz / v.w) = (dv.xyz · v.w − v.xyz · dv.w) / v.w².
+        let inv = 1.0 / (v.w * v.w);
+        let d = |dv: Vec4| {
+            let r = (dv.truncate() * v.w - v.truncate() * dv.w) * inv;
+            [r.x, r.y, r.z]
+        };
+        lambdas[u] = lambda(d(p.dx), d(p.dy), sizes[u]);
+    }
+    let c = t.shade(&coords, &lambdas, primary.to_array());
+    Vec4::from_array(c)
 }
 
 /// The fragment's normal: the interpolated direction scaled to the interpolated length

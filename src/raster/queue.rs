@@ -5,6 +5,8 @@
 //! walks the whole queue in order for each of its bands, so each pixel sees its primitives in
 //! the order GL requires and the picture never depends on the thread count.
 
+use std::sync::Arc;
+
 use glam::Vec4;
 
 use super::fragment::{Cursor, FragmentOps, FragmentProbe, NoProbe, PixelRect};
@@ -17,6 +19,7 @@ use crate::framebuffer::{Band, Framebuffer};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 use crate::pipeline::threads::configured_threads;
 use crate::state::{FragmentState, LineStipple};
+use crate::texture::TextureSnapshot;
 
 /// Rows per band: small enough to balance two threads on any scene, large enough that a
 /// triangle rarely straddles bands (each band a primitive touches repeats its setup).
@@ -275,6 +278,8 @@ pub struct RasterQueue {
     /// of the draws they come from (side tables, so `Queued` stays as small as it was).
     phong: Vec<PhongPrim>,
     lightings: Vec<PixelLighting>,
+    /// The texture units of the draws whose triangles are textured.
+    textures: Vec<Arc<TextureSnapshot>>,
 }
 
 impl RasterQueue {
@@ -327,11 +332,18 @@ impl RasterQueue {
     pub fn append(&mut self, other: &mut RasterQueue) {
         let base = self.states.len() as u32;
         let (phong_base, lighting_base) = (self.phong.len() as u32, self.lightings.len() as u32);
+        let texture_base = self.textures.len() as u32;
         self.states.append(&mut other.states);
         self.lightings.append(&mut other.lightings);
+        self.textures.append(&mut other.textures);
         let other_phong = !other.phong.is_empty();
         self.phong.extend(other.phong.drain(..).map(|mut p| {
-            p.lighting += lighting_base;
+            if p.lighting != PhongPrim::NONE {
+                p.lighting += lighting_base;
+            }
+            if p.texture != PhongPrim::NONE {
+                p.texture += texture_base;
+            }
             p
         }));
         if other.is_empty() {
@@ -360,6 +372,12 @@ impl RasterQueue {
     pub fn push_lighting(&mut self, l: PixelLighting) -> u32 {
         self.lightings.push(l);
         (self.lightings.len() - 1) as u32
+    }
+
+    /// Keeps a draw's texture units for its textured triangles; returns their index.
+    pub fn push_texture(&mut self, t: Arc<TextureSnapshot>) -> u32 {
+        self.textures.push(t);
+        (self.textures.len() - 1) as u32
     }
 
     /// Queues a pixel-mode triangle: `prim` (a `RasterPrim::Triangle`, whose shading is then
@@ -487,6 +505,7 @@ impl RasterQueue {
         let tables = PixelTables {
             prims: &self.phong[..],
             lightings: &self.lightings[..],
+            textures: &self.textures[..],
         };
         // Band i goes to thread i mod threads, which bins the queue for its own bands.
         let mut per_thread: Vec<Vec<(Band<'_>, &mut Vec<u32>)>> =
@@ -577,6 +596,7 @@ impl RasterQueue {
         self.run_len = 0;
         self.phong.clear();
         self.lightings.clear();
+        self.textures.clear();
         let last = self.states.last().copied();
         self.states.clear();
         self.states.extend(last);
@@ -589,6 +609,7 @@ impl RasterQueue {
 struct PixelTables<'a> {
     prims: &'a [PhongPrim],
     lightings: &'a [PixelLighting],
+    textures: &'a [Arc<TextureSnapshot>],
 }
 
 /// A run of the queue as a flush reads it: items `first..` in queue order.
@@ -706,9 +727,10 @@ fn draw_band<P: FragmentProbe>(
             // Pixel mode (checked apart, so the ordinary match below stays as it was).
             if let RasterPrim::Triangle { v, offset, .. } = prim {
                 let p = &tables.prims[q.phong as usize];
-                let l = &tables.lightings[p.lighting as usize];
+                let l = tables.lightings.get(p.lighting as usize);
+                let t = tables.textures.get(p.texture as usize).map(|t| &**t);
                 let lighter = lighter.get_or_insert_with(Default::default);
-                rasterize_phong([&v[0], &v[1], &v[2]], p, l, *offset, lighter, &mut ops);
+                rasterize_phong([&v[0], &v[1], &v[2]], p, l, t, *offset, lighter, &mut ops);
                 continue;
             }
         }

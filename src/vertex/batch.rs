@@ -3,6 +3,8 @@
 
 use glam::{Vec3, Vec4};
 
+use crate::texture::MAX_TEXTURE_UNITS;
+
 /// The per-vertex inputs: filled by glBegin/glEnd recording or by vertex-array fetch.
 #[derive(Clone, Debug, Default)]
 pub struct VertexBatch {
@@ -14,7 +16,13 @@ pub struct VertexBatch {
     pub color: Vec<Vec4>,
     /// Edge flags, for GL_LINE / GL_POINT polygon modes.
     pub edge: Vec<bool>,
+    /// The texture coordinates of every unit, as given: empty unless a unit textures
+    /// (recorded only then, so untextured draws pay nothing).
+    pub tex: Vec<TexCoords>,
 }
+
+/// (s, t, r, q) of each texture unit.
+pub type TexCoords = [Vec4; MAX_TEXTURE_UNITS];
 
 impl VertexBatch {
     pub fn len(&self) -> usize {
@@ -31,6 +39,7 @@ impl VertexBatch {
         self.normal.clear();
         self.color.clear();
         self.edge.clear();
+        self.tex.clear();
     }
 
     pub fn push(&mut self, position: Vec4, normal: Vec3, color: Vec4, edge: bool) {
@@ -59,6 +68,9 @@ pub struct ShadedVertices {
     pub back_secondary: Vec<Vec4>,
     /// The fog coordinate (eye-space distance |z_e|): empty unless GL_FOG is on.
     pub fog: Vec<f32>,
+    /// Texture coordinates after generation and the texture matrices: empty unless a unit
+    /// textures.
+    pub tex: Vec<TexCoords>,
 }
 
 impl ShadedVertices {
@@ -71,5 +83,6 @@ impl ShadedVertices {
         self.back.clear();
         self.back_secondary.clear();
         self.fog.clear();
+        self.tex.clear();
     }
 }

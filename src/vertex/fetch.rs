@@ -158,6 +158,8 @@ pub struct FetchedVertices {
     pub normal: Option<Vec<Vec3>>,
     pub color: Option<Vec<Vec4>>,
     pub edge: Option<Vec<bool>>,
+    /// Unit 0's (glTexCoordPointer).
+    pub tex_coord: Option<Vec<Vec4>>,
 }
 
 impl FetchedVertices {
@@ -171,13 +173,14 @@ impl FetchedVertices {
 }
 
 /// Fetches the elements `indices` (in order, repeats allowed) from the arrays a draw uses.
-/// Texture coordinates and colour indices are not fetched: softgl draws neither.
+/// Colour indices are not fetched: softgl does not draw them.
 pub fn fetch(src: &ArraySources, indices: &[usize]) -> FetchedVertices {
     FetchedVertices {
         position: column(&src.position, indices, ArrayView::coords),
         normal: column(&src.normal, indices, ArrayView::normal),
         color: column(&src.color, indices, ArrayView::color),
         edge: column(&src.edge, indices, ArrayView::edge),
+        tex_coord: column(&src.tex_coord, indices, ArrayView::coords),
     }
 }
 
@@ -222,12 +225,21 @@ impl Context {
             return;
         };
         let c = self.current;
-        self.draw.begin();
+        let textured = self.texture.any_enabled();
+        let current_tex = self.current_tex_coords();
+        self.draw.begin(textured);
         for (i, &p) in position.iter().enumerate() {
             let normal = v.normal.as_ref().map_or(c.normal, |n| n[i]);
             let color = v.color.as_ref().map_or(c.color, |col| col[i]);
             let edge = v.edge.as_ref().map_or(c.edge_flag, |e| e[i]);
             self.draw.batch.push(p, normal, color, edge);
+            if textured {
+                let mut tex = current_tex;
+                if let Some(t) = &v.tex_coord {
+                    tex[0] = t[i];
+                }
+                self.draw.batch.tex.push(tex);
+            }
         }
         self.draw_batch(mode);
     }
