@@ -196,6 +196,7 @@ glut_program_tests! {
     glut_quadrics,
     glut_wire_shapes,
     glut_timer,
+    glut_text,
 }
 
 #[test]

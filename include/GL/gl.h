@@ -45,7 +45,7 @@ extern "C" {
 
 /* softgl declares only the entry points it implements, so a program calling one it lacks
  * fails at build time instead of misrendering. Not (yet) implemented from OpenGL 1.1:
- * texturing and texgen, evaluators, selection and feedback, glDrawPixels, glBitmap,
+ * texturing and texgen, evaluators, selection and feedback, glDrawPixels,
  * glCopyPixels and pixel maps/transfer, stencil, accumulation, logic op, glIndexMask —
  * see docs/not-implemented.md. Their tokens are all defined below. */
 
@@ -1274,6 +1274,7 @@ GLAPI void APIENTRY glPixelStoref(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glPixelStorei(GLenum pname, GLint param);
 
 /* Pixel rectangles: drawing, zooming, bitmaps, reading and copying */
+GLAPI void APIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
 GLAPI void APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, GLvoid *pixels);
 
 /* Texturing: images */

@@ -24,14 +24,14 @@
  *   SOFTGL_PROGRESS=1          one line on stderr per frame written
  *
  * Single-buffered windows give a frame when their display callback returns,
- * double-buffered ones at each glutSwapBuffers.  Text (glutBitmapCharacter,
- * glutStrokeCharacter) is not drawn, menus are never shown (but <MENU:n>
- * calls their callback), and there is no screen: glutFullScreen keeps the
- * window's size.
+ * double-buffered ones at each glutSwapBuffers.  Menus are never shown (but
+ * <MENU:n> calls their callback), and there is no screen: glutFullScreen
+ * keeps the window's size.
  *
  * Token values are freeglut's.  Layout conventions (tools parse this file):
- * every token is one line "#define GLUT_NAME <literal>", every entry point one
- * line "GLAPI <type> APIENTRY glutName(<parameters>);".
+ * every token is one line "#define GLUT_NAME <literal>" (the font handles:
+ * "#define GLUT_NAME ((void *) &symbol)"), every entry point one line
+ * "GLAPI <type> APIENTRY glutName(<parameters>);".
  */
 
 #ifndef __glut_h__
@@ -50,16 +50,29 @@ extern "C" {
 #define GLUT_XLIB_IMPLEMENTATION 13
 #define FREEGLUT 1
 
-/* ---- Fonts (handles; text is measured but not drawn) -------------------- */
-#define GLUT_STROKE_ROMAN ((void *)0x0000)
-#define GLUT_STROKE_MONO_ROMAN ((void *)0x0001)
-#define GLUT_BITMAP_9_BY_15 ((void *)0x0002)
-#define GLUT_BITMAP_8_BY_13 ((void *)0x0003)
-#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *)0x0004)
-#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *)0x0005)
-#define GLUT_BITMAP_HELVETICA_10 ((void *)0x0006)
-#define GLUT_BITMAP_HELVETICA_12 ((void *)0x0007)
-#define GLUT_BITMAP_HELVETICA_18 ((void *)0x0008)
+/* ---- Fonts ---------------------------------------------------------------
+ * As in freeglut on X11, a font handle is the address of a data symbol the
+ * library exports (so a program built against freeglut's headers passes the
+ * same handles).  The small integers of freeglut's Windows headers are
+ * understood too. */
+extern void *glutStrokeRoman;
+extern void *glutStrokeMonoRoman;
+extern void *glutBitmap9By15;
+extern void *glutBitmap8By13;
+extern void *glutBitmapTimesRoman10;
+extern void *glutBitmapTimesRoman24;
+extern void *glutBitmapHelvetica10;
+extern void *glutBitmapHelvetica12;
+extern void *glutBitmapHelvetica18;
+#define GLUT_STROKE_ROMAN ((void *) &glutStrokeRoman)
+#define GLUT_STROKE_MONO_ROMAN ((void *) &glutStrokeMonoRoman)
+#define GLUT_BITMAP_9_BY_15 ((void *) &glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13 ((void *) &glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *) &glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *) &glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void *) &glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void *) &glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void *) &glutBitmapHelvetica18)
 
 /* ---- Special keys (glutSpecialFunc) ------------------------------------ */
 #define GLUT_KEY_F1 0x0001

@@ -263,32 +263,72 @@ pub struct BitmapLayout {
 }
 
 /// The layout of the 32 × 32 stipple for alignment, row length, skip rows and skip pixels
-/// (GL_UNPACK_* for glPolygonStipple, GL_PACK_* for glGetPolygonStipple). softgl accepts
-/// and ignores GL_*_LSB_FIRST, so bits are always most significant first.
+/// (GL_UNPACK_* for glPolygonStipple, GL_PACK_* for glGetPolygonStipple). glPolygonStipple
+/// and glGetPolygonStipple ignore GL_*_LSB_FIRST: their bits are most significant first.
 pub fn bitmap_layout(
     alignment: i32,
     row_length: i32,
     skip_rows: i32,
     skip_pixels: i32,
 ) -> BitmapLayout {
+    sized_bitmap_layout(alignment, row_length, skip_rows, skip_pixels, 32, 32)
+}
+
+/// The layout of a `width` × `height` bitmap (width, height ≥ 1) under a pixel storage
+/// state.
+pub fn sized_bitmap_layout(
+    alignment: i32,
+    row_length: i32,
+    skip_rows: i32,
+    skip_pixels: i32,
+    width: usize,
+    height: usize,
+) -> BitmapLayout {
     let a = alignment.max(1) as usize;
     let l = if row_length > 0 {
         row_length as usize
     } else {
-        32
+        width
     };
     // k = a ⌈l / 8a⌉ bytes per row.
     let stride = a * l.div_ceil(8 * a);
     let skip_bits = skip_pixels.max(0) as usize;
     let first_byte = skip_rows.max(0) as usize * stride + skip_bits / 8;
     let bit_offset = skip_bits % 8;
-    let row_bytes = (bit_offset + 32).div_ceil(8);
+    let row_bytes = (bit_offset + width).div_ceil(8);
     BitmapLayout {
         stride,
         first_byte,
         bit_offset,
-        total: first_byte + 31 * stride + row_bytes,
+        total: first_byte + (height - 1) * stride + row_bytes,
     }
+}
+
+/// Reads a `width` × `height` bitmap laid out as `layout` (`src.len() >= layout.total`) into
+/// packed rows of ⌈width / 8⌉ bytes, most significant bit leftmost, in the order stored (the
+/// bottom row first for glBitmap). With `lsb_first` (GL_UNPACK_LSB_FIRST) the client's first
+/// pixel of each byte is its least significant bit.
+pub fn unpack_bits(
+    src: &[u8],
+    layout: &BitmapLayout,
+    width: usize,
+    height: usize,
+    lsb_first: bool,
+) -> Vec<u8> {
+    let stride = width.div_ceil(8);
+    let mut out = vec![0u8; stride * height];
+    for j in 0..height {
+        let start = layout.first_byte + j * layout.stride;
+        for i in 0..width {
+            let b = layout.bit_offset + i;
+            let byte = src[start + b / 8];
+            let bit = if lsb_first { b % 8 } else { 7 - b % 8 };
+            if byte >> bit & 1 != 0 {
+                out[j * stride + i / 8] |= 0x80 >> (i % 8);
+            }
+        }
+    }
+    out
 }
 
 pub fn unpack_layout(ps: &PixelStore) -> BitmapLayout {
@@ -312,19 +352,7 @@ pub fn pack_layout(ps: &PixelStore) -> BitmapLayout {
 /// Reads the stipple from client memory (`src.len() >= layout.total`).
 pub fn unpack_stipple(src: &[u8], layout: &BitmapLayout) -> [u8; STIPPLE_BYTES] {
     let mut out = [0u8; STIPPLE_BYTES];
-    let s = layout.bit_offset;
-    for row in 0..32 {
-        let start = layout.first_byte + row * layout.stride;
-        for k in 0..4 {
-            let hi = src[start + k];
-            let byte = if s == 0 {
-                hi
-            } else {
-                (hi << s) | (src[start + k + 1] >> (8 - s))
-            };
-            out[row * 4 + k] = byte;
-        }
-    }
+    out.copy_from_slice(&unpack_bits(src, layout, 32, 32, false));
     out
 }
 

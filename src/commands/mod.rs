@@ -1,6 +1,7 @@
 //! GL commands as safe methods on `Context`, grouped as the spec groups them. The C boundary
 //! (`crate::ffi`) decodes arguments and calls these.
 
+pub mod bitmap;
 pub mod enable;
 pub mod framebuffer;
 pub mod matrix;

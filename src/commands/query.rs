@@ -140,6 +140,7 @@ impl Context {
             GL_UNPACK_ROW_LENGTH => GetValue::int(ps.unpack_row_length as i64),
             GL_UNPACK_SKIP_ROWS => GetValue::int(ps.unpack_skip_rows as i64),
             GL_UNPACK_SKIP_PIXELS => GetValue::int(ps.unpack_skip_pixels as i64),
+            GL_UNPACK_LSB_FIRST => GetValue::bool(ps.unpack_lsb_first),
             _ => return Err(GlError::bad_enum("glGet parameter", pname)),
         })
     }
@@ -177,10 +178,14 @@ impl Context {
             GL_UNPACK_ROW_LENGTH => &mut ps.unpack_row_length,
             GL_UNPACK_SKIP_ROWS => &mut ps.unpack_skip_rows,
             GL_UNPACK_SKIP_PIXELS => &mut ps.unpack_skip_pixels,
-            // Accepted and ignored: byte swapping and LSB-first apply to no format softgl reads.
-            GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST => {
-                return Ok(())
+            // glBitmap reads its bits least significant first with it.
+            GL_UNPACK_LSB_FIRST => {
+                ps.unpack_lsb_first = value != 0;
+                return Ok(());
             }
+            // Accepted and ignored: byte swapping and LSB-first apply to no format softgl
+            // packs, byte swapping to none it unpacks.
+            GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES => return Ok(()),
             _ => return Err(GlError::bad_enum("glPixelStore parameter", pname)),
         };
         if value < 0 {

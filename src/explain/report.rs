@@ -592,7 +592,7 @@ fn explain_primitive(
             row(o, "  colour", &v4(c).to_array());
             Some(v4(c))
         }
-        RasterPrim::Clear { .. } => None,
+        RasterPrim::Clear { .. } | RasterPrim::Bitmap(_) => None,
     };
     line!(o);
     fragment_block(

@@ -5,7 +5,7 @@
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use libc::{c_char, c_int, c_uchar, c_uint, c_void};
+use libc::{c_char, c_int, c_uint, c_void};
 
 use super::entry::with_context;
 use super::glu::GlEmitter;
@@ -605,79 +605,6 @@ pub unsafe extern "C" fn glutExtensionSupported(name: *const c_char) -> c_int {
 #[no_mangle]
 pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> *const c_void {
     unsafe { super::OSMesaGetProcAddress(name) }
-}
-
-// ---- Fonts (text is not drawn; sizes are those of the X fonts, roughly) ---------------
-
-/// Average advance of the bitmap fonts, by handle (GLUT_BITMAP_9_BY_15 is 2, …).
-fn bitmap_font(font: *mut c_void) -> (c_int, c_int) {
-    match font as usize {
-        2 => (9, 15),
-        3 => (8, 13),
-        4 => (5, 13),
-        5 => (12, 29),
-        6 => (6, 14),
-        7 => (7, 16),
-        8 => (10, 23),
-        _ => (8, 13),
-    }
-}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapCharacter(_font: *mut c_void, _character: c_int) {}
-
-#[no_mangle]
-pub unsafe extern "C" fn glutBitmapString(_font: *mut c_void, _string: *const c_uchar) {}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapWidth(font: *mut c_void, _character: c_int) -> c_int {
-    bitmap_font(font).0
-}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
-    bitmap_font(font).1
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
-    let n = unsafe { text(string as *const c_char) }.len() as c_int;
-    n * bitmap_font(font).0
-}
-
-/// The stroke fonts' advance (freeglut's Roman is about 104.76 units wide per character).
-const STROKE_WIDTH: f32 = 104.76;
-const STROKE_HEIGHT: f32 = 152.38;
-
-#[no_mangle]
-pub extern "C" fn glutStrokeCharacter(_font: *mut c_void, _character: c_int) {}
-
-#[no_mangle]
-pub unsafe extern "C" fn glutStrokeString(_font: *mut c_void, _string: *const c_uchar) {}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeWidth(_font: *mut c_void, _character: c_int) -> c_int {
-    STROKE_WIDTH as c_int
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeWidthf(_font: *mut c_void, _character: c_int) -> GLfloat {
-    STROKE_WIDTH
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn glutStrokeLength(_font: *mut c_void, string: *const c_uchar) -> c_int {
-    (unsafe { text(string as *const c_char) }.len() as f32 * STROKE_WIDTH) as c_int
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn glutStrokeLengthf(_font: *mut c_void, string: *const c_uchar) -> GLfloat {
-    unsafe { text(string as *const c_char) }.len() as f32 * STROKE_WIDTH
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeHeight(_font: *mut c_void) -> GLfloat {
-    STROKE_HEIGHT
 }
 
 // ---- Geometry -----------------------------------------------------------------------

@@ -12,6 +12,7 @@ pub mod types;
 
 pub mod gl_arrays;
 pub mod gl_attrib;
+pub mod gl_bitmap;
 pub mod gl_fog;
 pub mod gl_get;
 pub mod gl_lighting;
@@ -22,6 +23,7 @@ pub mod gl_state;
 pub mod gl_vertex;
 pub mod glu;
 pub mod glut;
+pub mod glut_text;
 pub mod osmesa;
 pub mod softgl_ext;
 
@@ -29,6 +31,7 @@ pub mod proc_table;
 
 pub use gl_arrays::*;
 pub use gl_attrib::*;
+pub use gl_bitmap::*;
 pub use gl_fog::*;
 pub use gl_get::*;
 pub use gl_lighting::*;
@@ -39,5 +42,6 @@ pub use gl_state::*;
 pub use gl_vertex::*;
 pub use glu::*;
 pub use glut::*;
+pub use glut_text::*;
 pub use osmesa::*;
 pub use softgl_ext::*;

@@ -19,9 +19,12 @@
 //! frames      writing frames, and why a run ended
 //! query       glutGet and friends
 //! geometry    freeglut's solids (sphere, cone, cylinder, torus, polyhedra, teapot)
+//! fonts       the bitmap and stroke fonts' glyphs and metrics (generated tables)
+//! text        text as GL calls: glBitmap per glyph, line strips and translations
 //! ```
 
 pub mod callbacks;
+pub mod fonts;
 pub mod frames;
 pub mod geometry;
 pub mod main_loop;
@@ -29,6 +32,7 @@ pub mod query;
 pub mod script;
 pub mod settings;
 pub mod state;
+pub mod text;
 pub mod window;
 
 #[cfg(test)]

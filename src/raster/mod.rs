@@ -1,6 +1,7 @@
 //! Rasterization (chapter 3): clipping in homogeneous space, the viewport transform, and
-//! triangles, lines and points turned into fragments for the per-fragment operations.
+//! triangles, lines, points and bitmaps turned into fragments for the per-fragment operations.
 
+pub mod bitmap;
 pub mod clip;
 pub mod fragment;
 pub mod line;

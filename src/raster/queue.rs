@@ -7,6 +7,7 @@
 
 use glam::Vec4;
 
+use super::bitmap::{rasterize_bitmap, BitmapPlacement};
 use super::fragment::{Cursor, FragmentOps, FragmentProbe, NoProbe, PixelRect};
 use super::line::{rasterize_line, LineShading};
 use super::phong::{rasterize_phong, PhongPrim};
@@ -50,6 +51,8 @@ pub enum RasterPrim {
         size: f32,
         color: Vec4,
     },
+    /// glBitmap: its rows are in the queue's side table (`RasterQueue::push_bitmap`).
+    Bitmap(BitmapPlacement),
     /// glClear of `rect` (window ∩ scissor): colour and/or depth, colour mask applied.
     Clear {
         rect: PixelRect,
@@ -275,6 +278,8 @@ pub struct RasterQueue {
     /// of the draws they come from (side tables, so `Queued` stays as small as it was).
     phong: Vec<PhongPrim>,
     lightings: Vec<PixelLighting>,
+    /// The rows of the queued bitmaps (`BitmapPlacement::bits` indexes it).
+    bitmap_rows: Vec<u8>,
 }
 
 impl RasterQueue {
@@ -329,6 +334,9 @@ impl RasterQueue {
         let (phong_base, lighting_base) = (self.phong.len() as u32, self.lightings.len() as u32);
         self.states.append(&mut other.states);
         self.lightings.append(&mut other.lightings);
+        let bitmap_base = self.bitmap_rows.len() as u32;
+        let other_bitmaps = !other.bitmap_rows.is_empty();
+        self.bitmap_rows.append(&mut other.bitmap_rows);
         let other_phong = !other.phong.is_empty();
         self.phong.extend(other.phong.drain(..).map(|mut p| {
             p.lighting += lighting_base;
@@ -340,6 +348,13 @@ impl RasterQueue {
         // Items move as whole runs; states are offset by the run's base, the (rare)
         // pixel-mode indices in place.
         other.seal();
+        if other_bitmaps && bitmap_base != 0 {
+            for p in other.runs.iter_mut().flat_map(|r| r.others.iter_mut()) {
+                if let RasterPrim::Bitmap(b) = p {
+                    b.bits += bitmap_base;
+                }
+            }
+        }
         if other_phong && phong_base != 0 {
             for q in other.runs.iter_mut().flat_map(|r| r.items.iter_mut()) {
                 if q.phong != NOT_PHONG {
@@ -378,6 +393,18 @@ impl RasterQueue {
         if self.states.last() != Some(s) {
             self.states.push(*s);
         }
+    }
+
+    /// Queues a bitmap whose rows (`b.len()` bytes, bottom first) are `rows`.
+    pub fn push_bitmap(&mut self, mut b: BitmapPlacement, rows: &[u8]) {
+        b.bits = self.bitmap_rows.len() as u32;
+        self.bitmap_rows.extend_from_slice(&rows[..b.len()]);
+        self.push(RasterPrim::Bitmap(b));
+    }
+
+    /// The rows of a queued bitmap.
+    pub fn bitmap_rows(&self, b: &BitmapPlacement) -> &[u8] {
+        &self.bitmap_rows[b.bits as usize..b.bits as usize + b.len()]
     }
 
     #[inline(always)]
@@ -484,9 +511,10 @@ impl RasterQueue {
             .collect();
         let segs = &segs[..];
         let states = &self.states[..];
-        let tables = PixelTables {
+        let tables = SideTables {
             prims: &self.phong[..],
             lightings: &self.lightings[..],
+            bitmap_rows: &self.bitmap_rows[..],
         };
         // Band i goes to thread i mod threads, which bins the queue for its own bands.
         let mut per_thread: Vec<Vec<(Band<'_>, &mut Vec<u32>)>> =
@@ -577,6 +605,7 @@ impl RasterQueue {
         self.run_len = 0;
         self.phong.clear();
         self.lightings.clear();
+        self.bitmap_rows.clear();
         let last = self.states.last().copied();
         self.states.clear();
         self.states.extend(last);
@@ -584,11 +613,12 @@ impl RasterQueue {
     }
 }
 
-/// The pixel-mode side tables, shared by the band threads.
+/// The queue's side tables (pixel-mode triangles, bitmap rows), shared by the band threads.
 #[derive(Clone, Copy)]
-struct PixelTables<'a> {
+struct SideTables<'a> {
     prims: &'a [PhongPrim],
     lightings: &'a [PixelLighting],
+    bitmap_rows: &'a [u8],
 }
 
 /// A run of the queue as a flush reads it: items `first..` in queue order.
@@ -661,7 +691,7 @@ fn draw_band<P: FragmentProbe>(
     bin: &[u32],
     segs: &[Seg<'_>],
     states: &[FragmentState],
-    tables: PixelTables<'_>,
+    tables: SideTables<'_>,
     probe: P,
 ) -> P {
     let Some(&first) = bin.first() else {
@@ -732,6 +762,10 @@ fn draw_band<P: FragmentProbe>(
                 size,
                 color,
             } => rasterize_point(x, y, z, size, color, &mut ops),
+            RasterPrim::Bitmap(b) => {
+                let rows = &tables.bitmap_rows[b.bits as usize..b.bits as usize + b.len()];
+                rasterize_bitmap(b, rows, &mut ops)
+            }
             &RasterPrim::Clear {
                 rect,
                 color,
@@ -798,6 +832,7 @@ fn cols_of(p: &RasterPrim) -> (i32, i32) {
         RasterPrim::Triangle { v, .. } => triangle_span([v[0].x, v[1].x, v[2].x]),
         RasterPrim::Line { a, b, width, .. } => span(a.x.min(b.x), a.x.max(b.x), width / 2.0 + 1.0),
         RasterPrim::Point { x, size, .. } => span(*x, *x, size / 2.0 + 1.0),
+        RasterPrim::Bitmap(b) => (b.x, b.x.saturating_add(b.width as i32 - 1)),
         RasterPrim::Clear { rect, .. } => (rect.x0, rect.x1 - 1),
     }
 }
@@ -808,6 +843,7 @@ fn rows_of(p: &RasterPrim) -> (i32, i32) {
         RasterPrim::Triangle { v, .. } => triangle_span([v[0].y, v[1].y, v[2].y]),
         RasterPrim::Line { a, b, width, .. } => span(a.y.min(b.y), a.y.max(b.y), width / 2.0 + 1.0),
         RasterPrim::Point { y, size, .. } => span(*y, *y, size / 2.0 + 1.0),
+        RasterPrim::Bitmap(b) => (b.y, b.y.saturating_add(b.height as i32 - 1)),
         RasterPrim::Clear { rect, .. } => (rect.y0, rect.y1 - 1),
     }
 }

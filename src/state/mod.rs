@@ -291,6 +291,8 @@ pub struct PixelStore {
     pub unpack_row_length: i32,
     pub unpack_skip_rows: i32,
     pub unpack_skip_pixels: i32,
+    /// GL_UNPACK_LSB_FIRST: glBitmap's first pixel of a byte is its least significant bit.
+    pub unpack_lsb_first: bool,
 }
 
 impl Default for PixelStore {
@@ -304,6 +306,7 @@ impl Default for PixelStore {
             unpack_row_length: 0,
             unpack_skip_rows: 0,
             unpack_skip_pixels: 0,
+            unpack_lsb_first: false,
         }
     }
 }
