@@ -369,6 +369,7 @@ def write_strokes(hershey_path):
         "use super::{StrokeFont, StrokeGlyph};",
         "",
     ]
+    shared_strokes, tail = None, []
     for name, widths, doc in (("ROMAN", roman, "GLUT_STROKE_ROMAN (proportional)"),
                               ("MONO_ROMAN", mono, "GLUT_STROKE_MONO_ROMAN (every advance 104.762)")):
         glyphs = stroke_glyphs(hershey, widths)
@@ -384,10 +385,17 @@ def write_strokes(hershey_path):
             out.append("        StrokeGlyph { advance: %s, strokes: %d, count: %d }, // %d"
                        % (repr(float(advance)), first, len(ss), code))
         out.append("    ],")
-        out.append("    strokes: &[")
-        for k in range(0, len(strokes), 8):
-            out.append("        " + " ".join("(%d, %d)," % s for s in strokes[k:k + 8]))
-        out.append("    ],")
+        # Both fonts have the same strokes (only the x positions differ): one table.
+        if shared_strokes is None:
+            shared_strokes = strokes
+            tail.append("/// The (first point, point count) of every stroke of both fonts.")
+            tail.append("static STROKES: &[(u16, u16)] = &[")
+            for k in range(0, len(strokes), 8):
+                tail.append("    " + " ".join("(%d, %d)," % s for s in strokes[k:k + 8]))
+            tail.append("];")
+        elif strokes != shared_strokes:
+            fail("the two stroke fonts' strokes differ")
+        out.append("    strokes: STROKES,")
         out.append("    points: &[")
         for k in range(0, len(points), 4):
             out.append("        " + " ".join("(%s, %s)," % (repr(float(x)), repr(float(y)))
@@ -395,7 +403,7 @@ def write_strokes(hershey_path):
         out.append("    ],")
         out.append("};")
         out.append("")
-    return "\n".join(out)
+    return "\n".join(out + tail) + "\n"
 
 
 def main():

@@ -1,7 +1,6 @@
 //! The current raster position (section 2.13, table 6.5): where glRasterPos or glWindowPos
 //! put it, whether it is valid, and the colour, distance, index and texture coordinates
-//! that were current with it. softgl draws no pixel rectangles (glBitmap, glDrawPixels), so
-//! this is state that programs set and query, nothing more.
+//! that were current with it. glBitmap draws at it and moves it (`commands::bitmap`).
 
 use glam::{DVec4, Vec4};
 

@@ -108,3 +108,6 @@ impl PartialEq for StrokeFont {
     }
 }
 impl Eq for StrokeFont {}
+
+#[cfg(test)]
+mod tests;
