@@ -41,11 +41,22 @@ pub fn built_library() -> Result<PathBuf, String> {
         return Ok(found);
     }
     let home = home();
-    for profile in ["release", "debug"] {
-        let candidate = home.join("target").join(profile).join("libsoftgl.so");
-        if candidate.exists() {
-            return Ok(candidate);
-        }
+    let in_home = || {
+        ["release", "debug"]
+            .iter()
+            .map(|profile| home.join("target").join(profile).join("libsoftgl.so"))
+            .find(|c| c.exists())
+    };
+    if let Some(found) = in_home() {
+        return Ok(found);
+    }
+    // `cargo run --bin softgl` in a fresh clone builds the command but not the cdylib
+    // beside it: build it now, with the command's own profile, from the source tree.
+    if let Some(found) = build_library_beside(&exe, &home) {
+        return Ok(found);
+    }
+    if let Some(found) = in_home() {
+        return Ok(found);
     }
     Err(format!(
         "the built library libsoftgl.so is neither next to {} nor in {}/target/{{release,debug}}: \
@@ -53,6 +64,31 @@ pub fn built_library() -> Result<PathBuf, String> {
         exe.display(),
         home.display()
     ))
+}
+
+/// Runs `cargo build --lib` in the source tree `home` for the profile `exe` was built with
+/// (when `exe` lies in `home`'s target directory); the library it made, if any.
+fn build_library_beside(exe: &Path, home: &Path) -> Option<PathBuf> {
+    let profile_dir = exe.parent()?;
+    let target = home.join("target");
+    if !home.join("Cargo.toml").exists() || profile_dir.parent()? != target.canonicalize().ok()? {
+        return None;
+    }
+    let release = profile_dir.file_name()? == "release";
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    eprintln!(
+        "softgl: the library is not built yet; running cargo build{} --lib in {}",
+        if release { " --release" } else { "" },
+        home.display()
+    );
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.arg("build").arg("--lib").current_dir(home);
+    if release {
+        cmd.arg("--release");
+    }
+    let ok = cmd.status().ok()?.success();
+    let built = profile_dir.join("libsoftgl.so");
+    (ok && built.exists()).then_some(built)
 }
 
 /// True if every name of the layout in `dir` is a link resolving to `library`.

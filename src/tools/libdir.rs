@@ -13,6 +13,8 @@ pub const LIBRARY_NAMES: &[&str] = &[
     "libGLU.so.1",
     "libGLU.so",
     "libglut.so.3",
+    // freeglut 3.4's soname (Debian 12): what a program linked with the system's -lglut asks for.
+    "libglut.so.3.12",
     "libglut.so",
 ];
 
