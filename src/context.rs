@@ -1,6 +1,5 @@
-//! `Context`: all GL state of one OSMesa context, and the per-thread "current" pointer.
-
-use std::cell::Cell;
+//! `Context`: all GL state of one OSMesa context (the per-thread "current" pointer is the C
+//! boundary's: `ffi::boundary`).
 
 use crate::error::{debug_enabled, ErrorKind, GlError};
 use crate::framebuffer::Framebuffer;
@@ -172,18 +171,4 @@ impl Quality {
             Quality::Pixel => "pixel",
         }
     }
-}
-
-thread_local! {
-    /// The context current on this thread (OSMesaMakeCurrent); null when none is.
-    static CURRENT: Cell<*mut Context> = const { Cell::new(std::ptr::null_mut()) };
-}
-
-/// The raw current pointer. Only the C boundary dereferences it.
-pub fn current_ptr() -> *mut Context {
-    CURRENT.with(|c| c.get())
-}
-
-pub fn set_current_ptr(ctx: *mut Context) {
-    CURRENT.with(|c| c.set(ctx));
 }

@@ -68,6 +68,27 @@ impl GlError {
     }
 }
 
+/// Room for `n` values of `T` (plus `extra` bytes per value the command will allocate next),
+/// or GL_OUT_OF_MEMORY: an allocation a count asks for must fail as a GL error, never abort.
+pub fn try_vec<T>(n: usize, extra: usize, what: &str) -> GlResult<Vec<T>> {
+    let oom = || {
+        GlError::new(
+            ErrorKind::OutOfMemory,
+            format!("{what}: no memory for {n} values"),
+        )
+    };
+    if extra > 0 {
+        // Probe the memory the next allocations will take (returned at once).
+        let bytes = n.checked_mul(extra).ok_or_else(oom)?;
+        Vec::<u8>::new()
+            .try_reserve_exact(bytes)
+            .map_err(|_| oom())?;
+    }
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| oom())?;
+    Ok(v)
+}
+
 /// What GL commands return inside softgl: the spec's error, if any, leaves state unchanged.
 pub type GlResult<T = ()> = Result<T, GlError>;
 

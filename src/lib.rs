@@ -5,9 +5,10 @@
 //!
 //! ```text
 //! ffi        C entry points: decode GLenums, read pointers, catch panics, record errors
-//!  │         (ffi::entry is the one path every call takes)
+//!  │         (ffi::boundary is the one panic boundary every call takes; GL calls reach it
+//!  │         through ffi::entry)
 //! commands   GL commands as safe methods on Context (matrix, enable, query, framebuffer, …)
-//! context    all GL state of one context (state::*), the current-context pointer
+//! context    all GL state of one context (state::*)
 //! vertex     immediate-mode recording into a VertexBatch; primitive assembly
 //! pipeline   deferred draws, T&L on worker threads (pipeline::threads): transform (eye/clip
 //!            positions, normals) → lighting::shade → primitives for the raster queue
@@ -27,6 +28,8 @@
 //! tools      the `softgl` command (build and run a program, contact sheets, libdir)
 //! ```
 
+// `unsafe` and raw pointers live only at the C boundary (src/ffi/).
+#![deny(unsafe_code)]
 // `!(x > 0.0)` is how softgl says "not positive, or NaN": deliberate, so allowed.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
@@ -39,6 +42,7 @@ pub mod commands;
 pub mod context;
 pub mod error;
 pub mod explain;
+#[allow(unsafe_code)]
 pub mod ffi;
 pub mod framebuffer;
 pub mod glu;

@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use std::rc::Rc;
 
 use crate::context::Context;
-use crate::error::{ErrorKind, GlError, GlResult};
+use crate::error::{try_vec, ErrorKind, GlError, GlResult};
 use crate::gl::*;
 use crate::state::enums::gl_enum;
 use crate::state::get::GetValue;
@@ -57,22 +57,21 @@ impl NameType {
     /// The offsets in `bytes`. Signed ones wrap when added to the base (so −1 is base − 1);
     /// floats are truncated; GL_2/3/4_BYTES are big-endian byte sequences, as the spec
     /// spells them out.
-    pub fn decode(self, bytes: &[u8]) -> Vec<u32> {
-        bytes
-            .chunks_exact(self.size())
-            .map(|b| match self {
-                NameType::Byte => b[0] as i8 as u32,
-                NameType::UnsignedByte => b[0] as u32,
-                NameType::Short => i16::from_ne_bytes([b[0], b[1]]) as u32,
-                NameType::UnsignedShort => u16::from_ne_bytes([b[0], b[1]]) as u32,
-                NameType::Int => i32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as u32,
-                NameType::UnsignedInt => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
-                NameType::Float => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as i64 as u32,
-                NameType::TwoBytes | NameType::ThreeBytes | NameType::FourBytes => {
-                    b.iter().fold(0u32, |acc, &x| (acc << 8) | x as u32)
-                }
-            })
-            .collect()
+    pub fn decode(self, bytes: &[u8]) -> GlResult<Vec<u32>> {
+        let mut names = try_vec(bytes.len() / self.size(), 0, "glCallLists")?;
+        names.extend(bytes.chunks_exact(self.size()).map(|b| match self {
+            NameType::Byte => b[0] as i8 as u32,
+            NameType::UnsignedByte => b[0] as u32,
+            NameType::Short => i16::from_ne_bytes([b[0], b[1]]) as u32,
+            NameType::UnsignedShort => u16::from_ne_bytes([b[0], b[1]]) as u32,
+            NameType::Int => i32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as u32,
+            NameType::UnsignedInt => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+            NameType::Float => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as i64 as u32,
+            NameType::TwoBytes | NameType::ThreeBytes | NameType::FourBytes => {
+                b.iter().fold(0u32, |acc, &x| (acc << 8) | x as u32)
+            }
+        }));
+        Ok(names)
     }
 }
 
@@ -274,11 +273,14 @@ mod tests {
 
     #[test]
     fn call_lists_names_decode_per_type() {
-        assert_eq!(NameType::Byte.decode(&[0xff, 2]), vec![u32::MAX, 2]);
-        assert_eq!(NameType::ThreeBytes.decode(&[1, 2, 3]), vec![0x010203]);
+        assert_eq!(NameType::Byte.decode(&[0xff, 2]), Ok(vec![u32::MAX, 2]));
+        assert_eq!(NameType::ThreeBytes.decode(&[1, 2, 3]), Ok(vec![0x010203]));
         let f: Vec<u8> = [2.9f32, 7.0].iter().flat_map(|x| x.to_ne_bytes()).collect();
-        assert_eq!(NameType::Float.decode(&f), vec![2, 7]);
-        assert_eq!(1u32.wrapping_add(NameType::Byte.decode(&[0xff])[0]), 0);
+        assert_eq!(NameType::Float.decode(&f), Ok(vec![2, 7]));
+        assert_eq!(
+            1u32.wrapping_add(NameType::Byte.decode(&[0xff]).unwrap()[0]),
+            0
+        );
     }
 
     #[test]

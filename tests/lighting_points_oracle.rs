@@ -142,7 +142,7 @@ fn every_point_is_the_oracles_colour_within_one_level() {
         glFinish();
         // The oracle, from the context's own lighting state (the modelview is the identity,
         // so eye coordinates are the object coordinates).
-        let ctx = unsafe { &*softgl::context::current_ptr() };
+        let ctx = unsafe { &*softgl::ffi::boundary::current_ptr() };
         let current = ctx.current.color;
         for (x, y, p, n) in vertices {
             let lit = light_vertex(&ctx.lighting, p, n, current);

@@ -399,7 +399,7 @@ fn every_lit_pixel_is_the_oracles_phong_colour() {
             std::ffi::CString::new(out.join(format!("scene{k}.png")).to_str().unwrap()).unwrap();
         unsafe { softglWritePNG(png.as_ptr()) };
         let img = gl.image();
-        let ctx = unsafe { &*softgl::context::current_ptr() };
+        let ctx = unsafe { &*softgl::ffi::boundary::current_ptr() };
         let win: Vec<WinTri> = scene.tris.iter().map(|t| to_window(t, &p)).collect();
         let mut e = Errors::default();
         let mut bright = 0usize;
@@ -617,7 +617,7 @@ fn the_hint_selects_pixel_mode_and_reads_back() {
         integer(GL_LIGHTING_QUALITY_HINT_SOFTGL) as u32,
         GL_SOFTGL_QUALITY_PIXEL
     );
-    let ctx = unsafe { &*softgl::context::current_ptr() };
+    let ctx = unsafe { &*softgl::ffi::boundary::current_ptr() };
     assert_eq!(ctx.quality, softgl::context::Quality::Pixel);
     set_quality(false);
     assert_eq!(

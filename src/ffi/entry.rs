@@ -1,10 +1,16 @@
-//! The one path every GL entry point takes: catch panics, find the current context, enforce
-//! the glBegin/glEnd rule, record errors. Nothing here knows what a command does.
+//! The one path every GL entry point takes: the panic boundary (`boundary::guard_or`), the
+//! current context, the glBegin/glEnd rule, errors. Nothing here knows what a command does.
+//!
+//! A new GL entry point decodes its GLenums, reads its pointers with `boundary`'s helpers
+//! (they cannot panic) and hands a closure to `gl_command` (runs now), `gl_query` (returns a
+//! value) or `gl_record` / `gl_record_with` (display lists record it); the closure runs inside
+//! the boundary. Work that could panic or allocate without bound goes in the closure.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::rc::Rc;
 
-use crate::context::{current_ptr, Context};
+pub use super::boundary::read_array;
+use super::boundary::{current_ptr, guard_or};
+use crate::context::Context;
 use crate::error::{debug_enabled, GlError, GlResult};
 use crate::lists::{ListCommand, ListMode, Run};
 
@@ -23,25 +29,22 @@ pub enum Inside {
 }
 
 /// Runs `f` on the current context: with no context it does nothing and returns
-/// `R::default()`; a panic is caught, reported on stderr and never crosses into C.
+/// `R::default()`; a panic is caught (the boundary), reported on stderr and never crosses
+/// into C, and `R::default()` is returned.
 pub fn with_context<R: Default>(name: &'static str, f: impl FnOnce(&mut Context) -> R) -> R {
-    let ptr = current_ptr();
-    if ptr.is_null() {
-        if debug_enabled() {
-            eprintln!("softgl: {name} called with no current context (ignored)");
+    guard_or(name, R::default, || {
+        let ptr = current_ptr();
+        if ptr.is_null() {
+            if debug_enabled() {
+                eprintln!("softgl: {name} called with no current context (ignored)");
+            }
+            return R::default();
         }
-        return R::default();
-    }
-    // SAFETY: the pointer was set by OSMesaMakeCurrent from a live Box<Context> and is cleared
-    // when that context is destroyed; contexts are only used from the thread they are current on.
-    let ctx = unsafe { &mut *ptr };
-    match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
-        Ok(r) => r,
-        Err(_) => {
-            eprintln!("softgl: internal error in {name} (a bug in softgl; the call was ignored)");
-            R::default()
-        }
-    }
+        // SAFETY: the pointer was set by OSMesaMakeCurrent or a GLUT window from a live boxed
+        // Context and is cleared when that context is destroyed; contexts are only used from
+        // the thread they are current on.
+        f(unsafe { &mut *ptr })
+    })
 }
 
 /// A GL command that returns nothing: errors go to the context's error flag.
@@ -79,20 +82,9 @@ fn check_inside(ctx: &Context, inside: Inside) -> GlResult {
     Ok(())
 }
 
-/// Reads `n` values from a C array argument; None for a null pointer.
-///
-/// # Safety
-/// `ptr` must be null or point to `n` readable values.
-pub unsafe fn read_array<T: Copy, const N: usize>(ptr: *const T) -> Option<[T; N]> {
-    if ptr.is_null() {
-        return None;
-    }
-    Some(unsafe { std::ptr::read_unaligned(ptr as *const [T; N]) })
-}
-
 /// The error for a NULL array argument.
 pub fn null_pointer(what: &str) -> GlError {
-    GlError::invalid_value(format!("{what} is a NULL pointer"))
+    super::boundary::PointerError::Null.gl(what)
 }
 
 /// A command that display lists record (section 5.4). `f` holds the command's decoded,

@@ -17,10 +17,11 @@
 //!   spec defines it.
 #![allow(non_snake_case)]
 
-use super::entry::{gl_command, gl_record_with, null_pointer, Inside};
+use super::boundary::{c_slice, write_out};
+use super::entry::{gl_command, gl_record_with, Inside};
 use super::types::*;
 use crate::context::Context;
-use crate::error::{GlError, GlResult};
+use crate::error::{try_vec, GlError, GlResult};
 use crate::state::arrays::{
     ArrayState, ClientArray, ClientArrays, DataType, IndexType, InterleavedFormat,
     FIRST_USABLE_ADDRESS,
@@ -151,11 +152,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             .arrays
             .pointer(pname)
             .ok_or_else(|| GlError::bad_enum("glGetPointerv name", pname))?;
-        if !params.is_null() {
-            // SAFETY: the application passes room for one pointer.
-            unsafe { params.write_unaligned(p as *mut GLvoid) };
-        }
-        Ok(())
+        // SAFETY: the application passes room for one pointer, or NULL.
+        ok!(unsafe { write_out(params, &[p as *mut GLvoid]) })
     });
 }
 
@@ -170,6 +168,11 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
 
 // ----- reading the application's memory -----
 
+/// Bytes a fetched vertex takes on its way to the raster (position, normal, colour, edge flag
+/// and the batch and shading behind them): probed before a draw's memory is taken, so that a
+/// count too large for the machine is GL_OUT_OF_MEMORY rather than an abort.
+const FETCHED_BYTES: usize = 128;
+
 /// Elements `first..=last` of `a`, if it is enabled.
 ///
 /// # Safety
@@ -181,7 +184,7 @@ unsafe fn view<'a>(a: &ArrayState, first: usize, last: usize) -> GlResult<Option
     }
     let (addr, len) = element_span(a, first, last)?;
     // SAFETY: see above; `element_span` checked that the range is non-NULL and fits.
-    let bytes = unsafe { std::slice::from_raw_parts(addr as *const u8, len) };
+    let bytes = unsafe { c_slice(addr as *const u8, len) }.map_err(|e| e.gl("an array"))?;
     Ok(Some(ArrayView::new(bytes, first, a)))
 }
 
@@ -240,7 +243,15 @@ fn fetch_arrays(arrays: &ClientArrays, first: GLint, count: GLsizei) -> GlResult
     let end = first
         .checked_add(count)
         .ok_or_else(|| GlError::invalid_value("glDrawArrays: first + count overflows"))?;
-    let indices: Vec<usize> = (first..end).collect();
+    if count > 0 && !arrays.vertex.enabled {
+        // No vertex array, no vertices: nothing is fetched (or allocated), but the enabled
+        // arrays are checked as a draw checks them.
+        // SAFETY: only the spans are checked; nothing is read.
+        unsafe { sources(arrays, first, end - 1, false) }?;
+        return Ok(FetchedVertices::default());
+    }
+    let mut indices = try_vec(count, FETCHED_BYTES, "glDrawArrays")?;
+    indices.extend(first..end);
     fetch_indices(arrays, &indices)
 }
 
@@ -264,11 +275,13 @@ unsafe fn read_indices(
     }
     let len = count
         .checked_mul(ty.size())
-        .filter(|&l| l <= isize::MAX as usize)
         .ok_or_else(|| GlError::invalid_value(format!("{command}: count {count} is too large")))?;
     // SAFETY: the caller's contract: `count` indices of `ty` at `indices`.
-    let bytes = unsafe { std::slice::from_raw_parts(indices as *const u8, len) };
-    Ok(ty.decode(bytes))
+    let bytes = unsafe { c_slice(indices as *const u8, len) }
+        .map_err(|e| e.gl(&format!("{command}'s indices")))?;
+    let mut out = try_vec(count, FETCHED_BYTES, command)?;
+    ty.decode_into(bytes, &mut out);
+    Ok(out)
 }
 
 /// The elements glDrawElements-like calls reference.
@@ -362,16 +375,11 @@ pub unsafe extern "C" fn glDrawRangeElements(
 /// # Safety
 /// `ptr` must be NULL or point to `n` values.
 unsafe fn param_array<T: Copy>(what: &str, ptr: *const T, n: usize) -> GlResult<Vec<T>> {
-    if n == 0 {
-        return Ok(Vec::new());
-    }
-    if ptr.is_null() {
-        return Err(null_pointer(what));
-    }
-    // SAFETY: the caller's contract; read element by element, as the C array may be unaligned.
-    Ok((0..n)
-        .map(|i| unsafe { ptr.add(i).read_unaligned() })
-        .collect())
+    // SAFETY: the caller's contract.
+    let values = unsafe { c_slice(ptr, n) }.map_err(|e| e.gl(what))?;
+    let mut out = try_vec(n, 0, what)?;
+    out.extend_from_slice(values);
+    Ok(out)
 }
 
 #[no_mangle]

@@ -1,6 +1,7 @@
 //! Errors, strings and state queries (chapter 6); pixel storage and glReadPixels.
 #![allow(non_snake_case)]
 
+use super::boundary::{c_slice_mut, write_out};
 use super::entry::{gl_command, gl_query, with_context, Inside};
 use super::types::*;
 use crate::commands::framebuffer::{ReadFormat, ReadType};
@@ -42,54 +43,45 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
     .unwrap_or(std::ptr::null())
 }
 
-/// Writes a query's values to the application's array (nothing for NULL).
-pub(crate) unsafe fn write_out<T: Copy>(dst: *mut T, values: &[T]) {
-    if !dst.is_null() {
-        // SAFETY: the application provides room for as many values as the pname has.
-        unsafe { std::ptr::copy_nonoverlapping(values.as_ptr(), dst, values.len()) };
-    }
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
-    let v = gl_query("glGetBooleanv", Inside::Forbidden, |ctx| {
-        ctx.get(pname).map(Some)
+    gl_command("glGetBooleanv", Inside::Forbidden, |ctx| {
+        let b: Vec<GLboolean> = ctx
+            .get(pname)?
+            .as_bools()
+            .into_iter()
+            .map(gl_bool)
+            .collect();
+        // SAFETY: room for as many values as the pname has, or NULL (nothing written).
+        ok!(unsafe { write_out(params, &b) })
     });
-    if let Some(v) = v {
-        let b: Vec<GLboolean> = v.as_bools().into_iter().map(gl_bool).collect();
-        unsafe { write_out(params, &b) };
-    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
-    let v = gl_query("glGetIntegerv", Inside::Forbidden, |ctx| {
-        ctx.get(pname).map(Some)
+    gl_command("glGetIntegerv", Inside::Forbidden, |ctx| {
+        let v = ctx.get(pname)?.as_ints();
+        // SAFETY: as in glGetBooleanv.
+        ok!(unsafe { write_out(params, &v) })
     });
-    if let Some(v) = v {
-        unsafe { write_out(params, &v.as_ints()) };
-    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
-    let v = gl_query("glGetFloatv", Inside::Forbidden, |ctx| {
-        ctx.get(pname).map(Some)
+    gl_command("glGetFloatv", Inside::Forbidden, |ctx| {
+        let v = ctx.get(pname)?.as_floats();
+        // SAFETY: as in glGetBooleanv.
+        ok!(unsafe { write_out(params, &v) })
     });
-    if let Some(v) = v {
-        let f = v.as_floats();
-        unsafe { write_out(params, &f) };
-    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
-    let v = gl_query("glGetDoublev", Inside::Forbidden, |ctx| {
-        ctx.get(pname).map(Some)
+    gl_command("glGetDoublev", Inside::Forbidden, |ctx| {
+        let v = ctx.get(pname)?.as_doubles();
+        // SAFETY: as in glGetBooleanv.
+        ok!(unsafe { write_out(params, &v) })
     });
-    if let Some(v) = v {
-        unsafe { write_out(params, &v.as_doubles()) };
-    }
 }
 
 #[no_mangle]
@@ -122,11 +114,9 @@ pub unsafe extern "C" fn glReadPixels(
         if layout.total == 0 {
             return Ok(());
         }
-        if pixels.is_null() {
-            return Err(super::entry::null_pointer("glReadPixels' destination"));
-        }
         // SAFETY: the application's buffer holds the image its pack state describes.
-        let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, layout.total) };
+        let out = unsafe { c_slice_mut(pixels as *mut u8, layout.total) }
+            .map_err(|e| e.gl("glReadPixels' destination"))?;
         ctx.read_pixels(x, y, width, height, format, ty, &layout, out)
     });
 }

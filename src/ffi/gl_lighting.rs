@@ -8,8 +8,8 @@
 
 use glam::Vec4;
 
-use super::entry::{gl_command, gl_record, null_pointer, read_array, Inside};
-use super::gl_get::write_out;
+use super::boundary::{read_array, write_out};
+use super::entry::{gl_command, gl_record, null_pointer, Inside};
 use super::types::*;
 use crate::context::Context;
 use crate::error::GlResult;

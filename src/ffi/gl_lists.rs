@@ -2,7 +2,8 @@
 //! glGenLists, glDeleteLists, glIsList. Compilation itself happens in `entry::gl_record`.
 #![allow(non_snake_case)]
 
-use super::entry::{gl_command, gl_query, gl_record, null_pointer, Inside};
+use super::boundary::c_slice;
+use super::entry::{gl_command, gl_query, gl_record, gl_record_with, Inside};
 use super::types::*;
 use crate::error::GlError;
 use crate::lists::{ListMode, NameType};
@@ -34,24 +35,20 @@ pub extern "C" fn glCallList(list: GLuint) {
 /// the command runs.
 #[no_mangle]
 pub unsafe extern "C" fn glCallLists(n: GLsizei, ty: GLenum, lists: *const GLvoid) {
-    let offsets = NameType::from_gl(ty).and_then(|ty| {
-        let n = usize::try_from(n)
-            .map_err(|_| GlError::invalid_value(format!("glCallLists: negative n {n}")))?;
-        if n == 0 {
-            return Ok(Vec::new());
-        }
-        if lists.is_null() {
-            return Err(null_pointer("glCallLists' list of names"));
-        }
-        let len = n
-            .checked_mul(ty.size())
-            .ok_or_else(|| GlError::invalid_value(format!("glCallLists: n {n} is too large")))?;
-        // SAFETY: the application passes `n` names of type `ty`.
-        let bytes = unsafe { std::slice::from_raw_parts(lists as *const u8, len) };
-        Ok(ty.decode(bytes))
-    });
-    gl_record("glCallLists", Inside::Allowed, move |ctx| {
-        ok!(ctx.call_lists(offsets.as_ref().map_err(Clone::clone)?))
+    let ty = NameType::from_gl(ty);
+    gl_record_with("glCallLists", Inside::Allowed, move |_| {
+        let offsets = ty.and_then(|ty| {
+            let n = usize::try_from(n)
+                .map_err(|_| GlError::invalid_value(format!("glCallLists: negative n {n}")))?;
+            let len = n.checked_mul(ty.size()).ok_or_else(|| {
+                GlError::invalid_value(format!("glCallLists: n {n} is too large"))
+            })?;
+            // SAFETY: the application passes `n` names of type `ty`.
+            let bytes = unsafe { c_slice(lists as *const u8, len) }
+                .map_err(|e| e.gl("glCallLists' list of names"))?;
+            ty.decode(bytes)
+        });
+        move |ctx| ok!(ctx.call_lists(offsets.as_ref().map_err(Clone::clone)?))
     });
 }
 

@@ -5,6 +5,7 @@
 
 use glam::{DVec3, DVec4, Vec3, Vec4};
 
+use super::boundary::{c_slice, c_slice_mut, write_out};
 use super::entry::{gl_command, gl_record, gl_record_with, null_pointer, Inside};
 use super::gl_vertex::{components, xyzw_fns};
 use super::types::*;
@@ -153,16 +154,12 @@ pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
 #[no_mangle]
 pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     gl_record_with("glPolygonStipple", Inside::Forbidden, |ctx| {
-        let pattern = (!mask.is_null()).then(|| {
-            let layout = unpack_layout(&ctx.pixel_store);
-            // SAFETY: the application's pattern is laid out as its unpack state says.
-            let src = unsafe { std::slice::from_raw_parts(mask, layout.total) };
-            unpack_stipple(src, &layout)
-        });
-        move |ctx| {
-            let p = pattern.ok_or_else(|| null_pointer("glPolygonStipple's mask"))?;
-            ok!(ctx.polygon_stipple(p))
-        }
+        let layout = unpack_layout(&ctx.pixel_store);
+        // SAFETY: the application's pattern is laid out as its unpack state says.
+        let pattern = unsafe { c_slice(mask, layout.total.max(1)) }
+            .map(|src| unpack_stipple(src, &layout))
+            .map_err(|e| e.gl("glPolygonStipple's mask"));
+        move |ctx| ok!(ctx.polygon_stipple(pattern.clone()?))
     });
 }
 
@@ -175,7 +172,8 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
         }
         let layout = pack_layout(&ctx.pixel_store);
         // SAFETY: the application's buffer holds the pattern as its pack state lays it out.
-        let dst = unsafe { std::slice::from_raw_parts_mut(mask, layout.total) };
+        let dst = unsafe { c_slice_mut(mask, layout.total) }
+            .map_err(|e| e.gl("glGetPolygonStipple's mask"))?;
         ok!(pack_stipple(&ctx.misc.polygon_stipple_mask, &layout, dst))
     });
 }
@@ -267,10 +265,7 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
 pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
     gl_command("glGetClipPlane", Inside::Forbidden, |ctx| {
         let eq = ctx.clip_plane_equation(clip_plane_index(plane)?).to_array();
-        if !equation.is_null() {
-            // SAFETY: the application provides room for the plane's four values.
-            unsafe { std::ptr::copy_nonoverlapping(eq.as_ptr(), equation, 4) };
-        }
-        Ok(())
+        // SAFETY: the application provides room for the plane's four values, or NULL.
+        ok!(unsafe { write_out(equation, &eq) })
     });
 }

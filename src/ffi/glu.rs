@@ -3,18 +3,9 @@
 //! GL entry points exactly as Mesa's libGLU calls them.
 #![allow(non_snake_case)]
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
+use super::boundary::{guard, guarded, read_array, write_out};
 use super::types::*;
 use crate::glu::{self, Emit, Quadric, QuadricError};
-
-/// Runs `f` with panics caught (a bug in softgl must never unwind into C).
-fn guarded<R>(name: &str, fallback: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| {
-        eprintln!("softgl: internal error in {name} (a bug in softgl; the call was ignored)");
-        fallback
-    })
-}
 
 /// Immediate-mode output into the current GL context: glBegin, glNormal3f, glTexCoord2f,
 /// glVertex3f, glEnd (so display lists record GLU shapes as they would Mesa's).
@@ -42,7 +33,9 @@ impl Emit for GlEmitter {
 
 #[no_mangle]
 pub extern "C" fn gluOrtho2D(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble) {
-    super::glOrtho(left, right, bottom, top, -1.0, 1.0);
+    guard("gluOrtho2D", || {
+        super::glOrtho(left, right, bottom, top, -1.0, 1.0)
+    });
 }
 
 #[no_mangle]
@@ -52,7 +45,7 @@ pub extern "C" fn gluPerspective(
     z_near: GLdouble,
     z_far: GLdouble,
 ) {
-    guarded("gluPerspective", (), || {
+    guard("gluPerspective", || {
         if let Some(m) = glu::matrix::perspective(fovy, aspect, z_near, z_far) {
             // SAFETY: 16 doubles.
             unsafe { super::glMultMatrixd(m.as_ptr()) };
@@ -73,7 +66,7 @@ pub extern "C" fn gluLookAt(
     up_y: GLdouble,
     up_z: GLdouble,
 ) {
-    guarded("gluLookAt", (), || {
+    guard("gluLookAt", || {
         let view = glu::matrix::look_at(
             [eye_x, eye_y, eye_z],
             [center_x, center_y, center_z],
@@ -94,11 +87,11 @@ pub unsafe extern "C" fn gluPickMatrix(
     del_y: GLdouble,
     viewport: *mut GLint,
 ) {
-    // SAFETY: four GLints, or NULL.
-    let Some(viewport) = (unsafe { super::entry::read_array::<GLint, 4>(viewport) }) else {
-        return;
-    };
-    guarded("gluPickMatrix", (), || {
+    guard("gluPickMatrix", || {
+        // SAFETY: four GLints, or NULL.
+        let Some(viewport) = (unsafe { read_array::<GLint, 4>(viewport) }) else {
+            return;
+        };
         if let Some(([tx, ty, tz], [sx, sy, sz])) = glu::matrix::pick(x, y, del_x, del_y, viewport)
         {
             super::glTranslatef(tx, ty, tz);
@@ -118,20 +111,18 @@ unsafe fn read_transform(
     // SAFETY: 16, 16 and 4 values (or NULL), as glu.h documents.
     unsafe {
         Some((
-            super::entry::read_array::<GLdouble, 16>(model)?,
-            super::entry::read_array::<GLdouble, 16>(proj)?,
-            super::entry::read_array::<GLint, 4>(view)?,
+            read_array::<GLdouble, 16>(model)?,
+            read_array::<GLdouble, 16>(proj)?,
+            read_array::<GLint, 4>(view)?,
         ))
     }
 }
 
 /// Stores `values` through the out-pointers (NULL ones are skipped).
-unsafe fn write_out<const N: usize>(outs: [*mut GLdouble; N], values: [f64; N]) {
+unsafe fn write_outs<const N: usize>(outs: [*mut GLdouble; N], values: [f64; N]) {
     for (p, v) in outs.into_iter().zip(values) {
-        if !p.is_null() {
-            // SAFETY: a valid out-pointer from the caller.
-            unsafe { *p = v };
-        }
+        // SAFETY: a valid out-pointer from the caller, or NULL.
+        unsafe { write_out(p, &[v]) };
     }
 }
 
@@ -147,18 +138,18 @@ pub unsafe extern "C" fn gluProject(
     win_y: *mut GLdouble,
     win_z: *mut GLdouble,
 ) -> GLint {
-    let Some((m, p, v)) = (unsafe { read_transform(model, proj, view) }) else {
-        return GL_FALSE as GLint;
-    };
-    match guarded("gluProject", None, || {
-        glu::project::project([obj_x, obj_y, obj_z], &m, &p, v)
-    }) {
-        Some(win) => {
-            unsafe { write_out([win_x, win_y, win_z], win) };
-            GL_TRUE as GLint
+    guard("gluProject", || {
+        let Some((m, p, v)) = (unsafe { read_transform(model, proj, view) }) else {
+            return GL_FALSE as GLint;
+        };
+        match glu::project::project([obj_x, obj_y, obj_z], &m, &p, v) {
+            Some(win) => {
+                unsafe { write_outs([win_x, win_y, win_z], win) };
+                GL_TRUE as GLint
+            }
+            None => GL_FALSE as GLint,
         }
-        None => GL_FALSE as GLint,
-    }
+    })
 }
 
 #[no_mangle]
@@ -173,18 +164,18 @@ pub unsafe extern "C" fn gluUnProject(
     obj_y: *mut GLdouble,
     obj_z: *mut GLdouble,
 ) -> GLint {
-    let Some((m, p, v)) = (unsafe { read_transform(model, proj, view) }) else {
-        return GL_FALSE as GLint;
-    };
-    match guarded("gluUnProject", None, || {
-        glu::project::unproject([win_x, win_y, win_z], &m, &p, v)
-    }) {
-        Some(obj) => {
-            unsafe { write_out([obj_x, obj_y, obj_z], obj) };
-            GL_TRUE as GLint
+    guard("gluUnProject", || {
+        let Some((m, p, v)) = (unsafe { read_transform(model, proj, view) }) else {
+            return GL_FALSE as GLint;
+        };
+        match glu::project::unproject([win_x, win_y, win_z], &m, &p, v) {
+            Some(obj) => {
+                unsafe { write_outs([obj_x, obj_y, obj_z], obj) };
+                GL_TRUE as GLint
+            }
+            None => GL_FALSE as GLint,
         }
-        None => GL_FALSE as GLint,
-    }
+    })
 }
 
 #[no_mangle]
@@ -203,19 +194,19 @@ pub unsafe extern "C" fn gluUnProject4(
     obj_z: *mut GLdouble,
     obj_w: *mut GLdouble,
 ) -> GLint {
-    let Some((m, p, v)) = (unsafe { read_transform(model, proj, view) }) else {
-        return GL_FALSE as GLint;
-    };
-    let result = guarded("gluUnProject4", None, || {
-        glu::project::unproject4([win_x, win_y, win_z], clip_w, &m, &p, v, near_val, far_val)
-    });
-    match result {
-        Some(obj) => {
-            unsafe { write_out([obj_x, obj_y, obj_z, obj_w], obj) };
-            GL_TRUE as GLint
+    guard("gluUnProject4", || {
+        let Some((m, p, v)) = (unsafe { read_transform(model, proj, view) }) else {
+            return GL_FALSE as GLint;
+        };
+        let win = [win_x, win_y, win_z];
+        match glu::project::unproject4(win, clip_w, &m, &p, v, near_val, far_val) {
+            Some(obj) => {
+                unsafe { write_outs([obj_x, obj_y, obj_z, obj_w], obj) };
+                GL_TRUE as GLint
+            }
+            None => GL_FALSE as GLint,
         }
-        None => GL_FALSE as GLint,
-    }
+    })
 }
 
 // ---- Strings ------------------------------------------------------------------------
@@ -226,12 +217,14 @@ fn c_string(s: Option<&'static [u8]>) -> *const GLubyte {
 
 #[no_mangle]
 pub extern "C" fn gluErrorString(error: GLenum) -> *const GLubyte {
-    c_string(glu::strings::error_string(error))
+    guard("gluErrorString", || {
+        c_string(glu::strings::error_string(error))
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn gluGetString(name: GLenum) -> *const GLubyte {
-    c_string(glu::strings::get_string(name))
+    guard("gluGetString", || c_string(glu::strings::get_string(name)))
 }
 
 // ---- Quadrics -----------------------------------------------------------------------
@@ -241,15 +234,19 @@ pub type GLUquadric = Quadric;
 
 #[no_mangle]
 pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
-    Box::into_raw(Box::new(Quadric::default()))
+    guard("gluNewQuadric", || {
+        Box::into_raw(Box::new(Quadric::default()))
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn gluDeleteQuadric(quad: *mut GLUquadric) {
-    if !quad.is_null() {
-        // SAFETY: quadrics come from gluNewQuadric (Box::into_raw) and are deleted once.
-        drop(unsafe { Box::from_raw(quad) });
-    }
+    guard("gluDeleteQuadric", || {
+        if !quad.is_null() {
+            // SAFETY: quadrics come from gluNewQuadric (Box::into_raw) and are deleted once.
+            drop(unsafe { Box::from_raw(quad) });
+        }
+    })
 }
 
 /// Runs `f` on the quadric behind `quad` (nothing for NULL) and reports its error, if any,
@@ -264,6 +261,7 @@ unsafe fn with_quadric(
     }
     // SAFETY: a live quadric from gluNewQuadric.
     let q = unsafe { &mut *quad };
+    // The error callback is the program's: it runs outside the boundary (C cannot unwind).
     if let Err(e) = guarded(name, Ok(()), || f(q)) {
         if let Some(callback) = q.error_callback {
             callback(e.code());

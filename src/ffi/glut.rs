@@ -2,32 +2,34 @@
 //! pointers in, calls into the headless GLUT of `crate::glut` out.
 #![allow(non_snake_case)]
 
-use std::ffi::CStr;
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
 use libc::{c_char, c_int, c_uchar, c_uint, c_void};
 
+use super::boundary::{
+    c_slice_mut, c_text, clear_current, guard, guard_or_exit, read_array, set_current, write_out,
+    Fallback,
+};
 use super::entry::with_context;
 use super::glu::GlEmitter;
 use super::types::*;
 use crate::glut::callbacks::{IntFn, KeyFn, MouseFn, SizeFn, Slot, SpecialFn, VoidFn};
 use crate::glut::geometry::{polyhedra, round, teapot, Mesh};
 use crate::glut::settings::{Settings, PNG_VAR};
-use crate::glut::state::{with, Menu};
-use crate::glut::window::Window;
+use crate::glut::state::{with, Glut, Menu};
+use crate::glut::window::{set_context_binder, Window};
 use crate::glut::{frames, main_loop, query};
 
-/// Runs `f` with panics caught (they must not unwind into C).
-fn guarded<R>(name: &str, fallback: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| {
-        eprintln!("softgl: internal error in {name} (a bug in softgl; the call was ignored)");
-        fallback
-    })
+/// `f` on GLUT's state, inside the boundary (`R::fallback()` after a panic).
+fn glut<R: Fallback>(name: &str, f: impl FnOnce(&mut Glut) -> R) -> R {
+    guard(name, || with(f))
 }
 
 /// freeglut ends a program that calls GLUT before glutInit; so does this, with its message.
 fn require_init(name: &str) {
-    if !with(|g| g.initialized) {
+    with(|g| require_init_with(g, name));
+}
+
+fn require_init_with(g: &Glut, name: &str) {
+    if !g.initialized {
         eprintln!("softgl: GLUT: function <{name}> called without first calling 'glutInit'.");
         std::process::exit(1);
     }
@@ -35,11 +37,8 @@ fn require_init(name: &str) {
 
 /// A C string argument as Rust text (lossy), "" for NULL.
 unsafe fn text(s: *const c_char) -> String {
-    if s.is_null() {
-        return String::new();
-    }
-    // SAFETY: a NUL-terminated string from the program.
-    unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned()
+    // SAFETY: a NUL-terminated string from the program, or NULL.
+    unsafe { c_text(s) }.unwrap_or_default()
 }
 
 // ---- Initialisation -----------------------------------------------------------------
@@ -71,12 +70,15 @@ fn parse_geometry(g: &str) -> Geometry {
 
 /// Removes freeglut's own options from argv (as freeglut does), applying -geometry.
 unsafe fn take_glut_options(argcp: *mut c_int, argv: *mut *mut c_char) {
-    if argcp.is_null() || argv.is_null() {
+    // SAFETY: argc and its argc entries of argv, as main() received them (or NULL).
+    let Some([argc]) = (unsafe { read_array::<c_int, 1>(argcp) }) else {
         return;
-    }
-    // SAFETY: argc entries of argv, as main() received them.
-    let argc = unsafe { *argcp }.max(0) as usize;
-    let args: Vec<*mut c_char> = (0..argc).map(|i| unsafe { *argv.add(i) }).collect();
+    };
+    let argc = argc.max(0) as usize;
+    let Ok(argv) = (unsafe { c_slice_mut(argv, argc) }) else {
+        return;
+    };
+    let args = argv.to_vec();
     let mut kept = Vec::with_capacity(argc);
     let mut i = 0;
     while i < args.len() {
@@ -103,31 +105,31 @@ unsafe fn take_glut_options(argcp: *mut c_int, argv: *mut *mut c_char) {
             }
         }
     }
-    for (k, &a) in kept.iter().enumerate() {
-        // SAFETY: compacting within argv's own entries.
-        unsafe { *argv.add(k) = a };
-    }
+    argv[..kept.len()].copy_from_slice(&kept);
     if kept.len() < argc {
-        unsafe { *argv.add(kept.len()) = std::ptr::null_mut() };
+        argv[kept.len()] = std::ptr::null_mut();
     }
-    unsafe { *argcp = kept.len() as c_int };
+    // SAFETY: argcp was read above: not NULL.
+    unsafe { write_out(argcp, &[kept.len() as c_int]) };
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glutInit(argcp: *mut c_int, argv: *mut *mut c_char) {
-    if with(|g| g.initialized) {
-        eprintln!("softgl: GLUT: illegal glutInit() reinitialization attempt (ignored)");
-        return;
-    }
-    let settings = match Settings::from_env() {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("softgl: GLUT: {e}");
-            std::process::exit(1);
+    guard("glutInit", || {
+        // GLUT windows' contexts become current through the boundary's pointer.
+        set_context_binder(set_current);
+        if with(|g| g.initialized) {
+            eprintln!("softgl: GLUT: illegal glutInit() reinitialization attempt (ignored)");
+            return;
         }
-    };
-    unsafe { take_glut_options(argcp, argv) };
-    guarded("glutInit", (), || {
+        let settings = match Settings::from_env() {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("softgl: GLUT: {e}");
+                std::process::exit(1);
+            }
+        };
+        unsafe { take_glut_options(argcp, argv) };
         with(|g| {
             g.initialized = true;
             g.script = settings.events.iter().copied().collect();
@@ -143,12 +145,12 @@ pub unsafe extern "C" fn glutInit(argcp: *mut c_int, argv: *mut *mut c_char) {
 
 #[no_mangle]
 pub extern "C" fn glutInitWindowPosition(x: c_int, y: c_int) {
-    with(|g| g.init_position = (x, y));
+    glut("glutInitWindowPosition", |g| g.init_position = (x, y));
 }
 
 #[no_mangle]
 pub extern "C" fn glutInitWindowSize(width: c_int, height: c_int) {
-    with(|g| {
+    glut("glutInitWindowSize", |g| {
         if g.settings.size.is_none() && width > 0 && height > 0 {
             g.init_size = (width, height);
         }
@@ -157,10 +159,11 @@ pub extern "C" fn glutInitWindowSize(width: c_int, height: c_int) {
 
 #[no_mangle]
 pub extern "C" fn glutInitDisplayMode(mode: c_uint) {
-    with(|g| g.init_mode = mode);
+    glut("glutInitDisplayMode", |g| g.init_mode = mode);
 }
 
-/// Display strings are accepted; the mode bits stay as they were.
+/// Display strings are accepted; the mode bits stay as they were. (The empty stubs here and
+/// below run no code that could panic: they need no boundary.)
 #[no_mangle]
 pub extern "C" fn glutInitDisplayString(_mode: *const c_char) {}
 
@@ -175,19 +178,23 @@ pub extern "C" fn glutInitContextProfile(_profile: c_int) {}
 
 #[no_mangle]
 pub extern "C" fn glutMainLoop() {
-    require_init("glutMainLoop");
-    main_loop::run();
+    guard_or_exit("glutMainLoop", || {
+        require_init("glutMainLoop");
+        main_loop::run();
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutMainLoopEvent() {
-    require_init("glutMainLoopEvent");
-    main_loop::run_once();
+    guard_or_exit("glutMainLoopEvent", || {
+        require_init("glutMainLoopEvent");
+        main_loop::run_once();
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutLeaveMainLoop() {
-    with(|g| g.leave = true);
+    glut("glutLeaveMainLoop", |g| g.leave = true);
 }
 
 #[no_mangle]
@@ -206,10 +213,10 @@ pub extern "C" fn glutSetOption(what: GLenum, value: c_int) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
-    require_init("glutCreateWindow");
-    let title = unsafe { text(title) };
-    guarded("glutCreateWindow", 0, || {
-        with(|g| {
+    glut("glutCreateWindow", |g| {
+        require_init_with(g, "glutCreateWindow");
+        let title = unsafe { text(title) };
+        {
             let id = g.windows.len() as i32 + 1;
             let size = g.settings.size.unwrap_or(g.init_size);
             let window = Window::new(id, title, g.init_position, size, g.init_mode);
@@ -219,7 +226,7 @@ pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
             g.windows.push(Some(window));
             g.make_current(id);
             id
-        })
+        }
     })
 }
 
@@ -232,9 +239,9 @@ pub extern "C" fn glutCreateSubWindow(
     width: c_int,
     height: c_int,
 ) -> c_int {
-    require_init("glutCreateSubWindow");
-    guarded("glutCreateSubWindow", 0, || {
-        with(|g| {
+    glut("glutCreateSubWindow", |g| {
+        require_init_with(g, "glutCreateSubWindow");
+        {
             let id = g.windows.len() as i32 + 1;
             let window = Window::new(
                 id,
@@ -246,38 +253,36 @@ pub extern "C" fn glutCreateSubWindow(
             g.windows.push(Some(window));
             g.make_current(id);
             id
-        })
+        }
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glutDestroyWindow(id: c_int) {
-    guarded("glutDestroyWindow", (), || {
-        with(|g| {
-            let Some(slot) = usize::try_from(id)
-                .ok()
-                .and_then(|i| g.windows.get_mut(i.checked_sub(1)?))
-            else {
-                return;
-            };
-            if slot.take().is_some() && g.current == id {
-                g.current = 0;
-                crate::context::set_current_ptr(std::ptr::null_mut());
-            }
-        })
+    glut("glutDestroyWindow", |g| {
+        let Some(slot) = usize::try_from(id)
+            .ok()
+            .and_then(|i| g.windows.get_mut(i.checked_sub(1)?))
+        else {
+            return;
+        };
+        if slot.take().is_some() && g.current == id {
+            g.current = 0;
+            clear_current();
+        }
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glutSetWindow(id: c_int) {
-    with(|g| {
+    glut("glutSetWindow", |g| {
         g.make_current(id);
     });
 }
 
 #[no_mangle]
 pub extern "C" fn glutGetWindow() -> c_int {
-    with(|g| {
+    glut("glutGetWindow", |g| {
         if g.window(g.current).is_some() {
             g.current
         } else {
@@ -288,8 +293,8 @@ pub extern "C" fn glutGetWindow() -> c_int {
 
 #[no_mangle]
 pub unsafe extern "C" fn glutSetWindowTitle(title: *const c_char) {
-    let title = unsafe { text(title) };
-    with(|g| {
+    glut("glutSetWindowTitle", |g| {
+        let title = unsafe { text(title) };
         if let Some(w) = g.current_window() {
             w.title = title;
         }
@@ -301,18 +306,16 @@ pub extern "C" fn glutSetIconTitle(_title: *const c_char) {}
 
 #[no_mangle]
 pub extern "C" fn glutReshapeWindow(width: c_int, height: c_int) {
-    guarded("glutReshapeWindow", (), || {
-        with(|g| {
-            if let Some(w) = g.current_window() {
-                w.resize(width, height);
-            }
-        })
+    glut("glutReshapeWindow", |g| {
+        if let Some(w) = g.current_window() {
+            w.resize(width, height);
+        }
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
-    with(|g| {
+    glut("glutPositionWindow", |g| {
         if let Some(w) = g.current_window() {
             w.position = (x, y);
         }
@@ -346,7 +349,7 @@ pub extern "C" fn glutPopWindow() {}
 
 #[no_mangle]
 pub extern "C" fn glutPostRedisplay() {
-    with(|g| {
+    glut("glutPostRedisplay", |g| {
         if let Some(w) = g.current_window() {
             w.redisplay = true;
         }
@@ -355,7 +358,7 @@ pub extern "C" fn glutPostRedisplay() {
 
 #[no_mangle]
 pub extern "C" fn glutPostWindowRedisplay(id: c_int) {
-    with(|g| {
+    glut("glutPostWindowRedisplay", |g| {
         if let Some(w) = g.window_mut(id) {
             w.redisplay = true;
         }
@@ -366,24 +369,22 @@ pub extern "C" fn glutPostWindowRedisplay(id: c_int) {
 /// (their frames are taken when the display callback returns).
 #[no_mangle]
 pub extern "C" fn glutSwapBuffers() {
-    guarded("glutSwapBuffers", (), || {
-        with(|g| {
-            let id = g.current;
-            let Some(w) = g.window_mut(id) else { return };
-            if !w.double_buffered() {
-                return;
-            }
-            w.swap_missing = false;
-            if !g.frames_done() {
-                frames::write_frame(g, id);
-            }
-        })
+    glut("glutSwapBuffers", |g| {
+        let id = g.current;
+        let Some(w) = g.window_mut(id) else { return };
+        if !w.double_buffered() {
+            return;
+        }
+        w.swap_missing = false;
+        if !g.frames_done() {
+            frames::write_frame(g, id);
+        }
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glutWarpPointer(x: c_int, y: c_int) {
-    with(|g| g.pointer = (x, y));
+    glut("glutWarpPointer", |g| g.pointer = (x, y));
 }
 
 #[no_mangle]
@@ -470,24 +471,28 @@ pub extern "C" fn glutMouseWheelFunc(_f: Option<MouseFn>) {}
 
 #[no_mangle]
 pub extern "C" fn glutIdleFunc(f: Option<VoidFn>) {
-    require_init("glutIdleFunc");
-    with(|g| g.idle = f);
+    glut("glutIdleFunc", |g| {
+        require_init_with(g, "glutIdleFunc");
+        g.idle = f;
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutTimerFunc(ms: c_uint, f: Option<IntFn>, value: c_int) {
-    require_init("glutTimerFunc");
-    if let Some(f) = f {
-        with(|g| g.add_timer(ms, f, value));
-    }
+    glut("glutTimerFunc", |g| {
+        require_init_with(g, "glutTimerFunc");
+        if let Some(f) = f {
+            g.add_timer(ms, f, value);
+        }
+    });
 }
 
 // ---- Menus (kept for <MENU:n> events; never drawn) ------------------------------------
 
 #[no_mangle]
 pub extern "C" fn glutCreateMenu(f: Option<IntFn>) -> c_int {
-    require_init("glutCreateMenu");
-    with(|g| {
+    glut("glutCreateMenu", |g| {
+        require_init_with(g, "glutCreateMenu");
         let id = g.menus.len() as i32 + 1;
         g.menus.push(Menu { id, callback: f });
         g.current_menu = id;
@@ -497,7 +502,7 @@ pub extern "C" fn glutCreateMenu(f: Option<IntFn>) -> c_int {
 
 #[no_mangle]
 pub extern "C" fn glutDestroyMenu(menu: c_int) {
-    with(|g| {
+    glut("glutDestroyMenu", |g| {
         if let Some(m) = g.menus.iter_mut().find(|m| m.id == menu) {
             m.callback = None;
         }
@@ -509,12 +514,12 @@ pub extern "C" fn glutDestroyMenu(menu: c_int) {
 
 #[no_mangle]
 pub extern "C" fn glutGetMenu() -> c_int {
-    with(|g| g.current_menu)
+    glut("glutGetMenu", |g| g.current_menu)
 }
 
 #[no_mangle]
 pub extern "C" fn glutSetMenu(menu: c_int) {
-    with(|g| g.current_menu = menu);
+    glut("glutSetMenu", |g| g.current_menu = menu);
 }
 
 #[no_mangle]
@@ -534,7 +539,7 @@ pub extern "C" fn glutRemoveMenuItem(_item: c_int) {}
 
 #[no_mangle]
 pub extern "C" fn glutAttachMenu(button: c_int) {
-    with(|g| {
+    glut("glutAttachMenu", |g| {
         let menu = g.current_menu;
         if let Some(slot) = usize::try_from(button)
             .ok()
@@ -547,7 +552,7 @@ pub extern "C" fn glutAttachMenu(button: c_int) {
 
 #[no_mangle]
 pub extern "C" fn glutDetachMenu(button: c_int) {
-    with(|g| {
+    glut("glutDetachMenu", |g| {
         if let Some(slot) = usize::try_from(button)
             .ok()
             .and_then(|b| g.attached_menus.get_mut(b))
@@ -561,7 +566,7 @@ pub extern "C" fn glutDetachMenu(button: c_int) {
 
 #[no_mangle]
 pub extern "C" fn glutGet(what: GLenum) -> c_int {
-    with(|g| query::get(g, what)).unwrap_or_else(|| {
+    glut("glutGet", |g| query::get(g, what)).unwrap_or_else(|| {
         eprintln!("softgl: GLUT: glutGet({what:#x}): unknown query");
         -1
     })
@@ -569,12 +574,12 @@ pub extern "C" fn glutGet(what: GLenum) -> c_int {
 
 #[no_mangle]
 pub extern "C" fn glutDeviceGet(what: GLenum) -> c_int {
-    query::device_get(what)
+    guard("glutDeviceGet", || query::device_get(what))
 }
 
 #[no_mangle]
 pub extern "C" fn glutLayerGet(what: GLenum) -> c_int {
-    query::layer_get(what)
+    guard("glutLayerGet", || query::layer_get(what))
 }
 
 /// Scripted events carry no Shift/Ctrl/Alt.
@@ -594,11 +599,13 @@ pub extern "C" fn glutReportErrors() {}
 
 #[no_mangle]
 pub unsafe extern "C" fn glutExtensionSupported(name: *const c_char) -> c_int {
-    let name = unsafe { text(name) };
-    let list = super::glGetString(crate::gl::GL_EXTENSIONS);
-    // SAFETY: glGetString returns NULL or a static NUL-terminated string.
-    let extensions = unsafe { text(list as *const c_char) };
-    c_int::from(!name.is_empty() && extensions.split_whitespace().any(|e| e == name))
+    guard("glutExtensionSupported", || {
+        let name = unsafe { text(name) };
+        let list = super::glGetString(crate::gl::GL_EXTENSIONS);
+        // SAFETY: glGetString returns NULL or a static NUL-terminated string.
+        let extensions = unsafe { text(list as *const c_char) };
+        c_int::from(!name.is_empty() && extensions.split_whitespace().any(|e| e == name))
+    })
 }
 
 /// Any softgl entry point by name (as OSMesaGetProcAddress).
@@ -631,18 +638,20 @@ pub unsafe extern "C" fn glutBitmapString(_font: *mut c_void, _string: *const c_
 
 #[no_mangle]
 pub extern "C" fn glutBitmapWidth(font: *mut c_void, _character: c_int) -> c_int {
-    bitmap_font(font).0
+    guard("glutBitmapWidth", || bitmap_font(font).0)
 }
 
 #[no_mangle]
 pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
-    bitmap_font(font).1
+    guard("glutBitmapHeight", || bitmap_font(font).1)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
-    let n = unsafe { text(string as *const c_char) }.len() as c_int;
-    n * bitmap_font(font).0
+    guard("glutBitmapLength", || {
+        let n = unsafe { text(string as *const c_char) }.len() as c_int;
+        n.saturating_mul(bitmap_font(font).0)
+    })
 }
 
 /// The stroke fonts' advance (freeglut's Roman is about 104.76 units wide per character).
@@ -667,12 +676,16 @@ pub extern "C" fn glutStrokeWidthf(_font: *mut c_void, _character: c_int) -> GLf
 
 #[no_mangle]
 pub unsafe extern "C" fn glutStrokeLength(_font: *mut c_void, string: *const c_uchar) -> c_int {
-    (unsafe { text(string as *const c_char) }.len() as f32 * STROKE_WIDTH) as c_int
+    guard("glutStrokeLength", || {
+        (unsafe { text(string as *const c_char) }.len() as f32 * STROKE_WIDTH) as c_int
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glutStrokeLengthf(_font: *mut c_void, string: *const c_uchar) -> GLfloat {
-    unsafe { text(string as *const c_char) }.len() as f32 * STROKE_WIDTH
+    guard("glutStrokeLengthf", || {
+        unsafe { text(string as *const c_char) }.len() as f32 * STROKE_WIDTH
+    })
 }
 
 #[no_mangle]
@@ -686,8 +699,8 @@ pub extern "C" fn glutStrokeHeight(_font: *mut c_void) -> GLfloat {
 /// which leave the current normal and texture coordinates as they were; the immediate-mode
 /// replay changes them, so they are put back afterwards.
 fn draw(name: &str, mesh: impl FnOnce() -> Mesh) {
-    require_init(name);
-    guarded(name, (), || {
+    guard(name, || {
+        require_init(name);
         let mesh = mesh();
         let saved = with_context("glut geometry", |ctx| {
             Some((ctx.current.normal, ctx.current.tex_coord))

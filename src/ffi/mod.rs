@@ -1,11 +1,15 @@
-//! The C boundary: the only place with `extern "C"`, raw pointers and `unsafe`. Each entry
-//! point decodes its arguments into typed values and calls a safe method on `Context`
-//! through `entry` (panic boundary, current context, glBegin/glEnd rule, error flag).
+//! The C boundary: the only place with `extern "C"`, raw pointers and `unsafe` (the crate
+//! denies `unsafe_code` everywhere else). Each entry point decodes its arguments into typed
+//! values and calls safe code inside the one panic boundary, `boundary`: GL commands through
+//! `entry` (current context, glBegin/glEnd rule, error flag), GLU, GLUT, OSMesa and softgl's
+//! own calls through `boundary::guard` directly. `boundary`'s module docs say how a new entry
+//! point joins, and how C pointers become slices and strings.
 
 // The safety contract of every `unsafe extern "C"` entry point is the C API's own (valid
 // pointers of the documented sizes, as include/GL/*.h states), not repeated per function.
 #![allow(clippy::missing_safety_doc)]
 
+pub mod boundary;
 #[macro_use]
 pub mod entry;
 pub mod types;

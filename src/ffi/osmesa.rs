@@ -3,11 +3,15 @@
 #![allow(non_snake_case)]
 
 use std::cell::Cell;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::collections::HashSet;
+use std::sync::Mutex;
 
+use super::boundary::{
+    c_slice_mut, c_str, clear_current, guard, read_array, set_current, write_out,
+};
 use super::types::*;
 use super::types::{GL_FALSE, GL_TRUE};
-use crate::context::{set_current_ptr, Context};
+use crate::context::Context;
 use crate::framebuffer::{ColorBuffer, ColorStorage, PixelFormat};
 use crate::gl::*;
 use crate::state::MAX_VIEWPORT;
@@ -28,12 +32,27 @@ thread_local! {
     static CURRENT_HANDLE: Cell<*mut OsMesaContext> = const { Cell::new(std::ptr::null_mut()) };
 }
 
-/// Runs `f` with panics caught; `fallback` if one happened (never unwinds into C).
-fn guarded<R>(name: &str, fallback: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| {
-        eprintln!("softgl: internal error in {name} (a bug in softgl; the call failed)");
-        fallback
-    })
+/// The handles OSMesaCreateContext* returned and OSMesaDestroyContext has not destroyed:
+/// any other handle (a second destroy, a stale or made-up pointer) is refused, not used.
+static LIVE: Mutex<Option<HashSet<usize>>> = Mutex::new(None);
+
+fn live_handles<R>(f: impl FnOnce(&mut HashSet<usize>) -> R) -> R {
+    let mut live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
+    f(live.get_or_insert_with(HashSet::new))
+}
+
+/// The context behind `handle` if it is live; None (with a debug note) otherwise.
+fn live_context<'a>(name: &str, handle: *mut OsMesaContext) -> Option<&'a mut OsMesaContext> {
+    if !live_handles(|live| live.contains(&(handle as usize))) {
+        if !handle.is_null() {
+            debug(&format!(
+                "{name}: {handle:?} is not a live context (destroyed, or never created)"
+            ));
+        }
+        return None;
+    }
+    // SAFETY: a live handle: from Box::into_raw in `create`, not yet destroyed.
+    Some(unsafe { &mut *handle })
 }
 
 fn debug(msg: &str) {
@@ -68,7 +87,7 @@ fn create(format: GLenum, depth_bits: GLint) -> *mut OsMesaContext {
         debug(&format!("OSMesaCreateContext: format {format:#x} is not supported (RGBA, BGRA, ARGB, RGB, BGR are)"));
         return std::ptr::null_mut();
     };
-    Box::into_raw(Box::new(OsMesaContext {
+    let handle = Box::into_raw(Box::new(OsMesaContext {
         ctx: Context::new(),
         format: pf,
         format_enum: format,
@@ -76,7 +95,9 @@ fn create(format: GLenum, depth_bits: GLint) -> *mut OsMesaContext {
         buffer: None,
         row_length: 0,
         y_up: true,
-    }))
+    }));
+    live_handles(|live| live.insert(handle as usize));
+    handle
 }
 
 #[no_mangle]
@@ -84,9 +105,7 @@ pub extern "C" fn OSMesaCreateContext(
     format: GLenum,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
-    guarded("OSMesaCreateContext", std::ptr::null_mut(), || {
-        create(format, 24)
-    })
+    guard("OSMesaCreateContext", || create(format, 24))
 }
 
 #[no_mangle]
@@ -97,9 +116,7 @@ pub extern "C" fn OSMesaCreateContextExt(
     _accum_bits: GLint,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
-    guarded("OSMesaCreateContextExt", std::ptr::null_mut(), || {
-        create(format, depth_bits)
-    })
+    guard("OSMesaCreateContextExt", || create(format, depth_bits))
 }
 
 /// Attribute list of (name, value) pairs ending with 0.
@@ -108,17 +125,21 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attribs: *const GLint,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
-    guarded("OSMesaCreateContextAttribs", std::ptr::null_mut(), || {
+    guard("OSMesaCreateContextAttribs", || {
         let (mut format, mut depth, mut major, mut minor) = (OSMESA_RGBA, 24, 1, 0);
         let mut profile = OSMESA_COMPAT_PROFILE;
         if !attribs.is_null() {
             for i in (0..).step_by(2).take(256) {
                 // SAFETY: the list is terminated by 0 and holds pairs before that.
-                let name = unsafe { *attribs.add(i) };
+                let Some([name]) = (unsafe { read_array::<GLint, 1>(attribs.wrapping_add(i)) })
+                else {
+                    break;
+                };
                 if name == 0 {
                     break;
                 }
-                let value = unsafe { *attribs.add(i + 1) };
+                let value = unsafe { read_array::<GLint, 1>(attribs.wrapping_add(i + 1)) }
+                    .map_or(0, |[v]| v);
                 match name as u32 {
                     OSMESA_FORMAT => format = value as u32,
                     OSMESA_DEPTH_BITS => depth = value,
@@ -145,15 +166,16 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
 
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaDestroyContext(handle: *mut OsMesaContext) {
-    if handle.is_null() {
-        return;
-    }
-    guarded("OSMesaDestroyContext", (), || {
+    guard("OSMesaDestroyContext", || {
+        if live_context("OSMesaDestroyContext", handle).is_none() {
+            return;
+        }
+        live_handles(|live| live.remove(&(handle as usize)));
         if CURRENT_HANDLE.with(|c| c.get()) == handle {
             CURRENT_HANDLE.with(|c| c.set(std::ptr::null_mut()));
-            set_current_ptr(std::ptr::null_mut());
+            clear_current();
         }
-        // SAFETY: handles come from Box::into_raw in `create` and are destroyed once.
+        // SAFETY: a live handle (checked above), now no longer in the registry: dropped once.
         drop(unsafe { Box::from_raw(handle) });
     })
 }
@@ -173,7 +195,9 @@ fn rebind(om: &mut OsMesaContext) -> bool {
     };
     // SAFETY: as with Mesa, the application promises the buffer holds row_length × height
     // pixels of the context's format and outlives the binding.
-    let bytes: &'static mut [u8] = unsafe { std::slice::from_raw_parts_mut(ptr, len) };
+    let Ok(bytes) = (unsafe { c_slice_mut::<'static, u8>(ptr, len) }) else {
+        return false;
+    };
     match ColorBuffer::new(
         ColorStorage::External(bytes),
         w,
@@ -198,12 +222,12 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     width: GLsizei,
     height: GLsizei,
 ) -> GLboolean {
-    guarded("OSMesaMakeCurrent", GL_FALSE, || {
+    guard("OSMesaMakeCurrent", || {
         if handle.is_null() && buffer.is_null() {
             // Mesa's way to release the current context.
             with_current_handle(|old| old.ctx.flush_raster());
             CURRENT_HANDLE.with(|c| c.set(std::ptr::null_mut()));
-            set_current_ptr(std::ptr::null_mut());
+            clear_current();
             return GL_TRUE;
         }
         if handle.is_null() || buffer.is_null() || ty != GL_UNSIGNED_BYTE {
@@ -216,23 +240,26 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             ));
             return GL_FALSE;
         }
+        let Some(om) = live_context("OSMesaMakeCurrent", handle) else {
+            return GL_FALSE;
+        };
         // What the previous context drew reaches its buffer before the switch (as in Mesa).
         with_current_handle(|old| old.ctx.flush_raster());
-        // SAFETY: a live handle from OSMesaCreateContext*.
-        let om = unsafe { &mut *handle };
         om.buffer = Some((buffer as *mut u8, width as usize, height as usize));
         if !rebind(om) {
             return GL_FALSE;
         }
         CURRENT_HANDLE.with(|c| c.set(handle));
-        set_current_ptr(&mut om.ctx);
+        set_current(&mut om.ctx);
         GL_TRUE
     })
 }
 
 #[no_mangle]
 pub extern "C" fn OSMesaGetCurrentContext() -> *mut OsMesaContext {
-    CURRENT_HANDLE.with(|c| c.get())
+    guard("OSMesaGetCurrentContext", || {
+        CURRENT_HANDLE.with(|c| c.get())
+    })
 }
 
 fn with_current_handle<R>(f: impl FnOnce(&mut OsMesaContext) -> R) -> Option<R> {
@@ -243,7 +270,7 @@ fn with_current_handle<R>(f: impl FnOnce(&mut OsMesaContext) -> R) -> Option<R> 
 
 #[no_mangle]
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
-    guarded("OSMesaPixelStore", (), || {
+    guard("OSMesaPixelStore", || {
         with_current_handle(|om| match pname as u32 {
             OSMESA_ROW_LENGTH if value >= 0 => {
                 om.row_length = value as usize;
@@ -262,10 +289,7 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
 
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
-    if value.is_null() {
-        return;
-    }
-    guarded("OSMesaGetIntegerv", (), || {
+    guard("OSMesaGetIntegerv", || {
         with_current_handle(|om| {
             let (w, h) = om
                 .buffer
@@ -280,18 +304,16 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
                 OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_VIEWPORT,
                 _ => return,
             };
-            // SAFETY: checked non-null above; one GLint.
-            unsafe { *value = v };
+            // SAFETY: room for one GLint, or NULL (nothing written).
+            unsafe { write_out(value, &[v]) };
         });
     })
 }
 
-/// Writes through optional out-pointers.
-unsafe fn set<T>(p: *mut T, v: T) {
-    if !p.is_null() {
-        // SAFETY: the caller passes a valid out-pointer or NULL.
-        unsafe { *p = v };
-    }
+/// Writes through an optional out-pointer.
+unsafe fn set<T: Copy>(p: *mut T, v: T) {
+    // SAFETY: the caller passes a valid out-pointer or NULL.
+    unsafe { write_out(p, &[v]) }
 }
 
 #[no_mangle]
@@ -302,31 +324,33 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     bytes_per_value: *mut GLint,
     buffer: *mut *mut GLvoid,
 ) -> GLboolean {
-    if handle.is_null() {
-        return GL_FALSE;
-    }
-    // SAFETY: a live handle.
-    let om = unsafe { &mut *handle };
-    om.ctx.flush_raster();
-    unsafe {
-        match om.ctx.framebuffer.depth.as_mut() {
-            Some(d) => {
-                set(width, d.width as GLint);
-                set(height, d.height as GLint);
-                // One u32 per pixel whatever the depth bits (values up to 2^bits − 1).
-                set(bytes_per_value, 4);
-                set(buffer, d.data.as_mut_ptr() as *mut GLvoid);
-                GL_TRUE
-            }
-            None => {
-                set(width, 0);
-                set(height, 0);
-                set(bytes_per_value, 0);
-                set(buffer, std::ptr::null_mut());
-                GL_FALSE
+    guard("OSMesaGetDepthBuffer", || {
+        let om = live_context("OSMesaGetDepthBuffer", handle);
+        let depth = om.and_then(|om| {
+            om.ctx.flush_raster();
+            om.ctx.framebuffer.depth.as_mut()
+        });
+        // SAFETY: out-pointers from the application, or NULL.
+        unsafe {
+            match depth {
+                Some(d) => {
+                    set(width, d.width as GLint);
+                    set(height, d.height as GLint);
+                    // One u32 per pixel whatever the depth bits (values up to 2^bits − 1).
+                    set(bytes_per_value, 4);
+                    set(buffer, d.data.as_mut_ptr() as *mut GLvoid);
+                    GL_TRUE
+                }
+                None => {
+                    set(width, 0);
+                    set(height, 0);
+                    set(bytes_per_value, 0);
+                    set(buffer, std::ptr::null_mut());
+                    GL_FALSE
+                }
             }
         }
-    }
+    })
 }
 
 #[no_mangle]
@@ -337,36 +361,32 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     format: *mut GLint,
     buffer: *mut *mut GLvoid,
 ) -> GLboolean {
-    if handle.is_null() {
-        return GL_FALSE;
-    }
-    // SAFETY: a live handle.
-    let om = unsafe { &mut *handle };
-    om.ctx.flush_raster();
-    let (ptr, w, h) = om.buffer.unwrap_or((std::ptr::null_mut(), 0, 0));
-    unsafe {
-        set(width, w as GLint);
-        set(height, h as GLint);
-        set(format, om.format_enum as GLint);
-        set(buffer, ptr as *mut GLvoid);
-    }
-    if ptr.is_null() {
-        GL_FALSE
-    } else {
-        GL_TRUE
-    }
+    guard("OSMesaGetColorBuffer", || {
+        let Some(om) = live_context("OSMesaGetColorBuffer", handle) else {
+            return GL_FALSE;
+        };
+        om.ctx.flush_raster();
+        let (ptr, w, h) = om.buffer.unwrap_or((std::ptr::null_mut(), 0, 0));
+        // SAFETY: out-pointers from the application, or NULL.
+        unsafe {
+            set(width, w as GLint);
+            set(height, h as GLint);
+            set(format, om.format_enum as GLint);
+            set(buffer, ptr as *mut GLvoid);
+        }
+        gl_bool(!ptr.is_null())
+    })
 }
 
 /// Every softgl entry point by name (generated from the headers by build.rs); NULL otherwise.
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const libc::c_char) -> *const libc::c_void {
-    if name.is_null() {
-        return std::ptr::null();
-    }
-    // SAFETY: a NUL-terminated C string.
-    let name = unsafe { std::ffi::CStr::from_ptr(name) };
-    super::proc_table::lookup(name.to_bytes())
-        .map_or(std::ptr::null(), |p| p as *const libc::c_void)
+    guard("OSMesaGetProcAddress", || {
+        // SAFETY: a NUL-terminated C string, or NULL.
+        let name = unsafe { c_str(name) }?;
+        super::proc_table::lookup(name.to_bytes()).map(|p| p as *const libc::c_void)
+    })
+    .unwrap_or(std::ptr::null())
 }
 
 /// Colours are always clamped in OpenGL 1.x; accepted for Mesa compatibility.

@@ -10,15 +10,8 @@ use crate::context::Context;
 use crate::output::{frame_path, write_png, write_ppm};
 
 unsafe fn path_arg(path: *const libc::c_char) -> Option<String> {
-    if path.is_null() {
-        return None;
-    }
-    // SAFETY: a NUL-terminated C string from the application.
-    Some(
-        unsafe { std::ffi::CStr::from_ptr(path) }
-            .to_string_lossy()
-            .into_owned(),
-    )
+    // SAFETY: a NUL-terminated C string from the application, or NULL.
+    unsafe { super::boundary::c_text(path) }
 }
 
 fn write_with(

@@ -137,9 +137,19 @@ fn reshape_windows() {
         }
         match callbacks.reshape {
             Some(reshape) => reshape(width, height),
-            None => crate::ffi::glViewport(0, 0, width, height),
+            None => default_reshape(id, width, height),
         }
     }
+}
+
+/// freeglut's reshape without a callback: glViewport(0, 0, w, h) on the window's context
+/// (w, h ≥ 1, outside glBegin/glEnd: it cannot fail).
+fn default_reshape(id: i32, width: i32, height: i32) {
+    with(|g| {
+        if let Some(w) = g.window_mut(id) {
+            let _ = w.ctx.viewport(0, 0, width, height);
+        }
+    });
 }
 
 fn display_windows() -> Option<End> {

@@ -2,7 +2,9 @@
 //! display mode, callbacks and pending work.
 
 use super::callbacks::Callbacks;
-use crate::context::{set_current_ptr, Context};
+use std::sync::OnceLock;
+
+use crate::context::Context;
 use crate::framebuffer::ColorBuffer;
 use crate::gl::*;
 
@@ -12,6 +14,15 @@ pub const DEFAULT_SIZE: (i32, i32) = (300, 300);
 /// Depth bits of a window asked for with GLUT_DEPTH: what Mesa's llvmpipe visuals give a
 /// freeglut window (GL_DEPTH_BITS = 32); without GLUT_DEPTH there is no depth buffer.
 pub const DEPTH_BITS: u32 = 32;
+
+/// How a context becomes the one GL calls go to. The current-context pointer belongs to the
+/// C boundary, which hands its setter over at glutInit (`set_context_binder`), so that
+/// nothing here holds a raw pointer or imports the boundary.
+static CONTEXT_BINDER: OnceLock<fn(&mut Context)> = OnceLock::new();
+
+pub fn set_context_binder(bind: fn(&mut Context)) {
+    let _ = CONTEXT_BINDER.set(bind);
+}
 
 pub struct Window {
     /// glutCreateWindow's return value (1, 2, …).
@@ -93,6 +104,8 @@ impl Window {
 
     /// Makes this window's context the one GL calls go to.
     pub fn make_current(&mut self) {
-        set_current_ptr(&mut *self.ctx);
+        if let Some(bind) = CONTEXT_BINDER.get() {
+            bind(&mut self.ctx);
+        }
     }
 }

@@ -64,16 +64,13 @@ impl IndexType {
     }
 
     /// The indices in `bytes` (machine byte order); a trailing partial index is ignored.
-    pub fn decode(self, bytes: &[u8]) -> Vec<usize> {
+    pub fn decode_into(self, bytes: &[u8], out: &mut Vec<usize>) {
         let n = self.size();
-        bytes
-            .chunks_exact(n)
-            .map(|b| match self {
-                IndexType::UnsignedByte => b[0] as usize,
-                IndexType::UnsignedShort => u16::from_ne_bytes([b[0], b[1]]) as usize,
-                IndexType::UnsignedInt => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
-            })
-            .collect()
+        out.extend(bytes.chunks_exact(n).map(|b| match self {
+            IndexType::UnsignedByte => b[0] as usize,
+            IndexType::UnsignedShort => u16::from_ne_bytes([b[0], b[1]]) as usize,
+            IndexType::UnsignedInt => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
+        }));
     }
 }
 
@@ -567,8 +564,13 @@ mod tests {
             .iter()
             .flat_map(|x| x.to_ne_bytes())
             .collect();
-        assert_eq!(IndexType::UnsignedShort.decode(&b), vec![1, 300, 7]);
-        assert_eq!(IndexType::UnsignedByte.decode(&[3, 255]), vec![3, 255]);
+        let decode = |ty: IndexType, b: &[u8]| {
+            let mut out = Vec::new();
+            ty.decode_into(b, &mut out);
+            out
+        };
+        assert_eq!(decode(IndexType::UnsignedShort, &b), vec![1, 300, 7]);
+        assert_eq!(decode(IndexType::UnsignedByte, &[3, 255]), vec![3, 255]);
     }
 
     #[test]

@@ -8,6 +8,7 @@ pub mod fog;
 pub mod get;
 pub mod matrix;
 pub mod misc;
+pub mod normalized;
 pub mod raster_pos;
 
 use glam::{DMat4, Vec3, Vec4};

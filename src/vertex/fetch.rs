@@ -11,9 +11,9 @@ use glam::{Vec3, Vec4};
 
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
-use crate::ffi::types::ColorComponent;
 use crate::state::arrays::{ArrayState, DataType};
 use crate::state::enums::PrimitiveMode;
+use crate::state::normalized::ColorComponent;
 
 /// Where elements `first..=last` of `a` lie in the application's memory: (address, length).
 /// GL_INVALID_OPERATION for a NULL pointer (softgl's choice: no draw rather than a crash), and

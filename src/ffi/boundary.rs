@@ -1,0 +1,329 @@
+//! The one panic boundary of every exported C function, the current-context pointer, and the
+//! one way raw C pointers become Rust values.
+//!
+//! How an entry point joins (GL, GLU, GLUT, OSMesa, softgl's own calls alike):
+//!
+//! * GL commands call `entry::gl_command` / `gl_query` / `gl_record` / `with_context`, which
+//!   run their closure inside [`guard`] on the current context;
+//! * everything else wraps its body in [`guard`] (the type's [`Fallback`] is returned after a
+//!   panic) or [`guard_or`] (an explicit fallback, e.g. -1 for an unknown glutGet);
+//! * a call that runs the program's whole life — glutMainLoop, glutMainLoopEvent — uses
+//!   [`guard_or_exit`]: a panic there leaves no state worth returning to, so it ends the
+//!   process with a one-line message and exit status 70 (EX_SOFTWARE) instead of an abort;
+//! * pointers are read only through [`c_slice`], [`c_slice_mut`], [`read_array`],
+//!   [`write_out`] and [`c_text`]: NULL, a zero count, an overflowing size and a misaligned
+//!   pointer each have one answer, whatever the entry point.
+//!
+//! A panic caught here is reported on stderr in one line (what panicked, where, in which
+//! entry point); the default panic report is suppressed while softgl's code runs inside a
+//! boundary and left alone everywhere else. The program's own C callbacks run inside
+//! glutMainLoop's boundary too, but a C function cannot unwind: only softgl's code can panic.
+//!
+//! Tests: `SOFTGL_TEST_PANIC=<entry point>` makes that entry point panic inside its boundary
+//! (read once per process; tests/boundary_panics.rs shows each fallback).
+
+use std::cell::{Cell, RefCell};
+use std::ffi::CStr;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Once, OnceLock};
+
+use libc::c_char;
+
+use crate::context::Context;
+use crate::error::GlError;
+
+/// The process exit status after a panic in glutMainLoop (sysexits.h EX_SOFTWARE).
+pub const PANIC_EXIT_STATUS: i32 = 70;
+
+/// The environment variable that makes an entry point panic, for tests.
+pub const TEST_PANIC_VAR: &str = "SOFTGL_TEST_PANIC";
+
+thread_local! {
+    /// The context current on this thread (OSMesaMakeCurrent, GLUT's windows); null when
+    /// none is.
+    static CURRENT: Cell<*mut Context> = const { Cell::new(std::ptr::null_mut()) };
+    /// Boundaries entered on this thread and not yet left (nested: glutMainLoop → glVertex).
+    static DEPTH: Cell<u32> = const { Cell::new(0) };
+    /// The last caught panic's message and place, for the one-line report.
+    static LAST_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// The raw current pointer. Only `entry::with_context` dereferences it.
+pub fn current_ptr() -> *mut Context {
+    CURRENT.with(|c| c.get())
+}
+
+/// Makes `ctx` the context GL calls go to. It must stay where it is (boxed) until
+/// [`clear_current`] or another `set_current`.
+pub fn set_current(ctx: &mut Context) {
+    CURRENT.with(|c| c.set(ctx));
+}
+
+pub fn clear_current() {
+    CURRENT.with(|c| c.set(std::ptr::null_mut()));
+}
+
+/// What an entry point returns after a caught panic (or with no current context).
+pub trait Fallback {
+    fn fallback() -> Self;
+}
+
+macro_rules! zero_fallback {
+    ($($t:ty),*) => {$(
+        impl Fallback for $t {
+            fn fallback() -> Self {
+                0 as $t
+            }
+        }
+    )*};
+}
+
+impl Fallback for () {
+    fn fallback() {}
+}
+// GLboolean/GLubyte (GL_FALSE), GLint/c_int, GLuint/GLenum, GLfloat, GLdouble: zero.
+zero_fallback!(u8, i8, u16, i16, i32, u32, i64, u64, f32, f64);
+impl<T> Fallback for *const T {
+    fn fallback() -> Self {
+        std::ptr::null()
+    }
+}
+impl<T> Fallback for *mut T {
+    fn fallback() -> Self {
+        std::ptr::null_mut()
+    }
+}
+impl<T> Fallback for Option<T> {
+    fn fallback() -> Self {
+        None
+    }
+}
+
+/// Runs `f`; after a panic, reports it and returns `R::fallback()`.
+pub fn guard<R: Fallback>(name: &str, f: impl FnOnce() -> R) -> R {
+    guard_or(name, R::fallback, f)
+}
+
+/// Runs `f`; after a panic, reports it and returns `fallback()`.
+pub fn guard_or<R>(name: &str, fallback: impl FnOnce() -> R, f: impl FnOnce() -> R) -> R {
+    match run_caught(name, f) {
+        Ok(r) => r,
+        Err(what) => {
+            eprintln!(
+                "softgl: internal error in {name}: {what} (a bug in softgl; the call was ignored)"
+            );
+            fallback()
+        }
+    }
+}
+
+/// [`guard_or`] with a fallback value (the form GLU, GLUT and OSMesa code used to define
+/// per file as `guarded`).
+pub fn guarded<R>(name: &str, fallback: R, f: impl FnOnce() -> R) -> R {
+    guard_or(name, || fallback, f)
+}
+
+/// Runs `f`; after a panic, reports it and ends the process with [`PANIC_EXIT_STATUS`].
+pub fn guard_or_exit(name: &str, f: impl FnOnce()) {
+    if let Err(what) = run_caught(name, f) {
+        eprintln!(
+            "softgl: internal error in {name}: {what} (a bug in softgl; the program is ended)"
+        );
+        std::process::exit(PANIC_EXIT_STATUS);
+    }
+}
+
+/// `f` with its panic caught: Err(one line saying what panicked where).
+fn run_caught<R>(name: &str, f: impl FnOnce() -> R) -> Result<R, String> {
+    install_quiet_hook();
+    let depth = DEPTH.with(|d| {
+        let depth = d.get();
+        d.set(depth + 1);
+        depth
+    });
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        test_panic_point(name);
+        f()
+    }));
+    DEPTH.with(|d| d.set(depth));
+    result.map_err(|_| {
+        LAST_PANIC
+            .with(|p| p.borrow_mut().take())
+            .unwrap_or_else(|| "a panic".into())
+    })
+}
+
+/// Panics if the tests asked `name` to (SOFTGL_TEST_PANIC); the check is one load after
+/// the first call.
+fn test_panic_point(name: &str) {
+    static TARGET: OnceLock<Option<String>> = OnceLock::new();
+    let target = TARGET.get_or_init(|| std::env::var(TEST_PANIC_VAR).ok());
+    if target.as_deref() == Some(name) {
+        panic!("{TEST_PANIC_VAR}={name}");
+    }
+}
+
+/// Replaces the panic report with a note for [`run_caught`] while a boundary is active;
+/// panics elsewhere (the host's own Rust code, tests) are reported as before.
+fn install_quiet_hook() {
+    static INSTALL: Once = Once::new();
+    INSTALL.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if DEPTH.with(|d| d.get()) == 0 {
+                return previous(info);
+            }
+            let payload = info.payload();
+            let message = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "a panic".into());
+            let place = info
+                .location()
+                .map_or(String::new(), |l| format!(" at {}:{}", l.file(), l.line()));
+            LAST_PANIC.with(|p| *p.borrow_mut() = Some(format!("{message}{place}")));
+        }));
+    });
+}
+
+// ---- Pointers -------------------------------------------------------------------------
+
+/// Why a C pointer plus a count is not a slice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PointerError {
+    /// NULL with a non-zero count.
+    Null,
+    /// `count` values do not fit in the address space (or in isize::MAX bytes).
+    TooLarge,
+    /// Not aligned for its element type (undefined behaviour in C as well).
+    Misaligned,
+}
+
+impl PointerError {
+    /// The GL error for argument `what`: GL_INVALID_VALUE in each case.
+    pub fn gl(self, what: &str) -> GlError {
+        GlError::invalid_value(match self {
+            PointerError::Null => format!("{what} is a NULL pointer"),
+            PointerError::TooLarge => format!("{what} is larger than the address space"),
+            PointerError::Misaligned => format!("{what} is not aligned for its type"),
+        })
+    }
+}
+
+fn check<T>(addr: usize, count: usize) -> Result<(), PointerError> {
+    if count == 0 {
+        return Ok(());
+    }
+    if addr == 0 {
+        return Err(PointerError::Null);
+    }
+    count
+        .checked_mul(std::mem::size_of::<T>())
+        .filter(|&b| b <= isize::MAX as usize && addr.checked_add(b).is_some())
+        .ok_or(PointerError::TooLarge)?;
+    if !addr.is_multiple_of(std::mem::align_of::<T>()) {
+        return Err(PointerError::Misaligned);
+    }
+    Ok(())
+}
+
+/// `count` values at `ptr`. A zero count is an empty slice whatever the pointer.
+///
+/// # Safety
+/// Unless an error is returned, `ptr` must point to `count` readable values that stay
+/// unchanged for `'a` (the C API's contract for the argument).
+pub unsafe fn c_slice<'a, T>(ptr: *const T, count: usize) -> Result<&'a [T], PointerError> {
+    check::<T>(ptr as usize, count)?;
+    if count == 0 {
+        return Ok(&[]);
+    }
+    // SAFETY: non-NULL, aligned, size checked; readability is the caller's contract.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, count) })
+}
+
+/// `count` writable values at `ptr`; as [`c_slice`].
+///
+/// # Safety
+/// As for `c_slice`, writable and not aliased for `'a`.
+pub unsafe fn c_slice_mut<'a, T>(ptr: *mut T, count: usize) -> Result<&'a mut [T], PointerError> {
+    check::<T>(ptr as usize, count)?;
+    if count == 0 {
+        return Ok(&mut []);
+    }
+    // SAFETY: as in `c_slice`.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, count) })
+}
+
+/// `N` values at `ptr` (any alignment), None for NULL.
+///
+/// # Safety
+/// `ptr` must be null or point to `N` readable values.
+pub unsafe fn read_array<T: Copy, const N: usize>(ptr: *const T) -> Option<[T; N]> {
+    if ptr.is_null() {
+        return None;
+    }
+    // SAFETY: the caller's contract; unaligned reads, as C arrays of bytes may be cast.
+    Some(unsafe { std::ptr::read_unaligned(ptr as *const [T; N]) })
+}
+
+/// Writes `values` to the application's array (nothing for NULL).
+///
+/// # Safety
+/// `dst` must be null or have room for `values.len()` values.
+pub unsafe fn write_out<T: Copy>(dst: *mut T, values: &[T]) {
+    if !dst.is_null() {
+        // SAFETY: the caller's contract.
+        unsafe { std::ptr::copy_nonoverlapping(values.as_ptr(), dst, values.len()) };
+    }
+}
+
+/// A C string argument, None for NULL.
+///
+/// # Safety
+/// `s` must be null or a NUL-terminated string.
+pub unsafe fn c_str<'a>(s: *const c_char) -> Option<&'a CStr> {
+    // SAFETY: the caller's contract.
+    (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) })
+}
+
+/// A C string argument as Rust text (invalid UTF-8 replaced), None for NULL.
+///
+/// # Safety
+/// As for `c_str`.
+pub unsafe fn c_text(s: *const c_char) -> Option<String> {
+    // SAFETY: the caller's contract.
+    unsafe { c_str(s) }.map(|s| s.to_string_lossy().into_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slices_refuse_null_overflow_and_misalignment() {
+        let v = [1u32, 2, 3];
+        unsafe {
+            assert_eq!(c_slice(v.as_ptr(), 3), Ok(&v[..]));
+            assert_eq!(c_slice::<u32>(std::ptr::null(), 0), Ok(&[][..]));
+            assert_eq!(c_slice::<u32>(std::ptr::null(), 1), Err(PointerError::Null));
+            assert_eq!(
+                c_slice(v.as_ptr(), usize::MAX / 2),
+                Err(PointerError::TooLarge)
+            );
+            let odd = (v.as_ptr() as *const u8).add(1) as *const u32;
+            assert_eq!(c_slice(odd, 1), Err(PointerError::Misaligned));
+        }
+    }
+
+    #[test]
+    fn a_caught_panic_returns_the_fallback() {
+        assert_eq!(guard::<i32>("test", || panic!("boom")), 0);
+        assert_eq!(
+            guard::<*const u8>("test", || panic!("boom")),
+            std::ptr::null()
+        );
+        assert_eq!(guard_or("test", || -1, || panic!("boom")), -1);
+        assert_eq!(guard("test", || 5u8), 5);
+    }
+}
