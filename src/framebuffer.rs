@@ -346,16 +346,17 @@ impl ColorBand<'_> {
         if mask == [true; 4] {
             let o = self.offset(x0, y);
             let px4 = self.memory_order(rgba);
-            let mut px3 = [0u8; 3];
-            for c in 0..3 {
-                px3[self.rgb[c]] = rgba[c];
-            }
-            let bpp = self.bpp;
+            let (bpp, rgb) = (self.bpp, self.rgb);
             let row = &mut self.bytes[o..o + (x1 - x0) * bpp];
             if bpp == 4 {
                 row.chunks_exact_mut(4)
                     .for_each(|p| p.copy_from_slice(&px4));
             } else {
+                // (3-byte formats only: ARGB's channel offsets reach byte 3.)
+                let mut px3 = [0u8; 3];
+                for c in 0..3 {
+                    px3[rgb[c]] = rgba[c];
+                }
                 row.chunks_exact_mut(3)
                     .for_each(|p| p.copy_from_slice(&px3));
             }

@@ -46,6 +46,12 @@ impl ReadFormat {
             GL_LUMINANCE => ReadFormat::Luminance,
             GL_LUMINANCE_ALPHA => ReadFormat::LuminanceAlpha,
             GL_DEPTH_COMPONENT => ReadFormat::Depth,
+            // A valid format naming a buffer softgl does not have (section 4.3.2).
+            GL_STENCIL_INDEX => {
+                return Err(GlError::invalid_operation(
+                    "glReadPixels: GL_STENCIL_INDEX with no stencil buffer (softgl has none)",
+                ))
+            }
             _ => return Err(GlError::bad_enum("glReadPixels format", v)),
         })
     }

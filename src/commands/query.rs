@@ -9,11 +9,7 @@ use crate::framebuffer::PixelFormat;
 use crate::gl::*;
 use crate::state::enums::{Capability, MatrixMode};
 use crate::state::get::GetValue;
-use crate::state::MAX_VIEWPORT;
-
-/// Widest aliased line and largest aliased point softgl rasterizes.
-pub const MAX_LINE_WIDTH: f32 = 64.0;
-pub const MAX_POINT_SIZE: f32 = 64.0;
+use crate::state::{MAX_LINE_WIDTH, MAX_POINT_SIZE, MAX_VIEWPORT};
 
 fn matrix(m: &DMat4) -> GetValue {
     GetValue::Floats(m.to_cols_array().to_vec())

@@ -7,7 +7,7 @@ use glam::Vec4;
 use super::fragment::{FragmentOps, FragmentProbe};
 use super::triangle::sum_colors;
 use super::WinVertex;
-use crate::state::LineStipple;
+use crate::state::{LineStipple, MAX_LINE_WIDTH};
 
 /// How the segment is coloured: flat (provoking colour, summed) or interpolated.
 #[derive(Clone, Copy, Debug)]
@@ -121,7 +121,8 @@ pub fn rasterize_line(
     else {
         return;
     };
-    let w = (width.round() as i64).max(1);
+    // Clamped to the reported range first: a width of 1e30 or +Inf must not loop for ever.
+    let w = (width.clamp(1.0, MAX_LINE_WIDTH).round() as i64).max(1);
     // A column of w fragments centred on the line (section 3.4.2): the pixels whose centres
     // lie within w/2 of it along the minor axis.
     let half = w as f64 / 2.0;

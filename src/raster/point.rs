@@ -5,6 +5,7 @@
 use glam::Vec4;
 
 use super::fragment::{FragmentOps, FragmentProbe};
+use crate::state::MAX_POINT_SIZE;
 
 pub fn rasterize_point(
     x: f32,
@@ -17,7 +18,8 @@ pub fn rasterize_point(
     if !(x.is_finite() && y.is_finite()) {
         return;
     }
-    let s = (size.round() as f64).max(1.0);
+    // Clamped to the reported range (GL_POINT_SIZE_RANGE); NaN draws as 1.
+    let s = (size.clamp(1.0, MAX_POINT_SIZE).round() as f64).max(1.0);
     let half = s / 2.0;
     let range = |c: f64| {
         (

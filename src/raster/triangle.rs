@@ -36,10 +36,12 @@ pub struct DepthOffset {
     pub units: f32,
 }
 
-/// Window coordinates beyond ±2^40 sub-pixels cannot occur after clipping to a viewport of
-/// at most 16384 pixels; `to_fixed` clamps anyway so a wild value never overflows the edge
-/// products.
-const FIXED_LIMIT: i64 = 1_000_000_000_000;
+/// Window coordinates beyond ±2^29 sub-pixels (2^21 pixels, 128 times the largest viewport)
+/// do not occur after clipping; `to_fixed` clamps anyway, to a limit at which the set-up's
+/// products stay inside i64: coordinate differences are below 2^30, so twice the area is
+/// below 2^61 and an edge function at a pixel of the framebuffer (below 2^22 sub-pixels)
+/// below 2^61 too. (At the former 10^12 those products reached 4·10^24 and wrapped.)
+const FIXED_LIMIT: i64 = 1 << 29;
 
 /// `v` in sub-pixels, rounded half away from zero, clamped to ±`FIXED_LIMIT`; NaN → 0.
 #[inline]
@@ -840,6 +842,25 @@ mod tests {
     }
 
     #[test]
+    fn far_vertices_cover_what_the_triangle_covers() {
+        // A(8, 8), B(far, 8), C(8, far): every pixel (i, j) with i, j ≥ 8 of the 64 × 64
+        // buffer, whatever `far` (the hypotenuse is far away); twice the area, far², is the
+        // product that used to wrap.
+        for far in [1e7f32, 1e9, 1e12, 1e20, 1e30, f32::MAX] {
+            for tri in [
+                [v(8.0, 8.0), v(far, 8.0), v(8.0, far)],
+                [v(8.0, far), v(far, 8.0), v(8.0, 8.0)],
+            ] {
+                let cov = coverage(&[tri], 64, 64);
+                let wrong = (0..64 * 64)
+                    .filter(|&i| (cov[i] == 1) != (i % 64 >= 8 && i / 64 >= 8))
+                    .count();
+                assert_eq!(wrong, 0, "far {far:e}: 3136 pixels expected");
+            }
+        }
+    }
+
+    #[test]
     fn degenerate_and_offscreen_triangles_draw_nothing() {
         let cov = coverage(&[[v(1.0, 1.0), v(3.0, 3.0), v(5.0, 5.0)]], 8, 8);
         assert!(cov.iter().all(|&c| c == 0));
@@ -853,10 +874,11 @@ mod tests {
     #[test]
     fn to_fixed_equals_clamping_the_float() {
         let old = |v: f32| {
-            let f = (v as f64 * SUBPIXEL as f64).clamp(-1e12, 1e12);
+            let limit = FIXED_LIMIT as f64;
+            let f = (v as f64 * SUBPIXEL as f64).clamp(-limit, limit);
             (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i64
         };
-        let limit = 1e12f32 / SUBPIXEL as f32;
+        let limit = FIXED_LIMIT as f32 / SUBPIXEL as f32;
         let mut vs = vec![
             f32::NAN,
             -f32::NAN,

@@ -5,10 +5,11 @@ use glam::{DMat4, DVec3};
 
 use crate::error::{ErrorKind, GlError, GlResult};
 
-/// Depths GL requires at least: 32 modelview, 2 projection, 2 texture entries.
+/// Stack depths: Mesa's (GL requires at least 32 modelview, 2 projection, 2 texture entries;
+/// course code that pushes the projection more than once needs more than 2).
 pub const MODELVIEW_STACK_DEPTH: usize = 32;
-pub const PROJECTION_STACK_DEPTH: usize = 2;
-pub const TEXTURE_STACK_DEPTH: usize = 2;
+pub const PROJECTION_STACK_DEPTH: usize = 32;
+pub const TEXTURE_STACK_DEPTH: usize = 10;
 
 #[derive(Clone, Debug)]
 pub struct MatrixStack {

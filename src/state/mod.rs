@@ -67,6 +67,11 @@ impl Default for Viewport {
     }
 }
 
+/// Widest aliased line and largest aliased point softgl rasterizes (GL_LINE_WIDTH_RANGE,
+/// GL_POINT_SIZE_RANGE): wider ones are drawn at this size (the state keeps what was asked).
+pub const MAX_LINE_WIDTH: f32 = 64.0;
+pub const MAX_POINT_SIZE: f32 = 64.0;
+
 /// Largest viewport / framebuffer side softgl accepts (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_VIEWPORT: i32 = 16384;
 
