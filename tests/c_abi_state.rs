@@ -39,7 +39,7 @@ fn defaults_match_the_spec() {
     assert_eq!(integer(GL_FRONT_FACE) as u32, GL_CCW);
     assert_eq!(integer(GL_CULL_FACE_MODE) as u32, GL_BACK);
     assert_eq!(integer(GL_MAX_MODELVIEW_STACK_DEPTH), 32);
-    assert_eq!(integer(GL_MAX_PROJECTION_STACK_DEPTH), 2);
+    assert_eq!(integer(GL_MAX_PROJECTION_STACK_DEPTH), 32, "Mesa's depth");
     assert_eq!(integer(GL_DEPTH_BITS), 24);
     assert_eq!(glIsEnabled(GL_DITHER), 1, "GL_DITHER starts enabled");
     assert_eq!(glIsEnabled(GL_DEPTH_TEST), 0);
@@ -160,9 +160,12 @@ fn matrix_stacks_overflow_and_underflow() {
     glPopMatrix();
     assert_eq!(error(), GL_STACK_UNDERFLOW);
     glMatrixMode(GL_PROJECTION);
+    for _ in 0..31 {
+        glPushMatrix();
+    }
+    assert_eq!(error(), GL_NO_ERROR);
     glPushMatrix();
-    glPushMatrix();
-    assert_eq!(error(), GL_STACK_OVERFLOW, "the projection stack holds 2");
+    assert_eq!(error(), GL_STACK_OVERFLOW, "the projection stack holds 32");
 }
 
 #[test]
