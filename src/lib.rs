@@ -5,10 +5,11 @@
 //!
 //! ```text
 //! ffi        C entry points: decode GLenums, read pointers, catch panics, record errors
-//!  │         (ffi::entry is the one path every call takes)
+//!  │         (ffi::boundary is the one panic boundary every call takes; GL calls reach it
+//!  │         through ffi::entry)
 //! commands   GL commands as safe methods on Context (matrix, enable, query, glBegin/glEnd …)
-//! context    all GL state of one context (state::*, lighting::LightingState), the
-//!            drawing machinery beside it (pipeline::path::DrawPath), the current pointer
+//! context    all GL state of one context (state::*, lighting::LightingState), and the
+//!            drawing machinery beside it (pipeline::path::DrawPath)
 //! vertex     the per-vertex input batch, vertex-array fetch, primitive assembly
 //! pipeline   one draw path: a Draw (batch + Arc<DrawSnapshot> of the state, built once
 //!            per state change) runs through Draw::run — transform (eye/clip positions,
@@ -53,6 +54,8 @@
 //!    `FragmentState` by `set_state`, and turns the fast span path off while it is enabled
 //!    (`fast_spans`) unless it has a span form of its own.
 
+// `unsafe` and raw pointers live only at the C boundary (src/ffi/).
+#![deny(unsafe_code)]
 // `!(x > 0.0)` is how softgl says "not positive, or NaN": deliberate, so allowed.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
@@ -65,6 +68,7 @@ pub mod commands;
 pub mod context;
 pub mod error;
 pub mod explain;
+#[allow(unsafe_code)]
 pub mod ffi;
 pub mod framebuffer;
 pub mod glu;

@@ -12,7 +12,7 @@ use softgl::gl::*;
 
 fn setup_builds() -> u64 {
     // SAFETY: the test's own context is current on this thread (Offscreen::new).
-    let ctx = unsafe { &*softgl::context::current_ptr() };
+    let ctx = unsafe { &*softgl::ffi::boundary::current_ptr() };
     ctx.lighting.setup_builds()
 }
 

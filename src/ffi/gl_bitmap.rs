@@ -4,6 +4,7 @@
 
 use std::rc::Rc;
 
+use super::boundary::c_slice;
 use super::entry::{gl_record_with, Inside};
 use super::types::*;
 use crate::commands::bitmap::BitmapCall;
@@ -33,21 +34,24 @@ pub unsafe extern "C" fn glBitmap(
         advance: (xmove, ymove),
     };
     gl_record_with("glBitmap", Inside::Forbidden, |ctx| {
-        let rows: Option<Rc<[u8]>> = (!bitmap.is_null() && width > 0 && height > 0).then(|| {
-            let ps = &ctx.pixel_store;
-            let (w, h) = (width as usize, height as usize);
-            let layout = sized_bitmap_layout(
-                ps.unpack_alignment,
-                ps.unpack_row_length,
-                ps.unpack_skip_rows,
-                ps.unpack_skip_pixels,
-                w,
-                h,
-            );
-            // SAFETY: the application's bitmap is laid out as its unpack state says.
-            let src = unsafe { std::slice::from_raw_parts(bitmap, layout.total) };
-            unpack_bits(src, &layout, w, h, ps.unpack_lsb_first).into()
-        });
+        let rows: Option<Rc<[u8]>> = (width > 0 && height > 0)
+            .then(|| {
+                let ps = &ctx.pixel_store;
+                let (w, h) = (width as usize, height as usize);
+                let layout = sized_bitmap_layout(
+                    ps.unpack_alignment,
+                    ps.unpack_row_length,
+                    ps.unpack_skip_rows,
+                    ps.unpack_skip_pixels,
+                    w,
+                    h,
+                );
+                // SAFETY: the application's bitmap is laid out as its unpack state says (NULL:
+                // no bits, the raster position only moves).
+                let src = unsafe { c_slice(bitmap, layout.total) }.ok()?;
+                Some(unpack_bits(src, &layout, w, h, ps.unpack_lsb_first).into())
+            })
+            .flatten();
         move |ctx| ctx.bitmap(call, rows.as_deref())
     });
 }

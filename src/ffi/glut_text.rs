@@ -11,25 +11,17 @@
 #![allow(non_snake_case, non_upper_case_globals)]
 
 use std::ffi::CStr;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::rc::Rc;
 use std::sync::OnceLock;
 
 use libc::{c_char, c_int, c_uchar, c_void};
 
+use super::boundary::{c_str, guarded};
 use super::gl_bitmap::record_bitmap;
 use super::types::*;
 use crate::commands::bitmap::BitmapCall;
 use crate::glut::fonts::{self, Font, STROKE_HEIGHT};
 use crate::glut::text::{self, TextCall};
-
-/// Runs `f` with panics caught (they must not unwind into C).
-fn guarded<R>(name: &str, fallback: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| {
-        eprintln!("softgl: internal error in {name} (a bug in softgl; the call was ignored)");
-        fallback
-    })
-}
 
 /// A font handle's target: 8 bytes, as freeglut's `void *glutBitmap9By15` and the others.
 #[repr(transparent)]
@@ -147,11 +139,8 @@ fn unknown_font(name: &str, handle: *mut c_void) {
 
 /// A NUL-terminated string's bytes ("" for NULL).
 unsafe fn bytes<'a>(s: *const c_uchar) -> &'a [u8] {
-    if s.is_null() {
-        return &[];
-    }
-    // SAFETY: a NUL-terminated string from the program.
-    unsafe { CStr::from_ptr(s as *const c_char) }.to_bytes()
+    // SAFETY: a NUL-terminated string from the program, or NULL.
+    unsafe { c_str(s as *const c_char) }.map_or(&[], |c| c.to_bytes())
 }
 
 /// Sends text's GL calls to the current context, as freeglut makes them.
