@@ -661,6 +661,45 @@ fn fast_lighting_stays_within_its_measured_bound() {
     );
 }
 
+/// `explain_vertex`'s terms, summed here as the spec writes the equation (e_cm + a_cm·a_cs +
+/// Σ ambient + diffuse (+ specular unless separate), clamped), are exactly the oracle's
+/// colours for both faces: the report shows what the oracle computes, term for term.
+fn check_explained_terms(scene: &Scene) -> Result<(), TestCaseError> {
+    use softgl::lighting::state::Side;
+    let state = scene.state();
+    let (eye, normal, color) = scene.vertices(&state);
+    let clamp = |c: DVec4| c.clamp(DVec4::ZERO, DVec4::ONE);
+    for i in 0..eye.len() {
+        let lit = reference::light_vertex(&state, eye[i], normal[i], color[i]);
+        for (side, want) in [
+            (Side::Front, (lit.front, lit.front_secondary)),
+            (Side::Back, (lit.back, lit.back_secondary)),
+        ] {
+            let t = reference::explain_vertex(&state, side, eye[i], normal[i], color[i])
+                .expect("lighting is on");
+            prop_assert_eq!(t.lights.len(), scene.lights.len());
+            let mut primary = t.e_cm.truncate() + t.global_ambient;
+            let mut secondary = DVec3::ZERO;
+            for l in t.lights.iter().filter(|l| l.vp.is_some()) {
+                primary += l.ambient + l.diffuse;
+                if t.separate {
+                    secondary += l.specular;
+                } else {
+                    primary += l.specular;
+                }
+            }
+            prop_assert_eq!((primary, secondary), (t.primary_sum, t.secondary_sum));
+            let got = (
+                clamp(primary.extend(t.d_cm.w)),
+                clamp(secondary.extend(0.0)),
+            );
+            prop_assert_eq!(got, want, "vertex {} {:?}", i, side);
+            prop_assert_eq!((t.primary, t.secondary), want);
+        }
+    }
+    Ok(())
+}
+
 /// `n` cases, times `SOFTGL_LIGHTING_CASES_SCALE` (default 1) for longer stress runs.
 fn cases(n: u32) -> u32 {
     let scale = std::env::var("SOFTGL_LIGHTING_CASES_SCALE")
@@ -670,7 +709,7 @@ fn cases(n: u32) -> u32 {
     n.saturating_mul(scale)
 }
 
-// 45 000 + 45 000 + 12 000 + 10 000 = 112 000 cases by default.
+// 45 000 + 45 000 + 12 000 + 4 000 + 10 000 = 116 000 cases by default.
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(45_000), max_shrink_iters: 2_000, ..ProptestConfig::default() })]
 
@@ -691,6 +730,17 @@ proptest! {
     #[test]
     fn degenerate_inputs_give_finite_colours_matching_the_oracle(scene in scene(DEGENERATE)) {
         check(&scene)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(4_000), max_shrink_iters: 2_000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn explained_terms_sum_to_the_oracles_colours(
+        scene in prop_oneof![scene(EVERYDAY), scene(EXTREME), scene(DEGENERATE)]
+    ) {
+        check_explained_terms(&scene)?;
     }
 }
 

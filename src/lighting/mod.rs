@@ -20,6 +20,7 @@ pub mod params;
 pub mod per_fragment;
 pub mod reference;
 pub mod setup;
+pub mod spec64;
 pub mod state;
 
 pub use eval::shade;

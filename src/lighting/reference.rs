@@ -6,14 +6,21 @@
 //! → light), n, ĥ_i, att_i, spot_i, f_i, e_cm, a_cm, d_cm, s_cm, s_rm, a_cs, a_cli, d_cli,
 //! s_cli, k_0i, k_1i, k_2i, s_dli, s_rli, c_rli, v_bs.
 //!
+//! One function computes each light's summand (`Face::light_terms`): the oracle sums the
+//! terms (`light_vertex`), explain reports them (`explain_vertex`) — the same arithmetic.
+//!
 //! Where the spec gives no answer (division by zero, NaN and infinite inputs, overflow) the
-//! documented rules of docs/lighting-extremes.md apply; each is marked "RULE" below.
+//! documented rules of docs/lighting-extremes.md apply; each is marked "RULE" below or in
+//! `spec64`, the f64 pieces the oracle shares with the rendering paths' f64 fallbacks.
 
 use glam::{DVec3, DVec4, Vec3, Vec4};
 
 use super::params::ColorControl;
-use super::state::{Component, LightingState, Side};
-use super::SATURATION;
+use super::spec64::{
+    attenuation, cap, cap3, color, cos_degrees, distance, spot_cosine, spot_factor, spot_unit,
+    unit, unit_from_to, Homogeneous,
+};
+use super::state::{Component, Light, LightingState, Side};
 use crate::vertex::batch::ShadedVertices;
 
 /// The colours the spec's equation gives one vertex, each clamped to [0, 1].
@@ -27,131 +34,6 @@ pub struct Lit {
     pub back_secondary: DVec4,
 }
 
-/// A homogeneous point as the spec's P1P2 rules see it.
-#[derive(Clone, Copy, Debug)]
-enum Homogeneous {
-    /// w ≠ 0: the point xyz / w.
-    Point(DVec3),
-    /// w = 0: a direction (a point at infinity).
-    Direction(DVec3),
-    /// RULE: NaN or infinite coordinates, or (0, 0, 0, 0): no direction can be formed.
-    Undefined,
-}
-
-impl Homogeneous {
-    fn of(p: Vec4) -> Homogeneous {
-        let xyz = p.truncate().as_dvec3();
-        let w = p.w as f64;
-        if w.is_nan() || !xyz.is_finite() {
-            Homogeneous::Undefined
-        } else if w == 0.0 {
-            if xyz == DVec3::ZERO {
-                Homogeneous::Undefined
-            } else {
-                Homogeneous::Direction(xyz)
-            }
-        } else {
-            Homogeneous::Point(xyz / w)
-        }
-    }
-}
-
-/// "Let P1P2 indicate the unit vector that points from P1 to P2", with the spec's rules for
-/// zero w coordinates. RULE: the unit vector of a zero vector is zero.
-fn unit_from_to(p1: Homogeneous, p2: Homogeneous) -> Option<DVec3> {
-    use Homogeneous::*;
-    Some(match (p1, p2) {
-        (Point(a), Point(b)) => unit(b - a),
-        // P2 has zero w, P1 non-zero w: the direction of P2's x, y, z.
-        (Point(_), Direction(d)) => unit(d),
-        // P1 has zero w, P2 non-zero w: the negative of P1's direction.
-        (Direction(d), Point(_)) => -unit(d),
-        // Both zero w: the direction P2 − P1.
-        (Direction(a), Direction(b)) => unit(b - a),
-        _ => return None,
-    })
-}
-
-/// ‖P1 − P2‖; infinite when exactly one of them is at infinity.
-/// P_pli as the spec's rules see it. RULE: (0, 0, 0, 0) is a direction of length zero
-/// (VP_pli = 0: only the ambient term lights), and so is a position that is not finite (both
-/// as in Mesa).
-fn light_position(p: Vec4) -> Homogeneous {
-    if !p.is_finite() {
-        Homogeneous::Direction(DVec3::ZERO)
-    } else if p.w == 0.0 {
-        Homogeneous::Direction(p.truncate().as_dvec3())
-    } else {
-        Homogeneous::Point(p.truncate().as_dvec3() / p.w as f64)
-    }
-}
-
-fn distance(p1: Homogeneous, p2: Homogeneous) -> f64 {
-    match (p1, p2) {
-        (Homogeneous::Point(a), Homogeneous::Point(b)) => (b - a).length(),
-        _ => f64::INFINITY,
-    }
-}
-
-fn unit(v: DVec3) -> DVec3 {
-    let len = v.length();
-    if len > 0.0 {
-        v / len
-    } else {
-        DVec3::ZERO
-    }
-}
-
-/// RULE: colours as lighting reads them: NaN components are 0, magnitudes capped at 2^60.
-fn color(c: Vec4) -> DVec4 {
-    let c = c.as_dvec4();
-    let fix = |x: f64| {
-        if x.is_nan() {
-            0.0
-        } else {
-            x.clamp(-SATURATION, SATURATION)
-        }
-    };
-    DVec4::new(fix(c.x), fix(c.y), fix(c.z), fix(c.w))
-}
-
-/// RULE: a product of colours capped at ±2^60 (and a scalar factor at 2^60).
-fn cap3(v: DVec3) -> DVec3 {
-    v.clamp(DVec3::splat(-SATURATION), DVec3::splat(SATURATION))
-}
-fn cap(x: f64) -> f64 {
-    x.min(SATURATION)
-}
-
-/// The material colours in effect at this vertex: with GL_COLOR_MATERIAL, the tracked
-/// components are the vertex's colour.
-struct MaterialAt {
-    e_cm: DVec4,
-    a_cm: DVec4,
-    d_cm: DVec4,
-    s_cm: DVec4,
-    s_rm: f64,
-}
-
-fn material_at(state: &LightingState, side: Side, vertex_color: Vec4) -> MaterialAt {
-    let m = state.material(side);
-    let cm = state.color_material();
-    let pick = |c: Component, own: Vec4| {
-        color(if cm.tracks(side, c) {
-            vertex_color
-        } else {
-            own
-        })
-    };
-    MaterialAt {
-        e_cm: pick(Component::Emission, m.emission),
-        a_cm: pick(Component::Ambient, m.ambient),
-        d_cm: pick(Component::Diffuse, m.diffuse),
-        s_cm: pick(Component::Specular, m.specular),
-        s_rm: m.shininess as f64,
-    }
-}
-
 /// The spec's equation for one vertex, both faces.
 pub fn light_vertex(state: &LightingState, eye: Vec4, normal: Vec3, vertex_color: Vec4) -> Lit {
     if !state.enabled {
@@ -163,14 +45,8 @@ pub fn light_vertex(state: &LightingState, eye: Vec4, normal: Vec3, vertex_color
             back_secondary: DVec4::ZERO,
         };
     }
-    // RULE: a normal with a NaN or infinite component lights as the zero normal.
-    let n = if normal.is_finite() {
-        normal.as_dvec3()
-    } else {
-        DVec3::ZERO
-    };
-    let (front, front_secondary) = light_side(state, Side::Front, eye, n, vertex_color);
-    let (back, back_secondary) = light_side(state, Side::Back, eye, -n, vertex_color);
+    let (front, front_secondary) = light_side(state, Side::Front, eye, normal, vertex_color);
+    let (back, back_secondary) = light_side(state, Side::Back, eye, normal, vertex_color);
     Lit {
         front,
         front_secondary,
@@ -179,120 +55,217 @@ pub fn light_vertex(state: &LightingState, eye: Vec4, normal: Vec3, vertex_color
     }
 }
 
+/// The equation for one face: the sum of `Face::light_terms` over the enabled lights.
 fn light_side(
     state: &LightingState,
     side: Side,
     eye: Vec4,
-    n: DVec3,
+    normal: Vec3,
     vertex_color: Vec4,
 ) -> (DVec4, DVec4) {
-    let MaterialAt {
-        e_cm,
-        a_cm,
-        d_cm,
-        s_cm,
-        s_rm,
-    } = material_at(state, side, vertex_color);
-    let model = state.model();
-    let a_cs = color(model.ambient);
-    let v_bs = model.local_viewer;
-    let separate = model.color_control == ColorControl::SeparateSpecular;
-    let v = Homogeneous::of(eye);
-    let eye_point = Homogeneous::Point(DVec3::ZERO);
+    let face = Face::new(state, side, eye, normal, vertex_color);
+    let mut sums = Sums::new(&face);
+    for (index, light) in enabled_lights(state) {
+        sums.add(&face.light_terms(index, light));
+    }
+    sums.colors(&face)
+}
 
-    // c_pri = e_cm + a_cm · a_cs + Σ_i …   (c_sec = Σ_i … when separate)
-    let mut c_pri = e_cm.truncate() + cap3(a_cm.truncate() * a_cs.truncate());
-    let mut c_sec = DVec3::ZERO;
+fn enabled_lights(state: &LightingState) -> impl Iterator<Item = (usize, &Light)> {
+    state.lights().iter().enumerate().filter(|(_, l)| l.enabled)
+}
 
-    for light in state.lights().iter().filter(|l| l.enabled) {
-        let a_cli = color(light.ambient).truncate();
-        let d_cli = color(light.diffuse).truncate();
-        let s_cli = color(light.specular).truncate();
-        let p_pli = light_position(light.position);
+/// The material colours in effect at this vertex: with GL_COLOR_MATERIAL, the tracked
+/// components are the vertex's colour.
+#[derive(Clone, Copy, Debug)]
+struct MaterialAt {
+    e_cm: DVec4,
+    a_cm: DVec4,
+    d_cm: DVec4,
+    s_cm: DVec4,
+    s_rm: f64,
+    /// Whether each of e_cm, a_cm, d_cm, s_cm is the vertex colour.
+    tracked: [bool; 4],
+}
+
+fn material_at(state: &LightingState, side: Side, vertex_color: Vec4) -> MaterialAt {
+    let m = state.material(side);
+    let cm = state.color_material();
+    let tracked = [
+        Component::Emission,
+        Component::Ambient,
+        Component::Diffuse,
+        Component::Specular,
+    ]
+    .map(|c| cm.tracks(side, c));
+    let pick = |i: usize, own: Vec4| color(if tracked[i] { vertex_color } else { own });
+    MaterialAt {
+        e_cm: pick(0, m.emission),
+        a_cm: pick(1, m.ambient),
+        d_cm: pick(2, m.diffuse),
+        s_cm: pick(3, m.specular),
+        s_rm: m.shininess as f64,
+        tracked,
+    }
+}
+
+/// Everything of the equation for one face at one vertex that is not a light's.
+struct Face {
+    side: Side,
+    /// The normal the face is lit with (negated for the back face).
+    n: DVec3,
+    m: MaterialAt,
+    a_cs: DVec4,
+    /// V, the vertex.
+    v: Homogeneous,
+    v_bs: bool,
+    separate: bool,
+}
+
+impl Face {
+    fn new(state: &LightingState, side: Side, eye: Vec4, normal: Vec3, vertex_color: Vec4) -> Face {
+        // RULE: a normal with a NaN or infinite component lights as the zero normal.
+        let n = if normal.is_finite() {
+            normal.as_dvec3()
+        } else {
+            DVec3::ZERO
+        };
+        let model = state.model();
+        Face {
+            side,
+            n: if side == Side::Back { -n } else { n },
+            m: material_at(state, side, vertex_color),
+            a_cs: color(model.ambient),
+            v: Homogeneous::of(eye),
+            v_bs: model.local_viewer,
+            separate: model.color_control == ColorControl::SeparateSpecular,
+        }
+    }
+
+    /// a_cm · a_cs.
+    fn global_ambient(&self) -> DVec3 {
+        cap3(self.m.a_cm.truncate() * self.a_cs.truncate())
+    }
+
+    /// Light `index`'s summand of the equation:
+    /// att_i · spot_i · (a_cm a_cli + (n ⊙ VP_pli) d_cm d_cli + f_i (n ⊙ ĥ_i)^s_rm s_cm s_cli).
+    fn light_terms(&self, index: usize, light: &Light) -> LightTerms {
+        let MaterialAt {
+            a_cm,
+            d_cm,
+            s_cm,
+            s_rm,
+            ..
+        } = self.m;
+        let (n, v) = (self.n, self.v);
+        let p_pli = Homogeneous::of_light(light.position);
+        let directional = !matches!(p_pli, Homogeneous::Point(_));
+        let mut terms = LightTerms {
+            index,
+            directional,
+            distance: distance(v, p_pli),
+            vp: None,
+            att: 0.0,
+            spot: 0.0,
+            spot_cos: None,
+            n_dot_vp: 0.0,
+            h: DVec3::ZERO,
+            n_dot_h: 0.0,
+            f: false,
+            power: 0.0,
+            a_cli: color(light.ambient).truncate(),
+            d_cli: color(light.diffuse).truncate(),
+            s_cli: color(light.specular).truncate(),
+            ambient: DVec3::ZERO,
+            diffuse: DVec3::ZERO,
+            specular: DVec3::ZERO,
+        };
         // VP_pli; RULE: a vertex with an undefined position is lit by no light.
         let Some(vp_pli) = unit_from_to(v, p_pli) else {
-            continue;
+            return terms;
         };
+        terms.vp = Some(vp_pli);
 
         // att_i = 1 / (k_0i + k_1i ‖VP_pli‖ + k_2i ‖VP_pli‖²) if P_pli's w ≠ 0, else 1.
-        let att_i = if matches!(p_pli, Homogeneous::Point(_)) {
-            let [k0, k1, k2] = light.attenuation.map(|k| k as f64);
-            let d = distance(v, p_pli);
-            // RULE: 0 · ∞ = 0 in the denominator; 1 / 0 and anything above is 2^60.
-            let times = |k: f64, x: f64| if k == 0.0 || x == 0.0 { 0.0 } else { k * x };
-            let den = k0 + times(k1, d) + times(k2, d * d);
-            if den == 0.0 {
-                SATURATION
-            } else {
-                cap(1.0 / den)
-            }
-        } else {
+        terms.att = if directional {
             1.0
+        } else {
+            attenuation(light.attenuation, terms.distance)
         };
 
         // spot_i = (P_pli V ⊙ ŝ_dli)^s_rli if c_rli ≠ 180 and P_pli V · ŝ_dli ≥ cos(c_rli),
         //          0 if c_rli ≠ 180 and P_pli V · ŝ_dli < cos(c_rli), 1 if c_rli = 180.
         let c_rli = light.spot_cutoff as f64;
-        let spot_i = if c_rli == 180.0 {
+        terms.spot = if c_rli == 180.0 {
             1.0
         } else {
-            // RULE: a zero or non-finite spot direction normalises to zero.
-            let s_dli = light.spot_direction.as_dvec3();
-            let s_hat = if s_dli.is_finite() {
-                unit(s_dli)
-            } else {
-                DVec3::ZERO
-            };
-            let pv = -vp_pli; // P_pli V: from the light to the vertex
-                              // RULE: cos(90°) is exactly 0.
-            let cos_c = if c_rli == 90.0 {
-                0.0
-            } else {
-                c_rli.to_radians().cos()
-            };
-            let x = pv.dot(s_hat);
-            if x >= cos_c {
-                x.max(0.0).powf(light.spot_exponent as f64)
-            } else {
-                0.0
-            }
+            let x = spot_cosine(vp_pli, spot_unit(light.spot_direction));
+            terms.spot_cos = Some(x);
+            spot_factor(x, cos_degrees(c_rli), light.spot_exponent)
         };
 
         // ĥ_i = unit(VP_pli + VP_e) with a local viewer (v_bs), unit(VP_pli + (0 0 1)ᵀ) else.
-        let vp_e = if v_bs {
-            unit_from_to(v, eye_point).unwrap_or(DVec3::ZERO)
+        let vp_e = if self.v_bs {
+            unit_from_to(v, Homogeneous::Point(DVec3::ZERO)).unwrap_or(DVec3::ZERO)
         } else {
             DVec3::Z
         };
-        let h_hat = unit(vp_pli + vp_e);
-
+        terms.h = unit(vp_pli + vp_e);
+        terms.n_dot_vp = n.dot(vp_pli);
+        terms.n_dot_h = n.dot(terms.h);
         // f_i = 1 if n · VP_pli > 0, else 0.
-        let n_dot_vp = n.dot(vp_pli);
-        let f_i = n_dot_vp > 0.0;
+        terms.f = terms.n_dot_vp > 0.0;
 
-        // att_i · spot_i · (a_cm a_cli + (n ⊙ VP_pli) d_cm d_cli + f_i (n ⊙ ĥ_i)^s_rm s_cm s_cli)
         // RULE: each scalar factor capped at 2^60, each colour product at ±2^60.
-        let weight = cap(att_i * spot_i);
-        let ambient = cap3(a_cm.truncate() * a_cli) * weight;
-        let diffuse = cap3(d_cm.truncate() * d_cli) * cap(weight * n_dot_vp.max(0.0));
-        let specular = if f_i {
+        let weight = cap(terms.att * terms.spot);
+        terms.ambient = cap3(a_cm.truncate() * terms.a_cli) * weight;
+        terms.diffuse = cap3(d_cm.truncate() * terms.d_cli) * cap(weight * terms.n_dot_vp.max(0.0));
+        if terms.f {
             // 0^0 = 1: a shininess of 0 gives the full specular colour wherever f_i = 1.
-            let power = cap(n.dot(h_hat).max(0.0).powf(s_rm));
-            cap3(s_cm.truncate() * s_cli) * cap(weight * power)
-        } else {
-            DVec3::ZERO
-        };
-        c_pri += ambient + diffuse;
-        if separate {
-            c_sec += specular;
-        } else {
-            c_pri += specular;
+            terms.power = cap(terms.n_dot_h.max(0.0).powf(s_rm));
+            terms.specular = cap3(s_cm.truncate() * terms.s_cli) * cap(weight * terms.power);
+        }
+        terms
+    }
+}
+
+/// c_pri = e_cm + a_cm · a_cs + Σ_i …, and c_sec = Σ_i … (the specular terms) when separate.
+struct Sums {
+    primary: DVec3,
+    secondary: DVec3,
+    separate: bool,
+}
+
+impl Sums {
+    fn new(face: &Face) -> Sums {
+        Sums {
+            primary: face.m.e_cm.truncate() + face.global_ambient(),
+            secondary: DVec3::ZERO,
+            separate: face.separate,
         }
     }
 
-    // The alpha of the lit colour is d_cm's alpha; c_sec's alpha is 0. Both clamped to [0, 1].
-    let clamp = |c: DVec4| c.clamp(DVec4::ZERO, DVec4::ONE);
-    (clamp(c_pri.extend(d_cm.w)), clamp(c_sec.extend(0.0)))
+    fn add(&mut self, t: &LightTerms) {
+        if t.vp.is_none() {
+            return; // lit by no light (the terms are zero)
+        }
+        self.primary += t.ambient + t.diffuse;
+        if self.separate {
+            self.secondary += t.specular;
+        } else {
+            self.primary += t.specular;
+        }
+    }
+
+    /// The alpha of the lit colour is d_cm's alpha; c_sec's alpha is 0. Both clamped to
+    /// [0, 1].
+    fn colors(&self, face: &Face) -> (DVec4, DVec4) {
+        let clamp = |c: DVec4| c.clamp(DVec4::ZERO, DVec4::ONE);
+        (
+            clamp(self.primary.extend(face.m.d_cm.w)),
+            clamp(self.secondary.extend(0.0)),
+        )
+    }
 }
 
 /// One light's share of one vertex's colour, term by term (`explain_vertex`).
@@ -328,10 +301,10 @@ pub struct LightTerms {
     pub specular: DVec3,
 }
 
-/// The lighting equation for one vertex and one face, term by term: what `light_vertex`
-/// sums, kept apart so that `softgl run --explain` can show it. The same transcription of
-/// section 2.14.1 (and the same RULEs) as `light_side`; `primary` and `secondary` equal
-/// `light_vertex`'s colours for that face.
+/// The lighting equation for one vertex and one face, term by term: the terms `light_vertex`
+/// sums (the same `Face::light_terms` and the same sum), kept apart so that
+/// `softgl run --explain` can show them. `primary` and `secondary` are `light_vertex`'s
+/// colours for that face.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VertexTerms {
     pub side: Side,
@@ -371,158 +344,41 @@ pub fn explain_vertex(
     if !state.enabled {
         return None;
     }
-    // RULE: a normal with a NaN or infinite component lights as the zero normal.
-    let n = if normal.is_finite() {
-        normal.as_dvec3()
-    } else {
-        DVec3::ZERO
-    };
-    let n = if side == Side::Back { -n } else { n };
+    let face = Face::new(state, side, eye, normal, vertex_color);
+    let mut sums = Sums::new(&face);
+    let lights: Vec<LightTerms> = enabled_lights(state)
+        .map(|(index, light)| face.light_terms(index, light))
+        .collect();
+    for terms in &lights {
+        sums.add(terms);
+    }
+    let (primary, secondary) = sums.colors(&face);
     let MaterialAt {
         e_cm,
         a_cm,
         d_cm,
         s_cm,
         s_rm,
-    } = material_at(state, side, vertex_color);
-    let cm = state.color_material();
-    let tracked = [
-        Component::Emission,
-        Component::Ambient,
-        Component::Diffuse,
-        Component::Specular,
-    ]
-    .map(|c| cm.tracks(side, c));
-    let model = state.model();
-    let a_cs = color(model.ambient);
-    let v_bs = model.local_viewer;
-    let separate = model.color_control == ColorControl::SeparateSpecular;
-    let v = Homogeneous::of(eye);
-    let eye_point = Homogeneous::Point(DVec3::ZERO);
-
-    let global_ambient = cap3(a_cm.truncate() * a_cs.truncate());
-    let mut c_pri = e_cm.truncate() + global_ambient;
-    let mut c_sec = DVec3::ZERO;
-    let mut lights = Vec::new();
-
-    for (index, light) in state.lights().iter().enumerate().filter(|(_, l)| l.enabled) {
-        let a_cli = color(light.ambient).truncate();
-        let d_cli = color(light.diffuse).truncate();
-        let s_cli = color(light.specular).truncate();
-        let p_pli = light_position(light.position);
-        let directional = !matches!(p_pli, Homogeneous::Point(_));
-        let mut terms = LightTerms {
-            index,
-            directional,
-            distance: distance(v, p_pli),
-            vp: None,
-            att: 0.0,
-            spot: 0.0,
-            spot_cos: None,
-            n_dot_vp: 0.0,
-            h: DVec3::ZERO,
-            n_dot_h: 0.0,
-            f: false,
-            power: 0.0,
-            a_cli,
-            d_cli,
-            s_cli,
-            ambient: DVec3::ZERO,
-            diffuse: DVec3::ZERO,
-            specular: DVec3::ZERO,
-        };
-        // VP_pli; RULE: a vertex with an undefined position is lit by no light.
-        let Some(vp_pli) = unit_from_to(v, p_pli) else {
-            lights.push(terms);
-            continue;
-        };
-        terms.vp = Some(vp_pli);
-
-        // att_i = 1 / (k_0i + k_1i ‖VP_pli‖ + k_2i ‖VP_pli‖²) if P_pli's w ≠ 0, else 1.
-        terms.att = if directional {
-            1.0
-        } else {
-            let [k0, k1, k2] = light.attenuation.map(|k| k as f64);
-            let d = terms.distance;
-            let times = |k: f64, x: f64| if k == 0.0 || x == 0.0 { 0.0 } else { k * x };
-            let den = k0 + times(k1, d) + times(k2, d * d);
-            if den == 0.0 {
-                SATURATION
-            } else {
-                cap(1.0 / den)
-            }
-        };
-
-        // spot_i: (P_pli V ⊙ ŝ_dli)^s_rli inside the cone, 0 outside, 1 without a cone.
-        let c_rli = light.spot_cutoff as f64;
-        terms.spot = if c_rli == 180.0 {
-            1.0
-        } else {
-            let s_dli = light.spot_direction.as_dvec3();
-            let s_hat = if s_dli.is_finite() {
-                unit(s_dli)
-            } else {
-                DVec3::ZERO
-            };
-            let cos_c = if c_rli == 90.0 {
-                0.0
-            } else {
-                c_rli.to_radians().cos()
-            };
-            let x = (-vp_pli).dot(s_hat);
-            terms.spot_cos = Some(x);
-            if x >= cos_c {
-                x.max(0.0).powf(light.spot_exponent as f64)
-            } else {
-                0.0
-            }
-        };
-
-        let vp_e = if v_bs {
-            unit_from_to(v, eye_point).unwrap_or(DVec3::ZERO)
-        } else {
-            DVec3::Z
-        };
-        terms.h = unit(vp_pli + vp_e);
-        terms.n_dot_vp = n.dot(vp_pli);
-        terms.n_dot_h = n.dot(terms.h);
-        terms.f = terms.n_dot_vp > 0.0;
-
-        let weight = cap(terms.att * terms.spot);
-        terms.ambient = cap3(a_cm.truncate() * a_cli) * weight;
-        terms.diffuse = cap3(d_cm.truncate() * d_cli) * cap(weight * terms.n_dot_vp.max(0.0));
-        if terms.f {
-            terms.power = cap(terms.n_dot_h.max(0.0).powf(s_rm));
-            terms.specular = cap3(s_cm.truncate() * s_cli) * cap(weight * terms.power);
-        }
-        c_pri += terms.ambient + terms.diffuse;
-        if separate {
-            c_sec += terms.specular;
-        } else {
-            c_pri += terms.specular;
-        }
-        lights.push(terms);
-    }
-
-    let clamp = |c: DVec4| c.clamp(DVec4::ZERO, DVec4::ONE);
+        tracked,
+    } = face.m;
     Some(VertexTerms {
-        side,
-        n,
+        side: face.side,
+        n: face.n,
         e_cm,
         a_cm,
         d_cm,
         s_cm,
         s_rm,
         tracked,
-        a_cs,
-        global_ambient,
-        local_viewer: v_bs,
-        separate,
+        a_cs: face.a_cs,
+        global_ambient: face.global_ambient(),
+        local_viewer: face.v_bs,
+        separate: face.separate,
         lights,
-        primary_sum: c_pri,
-        secondary_sum: c_sec,
-        primary: clamp(c_pri.extend(d_cm.w)),
-        secondary: clamp(c_sec.extend(0.0)),
+        primary_sum: sums.primary,
+        secondary_sum: sums.secondary,
+        primary,
+        secondary,
     })
 }
 
@@ -656,9 +512,8 @@ mod tests {
         );
     }
 
-    /// `explain_vertex` is a second transcription: its colours must be `light_vertex`'s,
-    /// bit for bit, over lights of every kind, both faces, colour material and both colour
-    /// controls.
+    /// `explain_vertex`'s colours are `light_vertex`'s, bit for bit, over lights of every
+    /// kind, both faces, colour material and both colour controls.
     #[test]
     fn explained_terms_sum_to_the_oracles_colour() {
         let mut s = LightingState::default();
