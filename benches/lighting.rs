@@ -24,7 +24,7 @@ use softgl::lighting::eval::{shade_general, shade_with};
 use softgl::lighting::kernel::Accuracy;
 use softgl::lighting::params::{LightModelParam, LightParam, MaterialParam};
 use softgl::lighting::reference::shade_reference;
-use softgl::lighting::{shade, LightingState};
+use softgl::lighting::{shade, LightingState, LitColors};
 use softgl::state::enums::Face;
 use softgl::vertex::batch::ShadedVertices;
 use std::hint::black_box;
@@ -168,10 +168,10 @@ fn eight_spots() -> LightingState {
     s
 }
 
-type Shade = fn(&LightingState, &[Vec4], &[Vec3], &[Vec4], &mut ShadedVertices);
+type Shade = fn(&LightingState, &[Vec4], &[Vec3], &[Vec4], &mut LitColors<'_>);
 
 /// The `fast` quality's evaluator.
-fn shade_fast(s: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], out: &mut ShadedVertices) {
+fn shade_fast(s: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], out: &mut LitColors<'_>) {
     shade_with(s, Accuracy::Fast, e, n, c, out);
 }
 
@@ -206,7 +206,7 @@ fn bench_lighting(c: &mut Criterion) {
                         black_box(&eye),
                         black_box(&normal),
                         black_box(&color),
-                        &mut out,
+                        &mut out.lit_colors(),
                     );
                     black_box(out.front.last().copied())
                 })

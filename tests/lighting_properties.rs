@@ -538,10 +538,10 @@ fn check(scene: &Scene) -> Result<(), TestCaseError> {
     let state = scene.state();
     let (eye, normal, color) = scene.vertices(&state);
     let mut out = ShadedVertices::default();
-    shade(&state, &eye, &normal, &color, &mut out);
+    shade(&state, &eye, &normal, &color, &mut out.lit_colors());
     check_against_oracle(&state, &eye, &normal, &color, &out)?;
     out.clear();
-    shade_general(&state, &eye, &normal, &color, &mut out);
+    shade_general(&state, &eye, &normal, &color, &mut out.lit_colors());
     check_against_oracle(&state, &eye, &normal, &color, &out)
 }
 
@@ -625,7 +625,14 @@ fn fast_lighting_stays_within_its_measured_bound() {
         let state = scene.state();
         let (eye, normal, color) = scene.vertices(&state);
         let mut out = ShadedVertices::default();
-        shade_with(&state, Accuracy::Fast, &eye, &normal, &color, &mut out);
+        shade_with(
+            &state,
+            Accuracy::Fast,
+            &eye,
+            &normal,
+            &color,
+            &mut out.lit_colors(),
+        );
         for i in 0..eye.len() {
             let r = reference::light_vertex(&state, eye[i], normal[i], color[i]);
             let mut pairs = vec![(out.front[i], r.front)];
@@ -752,7 +759,7 @@ proptest! {
     fn unlit_vertices_get_the_clamped_colour(c in color(DEGENERATE)) {
         let state = LightingState::default();
         let mut out = ShadedVertices::default();
-        shade(&state, &[], &[], &[c], &mut out);
+        shade(&state, &[], &[], &[c], &mut out.lit_colors());
         prop_assert!(out.front_secondary.is_empty() && out.back.is_empty());
         compare("unlit", 0, out.front[0], reference::light_vertex(&state, Vec4::ZERO, Vec3::ZERO, c).front)?;
     }

@@ -1,22 +1,23 @@
 //! The geometry of one light at one vertex, reduced to the scalar factors that multiply its
 //! colour products: att·spot, att·spot·(n⊙VP) and att·spot·f·(n⊙ĥ)^s, for both faces.
 //!
-//! The fast path works in f32. The lighting equation has three places where a rounding error
-//! can flip a decision rather than nudge a value: the sign of n·VP (the specular term switches
-//! on), the spot-cone test (the light switches on), and n·ĥ near 0 when the shininess is below
-//! 1 (the power is nearly vertical there). Wherever an f32 value falls within its error band
-//! of such a threshold — or the inputs are outside what f32 handles exactly — the fast path
-//! declines and the careful path redoes this light in f64, so the decision is the oracle's.
+//! `geometry32` works in f32 on a light's `Light32` form. The lighting equation has three
+//! places where a rounding error can flip a decision rather than nudge a value: the sign of
+//! n·VP (the specular term switches on), the spot-cone test (the light switches on), and n·ĥ
+//! near 0 when the shininess is below 1 (the power is nearly vertical there). Wherever an f32
+//! value falls within its error band of such a threshold — or the inputs are outside what f32
+//! handles exactly — `geometry32` declines and `geometry64` redoes this light in f64 on its
+//! `Light64` form, so the decision is the oracle's.
 
 use glam::{DVec3, Vec3, Vec4};
 
-use super::setup::{Fast, LightSetup, LightingSetup, Source, Spot, FAST_LIMIT};
-use super::SATURATION;
+use super::setup::{Light32, LightSetup, LightingSetup, Position64, F32_LIMIT};
+use super::spec64::{attenuation, unit, Homogeneous, SATURATION};
 
 /// The two scalar factors one light contributes to one face: the colour products are
 /// multiplied by these (and by `Geometry::weight` for the ambient product). Held in f64 so
-/// that the careful path hands over exactly what the oracle computes; the fast path's f32
-/// values convert exactly.
+/// that `geometry64` hands over exactly what the oracle computes; `geometry32`'s f32 values
+/// convert exactly.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Factors {
     /// att·spot·(n⊙VP), capped at 2^60.
@@ -68,14 +69,14 @@ impl Specular {
     }
 }
 
-/// Bands (absolute, for unit vectors) within which f32 does not decide.
-const SPOT_BAND: f32 = 2e-5;
+/// Bands (absolute, for unit vectors) within which f32 does not decide (the kernel's too).
+pub const SPOT_BAND: f32 = 2e-5;
 /// Relative to the normal's largest component.
-const NORMAL_BAND: f32 = 1e-5;
+pub const NORMAL_BAND: f32 = 1e-5;
 
-/// A vertex prepared for the fast path.
+/// A vertex prepared for `geometry32`.
 #[derive(Clone, Copy, Debug)]
-pub struct FastVertex {
+pub struct Vertex32 {
     pub v: Vec3,
     /// unit(−V), the direction to the eye (local viewer only).
     pub to_eye: Vec3,
@@ -84,12 +85,12 @@ pub struct FastVertex {
     band_h: f32,
 }
 
-impl FastVertex {
-    /// None when the vertex needs the careful path throughout: w ≠ 1, huge or non-finite
+impl Vertex32 {
+    /// None when the vertex needs the f64 geometry throughout: w ≠ 1, huge or non-finite
     /// coordinates, or a normal so tiny or huge that its dot products leave f32's range.
     pub fn new(eye: Vec4, n: Vec3, setup: &LightingSetup) -> Option<Self> {
         let v = eye.truncate();
-        if eye.w != 1.0 || !v.is_finite() || v.abs().max_element() > FAST_LIMIT {
+        if eye.w != 1.0 || !v.is_finite() || v.abs().max_element() > F32_LIMIT {
             return None;
         }
         let n_max = n.abs().max_element();
@@ -104,7 +105,7 @@ impl FastVertex {
         } else {
             Vec3::ZERO
         };
-        Some(FastVertex {
+        Some(Vertex32 {
             v,
             to_eye,
             n,
@@ -116,29 +117,30 @@ impl FastVertex {
 
 /// The f32 geometry, or None where f32 cannot be trusted (see the module docs).
 #[inline]
-pub fn fast(
+pub fn geometry32(
     light: &LightSetup,
-    fv: &FastVertex,
+    fv: &Vertex32,
     setup: &LightingSetup,
     spec: &Specular,
 ) -> Option<Geometry> {
     let sat = SATURATION as f32;
-    let (l, weight, half_infinite) = match light.fast {
-        Fast::None => return None,
-        Fast::Directional {
+    let (l, weight, half_infinite) = match light.l32? {
+        Light32::Directional {
             l,
             weight,
             half_infinite,
         } => (l, weight, half_infinite),
-        Fast::Positional { p } => {
+        Light32::Positional {
+            p,
+            attenuation: k,
+            spot,
+        } => {
             let (l, d) = unit_and_length(p - fv.v);
             // att·spot is formed in f64: spot^128 alone may underflow f32 where att = 2^60
             // brings the product back into range. (If the product underflows f32, every term
             // it makes is below 10⁻⁸: the other factors are capped.)
-            let att = light
-                .attenuation
-                .map_or(1.0, |k| attenuation64(k, d as f64));
-            let spot = match &light.spot {
+            let att = k.map_or(1.0, |k| attenuation(k, d as f64));
+            let spot = match &spot {
                 None => 1.0,
                 Some(s) => {
                     let sd = -l.dot(s.dir);
@@ -214,68 +216,46 @@ pub fn fast(
     })
 }
 
-/// Where a vertex is, for the careful path (the homogeneous rules of section 2.14.1).
-#[derive(Clone, Copy, Debug)]
-enum Place {
-    Point(DVec3),
-    /// w = 0: a point at infinity in direction xyz.
-    Infinite(DVec3),
-    /// NaN, infinite coordinates or (0, 0, 0, 0): no light reaches it (documented choice).
-    Undefined,
-}
-
-impl Place {
-    fn of(eye: Vec4) -> Place {
-        let xyz = eye.truncate().as_dvec3();
-        let w = eye.w as f64;
-        if w.is_nan() || !xyz.is_finite() {
-            Place::Undefined
-        } else if w == 0.0 {
-            if xyz == DVec3::ZERO {
-                Place::Undefined
-            } else {
-                Place::Infinite(xyz)
-            }
-        } else {
-            Place::Point(xyz / w)
-        }
-    }
-
-    /// The unit vector from here to the eye at (0, 0, 0, 1).
-    fn to_eye(self) -> DVec3 {
-        match self {
-            Place::Point(v) => unit64(-v),
-            Place::Infinite(d) => -unit64(d),
-            Place::Undefined => DVec3::ZERO,
-        }
+/// The unit vector from `place` to the eye at (0, 0, 0, 1).
+fn to_eye(place: Homogeneous) -> DVec3 {
+    match place {
+        Homogeneous::Point(v) => unit(-v),
+        Homogeneous::Direction(d) => -unit(d),
+        Homogeneous::Undefined => DVec3::ZERO,
     }
 }
 
 /// The f64 geometry: every rule of the spec, for any input.
-pub fn careful(
+pub fn geometry64(
     light: &LightSetup,
     eye: Vec4,
     n: Vec3,
     local_viewer: bool,
     spec: &Specular,
 ) -> Geometry {
-    let place = Place::of(eye);
-    let (vp, distance) = match (light.source, place) {
-        (_, Place::Undefined) => return Geometry::DARK,
-        (Source::Directional { unit, .. }, Place::Point(_)) => (unit, None),
-        (Source::Directional { raw, .. }, Place::Infinite(d)) => (unit64(raw - d), None),
-        (Source::Positional { point }, Place::Point(v)) => {
+    use Homogeneous::{Direction, Point, Undefined};
+    let place = Homogeneous::of(eye);
+    let (vp, att) = match (light.l64.position, place) {
+        (_, Undefined) => return Geometry::DARK,
+        (Position64::Directional { unit, .. }, Point(_)) => (unit, 1.0),
+        (Position64::Directional { raw, .. }, Direction(d)) => (unit(raw - d), 1.0),
+        (
+            Position64::Positional {
+                point,
+                attenuation: k,
+            },
+            Point(v),
+        ) => {
             let d = point - v;
             let len = d.length();
-            (if len > 0.0 { d / len } else { DVec3::ZERO }, Some(len))
+            let vp = if len > 0.0 { d / len } else { DVec3::ZERO };
+            (vp, k.map_or(1.0, |k| attenuation(k, len)))
         }
-        (Source::Positional { .. }, Place::Infinite(d)) => (-unit64(d), Some(f64::INFINITY)),
+        (Position64::Positional { attenuation: k, .. }, Direction(d)) => {
+            (-unit(d), k.map_or(1.0, |k| attenuation(k, f64::INFINITY)))
+        }
     };
-    let att = match (light.attenuation, distance) {
-        (Some(k), Some(d)) => attenuation64(k, d),
-        _ => 1.0,
-    };
-    let spot = light.spot.as_ref().map_or(1.0, |s| spot_factor64(s, vp));
+    let spot = light.l64.spot.as_ref().map_or(1.0, |s| s.factor(vp));
     let weight = (att * spot).min(SATURATION);
     if weight == 0.0 {
         return Geometry::DARK;
@@ -284,11 +264,11 @@ pub fn careful(
     let n_dot_l = n.dot(vp);
     let n_dot_h = if spec.any() {
         let e = if local_viewer {
-            place.to_eye()
+            to_eye(place)
         } else {
             DVec3::Z
         };
-        n.dot(unit64(vp + e))
+        n.dot(unit(vp + e))
     } else {
         0.0
     };
@@ -314,16 +294,6 @@ pub fn careful(
     }
 }
 
-/// v / |v|, and zero for the zero vector (a light at the vertex, a zero direction).
-pub fn unit64(v: DVec3) -> DVec3 {
-    let len = v.length();
-    if len > 0.0 {
-        v / len
-    } else {
-        DVec3::ZERO
-    }
-}
-
 /// The unit vector and length of a finite f32 vector, without overflow or underflow of the
 /// squared length (scaled by the largest component when it would leave f32's normal range).
 #[inline]
@@ -342,45 +312,6 @@ pub fn unit_and_length(v: Vec3) -> (Vec3, f32) {
     (s / len, m * len)
 }
 
-/// cos of an angle in degrees, exact at 90 (cos(π/2) in floating point is 6e-17, which would
-/// put the cone's edge on the wrong side of a vertex exactly at 90°).
-pub fn cos_degrees(degrees: f64) -> f64 {
-    if degrees == 90.0 {
-        0.0
-    } else {
-        degrees.to_radians().cos()
-    }
-}
-
-/// 1 / (k_c + k_l·d + k_q·d²), with 0·∞ taken as 0 (a zero coefficient ignores an infinite
-/// distance; a zero distance ignores an infinite coefficient), 1/0 as 2^60 and everything
-/// capped at 2^60 (see docs/lighting-extremes.md).
-pub fn attenuation64(k: [f32; 3], d: f64) -> f64 {
-    let term = |k: f32, x: f64| {
-        if k == 0.0 || x == 0.0 {
-            0.0
-        } else {
-            k as f64 * x
-        }
-    };
-    let den = k[0] as f64 + term(k[1], d) + term(k[2], d * d);
-    if den == 0.0 {
-        SATURATION
-    } else {
-        (1.0 / den).min(SATURATION)
-    }
-}
-
-/// spot_i of the spec for the unit vector VP (the light shines along −VP).
-pub fn spot_factor64(s: &Spot, vp: DVec3) -> f64 {
-    let sd = -vp.dot(s.dir64);
-    if sd < s.cos_cutoff64 {
-        0.0
-    } else {
-        sd.max(0.0).powf(s.exponent as f64)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -393,22 +324,5 @@ mod tests {
             assert!((l / (5.0 * s) - 1.0).abs() < 1e-6, "{s}");
         }
         assert_eq!(unit_and_length(Vec3::ZERO), (Vec3::ZERO, 0.0));
-    }
-
-    #[test]
-    fn attenuation_degenerate_cases() {
-        assert_eq!(attenuation64([0.0, 0.0, 0.0], 3.0), SATURATION);
-        assert_eq!(attenuation64([0.0, 1.0, 0.0], 0.0), SATURATION);
-        assert_eq!(attenuation64([1.0, 0.0, 0.0], f64::INFINITY), 1.0);
-        assert_eq!(attenuation64([1.0, 1.0, 0.0], f64::INFINITY), 0.0);
-        assert_eq!(attenuation64([0.0, f32::INFINITY, 0.0], 0.0), SATURATION);
-        assert!((attenuation64([1.5, 0.5, 0.2], 2.0) - 1.0 / (1.5 + 1.0 + 0.8)).abs() < 1e-7);
-    }
-
-    #[test]
-    fn cos_of_ninety_is_exactly_zero() {
-        assert_eq!(cos_degrees(90.0), 0.0);
-        assert_eq!(cos_degrees(0.0), 1.0);
-        assert!((cos_degrees(45.0) - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15);
     }
 }

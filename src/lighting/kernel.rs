@@ -8,7 +8,7 @@
 //! `Accuracy::Exact` keeps `exact`'s promise (within one 8-bit level of the f64 oracle): every
 //! lane that lands in an f32 error band of a discontinuity — the sign of n·VP, the spot cone
 //! edge, a half vector too short to normalise — or whose inputs leave the ranges f32 handles
-//! exactly, is flagged and redone by the general path (`eval::light_vertex`). `Accuracy::Fast`
+//! exactly, is flagged and redone by the general path (`general::light_vertex`). `Accuracy::Fast`
 //! takes a cheaper power (bound tested below), skips it where every term is negligible, and
 //! accepts shorter half vectors; it keeps the two decision bands: without them a vertex on a
 //! spot cone's edge or at n·VP ≈ 0 can be 255 levels off, and they cost a comparison per lane.
@@ -23,9 +23,13 @@
 
 use glam::{Vec3, Vec4};
 
-use super::eval::{clamp01, light_vertex, push_lit, shade_general_faces, SideColor, TrackedFaces};
-use super::setup::{FaceSetup, Fast, LightingSetup};
-use crate::vertex::batch::ShadedVertices;
+use super::general::{
+    clamp01, light_vertex, push_lit, shade_general_faces, SideColor, TrackedFaces, F32_TERMS_LIMIT,
+};
+use super::geometry::{NORMAL_BAND, SPOT_BAND};
+use super::lit_colors::LitColors;
+use super::setup::{Face32, Face64, Light32, LightingSetup, Plan, Spot32, COORD_LIMIT};
+use super::spec64::SATURATION;
 
 /// Vertices per lane group: two SSE registers per value, a good fit for baseline x86-64.
 pub const LANES: usize = 8;
@@ -40,163 +44,10 @@ pub enum Accuracy {
     Fast,
 }
 
-/// One light as the kernel uses it.
-#[derive(Clone, Copy, Debug)]
-enum Kind {
-    /// VP and att·spot are the same for every vertex; so is ĥ for the infinite viewer.
-    Directional { l: Vec3, weight: f32, half: Vec3 },
-    /// The point (w = 1), its attenuation (k_c, k_l, k_q) unless it is (1, 0, 0), its cone.
-    Positional {
-        p: Vec3,
-        attenuation: Option<[f32; 3]>,
-        spot: Option<KSpot>,
-    },
-}
-
-#[derive(Clone, Copy, Debug)]
-struct KSpot {
-    dir: Vec3,
-    cos_cutoff: f32,
-    exponent: f32,
-}
-
-/// A light's colour products with one material side, in f32.
-#[derive(Clone, Copy, Debug, Default)]
-struct KProducts {
-    ambient: Vec3,
-    diffuse: Vec3,
-    specular: Vec3,
-    /// Largest |component| of (ambient, diffuse, specular), for the cancellation guard.
-    size: Vec3,
-}
-
-#[derive(Clone, Debug, Default)]
-struct KFace {
-    base: Vec3,
-    alpha: f32,
-    shininess: f32,
-    /// Whether this side needs (n·ĥ)^s at all.
-    specular: bool,
-    /// x below which x^s < 2^-12 (the fast mode's negligible specular term).
-    negligible_below: f32,
-    products: Vec<KProducts>,
-}
-
-impl KFace {
-    /// Takes over `f` (reusing this face's allocation); false if a colour is too large for
-    /// f32 sums (then the general path lights the vertices).
-    fn rebuild(&mut self, f: &FaceSetup) -> bool {
-        let small = |v: Vec3| v.is_finite() && v.abs().max_element() <= COLOR_LIMIT;
-        self.base = f.base.as_vec3();
-        self.alpha = f.alpha;
-        self.shininess = f.shininess;
-        self.specular = f.any_specular;
-        self.negligible_below = if f.shininess > 0.0 {
-            (-12.0 / f.shininess).exp2()
-        } else {
-            0.0
-        };
-        self.products.clear();
-        self.products.extend(f.products.iter().map(|p| KProducts {
-            ambient: p.ambient.as_vec3(),
-            diffuse: p.diffuse.as_vec3(),
-            specular: p.specular.as_vec3(),
-            size: p.size.as_vec3(),
-        }));
-        small(self.base)
-            && self
-                .products
-                .iter()
-                .all(|k| small(k.ambient) && small(k.diffuse) && small(k.specular))
-    }
-}
-
-/// The specialized form of a `LightingSetup`, when there is one.
-#[derive(Clone, Debug)]
-pub struct Plan {
-    lights: Vec<Kind>,
-    faces: [KFace; 2],
-    two_side: bool,
-    separate: bool,
-    local_viewer: bool,
-}
-
-/// Colours and products up to this size keep f32 sums far inside one level.
-const COLOR_LIMIT: f32 = 1e6;
-/// Coordinates up to this size keep squared distances finite in f32.
-const COORD_LIMIT: f32 = 1e15;
-/// Bands within which f32 does not decide (the same as the general path's fast geometry).
-const SPOT_BAND: f32 = 2e-5;
-const NORMAL_BAND: f32 = 1e-5;
-/// Above this total of term sizes a vertex is redone (see `eval::F32_TERMS_LIMIT`).
-const TERMS_LIMIT: f32 = 128.0;
+/// Above this total of term sizes a vertex is redone (the general path's rounding guard).
+const TERMS_LIMIT: f32 = F32_TERMS_LIMIT as f32;
 /// An attenuation above this is left to the general path (its f64 att·spot).
 const ATTENUATION_LIMIT: f32 = 1e6;
-
-impl Plan {
-    /// The plan for `setup`, or None where only the general path follows the spec's rules
-    /// closely enough: a shininess below 1 with specular light, lights with w ∉ {0, 1} or
-    /// huge coordinates, colours beyond `COLOR_LIMIT`.
-    pub fn build(setup: &LightingSetup) -> Option<Plan> {
-        if setup.half_tolerance > 0.0 {
-            return None;
-        }
-        let faces_used = if setup.two_side { 2 } else { 1 };
-        let any_specular = setup.faces[..faces_used].iter().any(|f| f.any_specular);
-        let mut lights = Vec::with_capacity(setup.lights.len());
-        for l in &setup.lights {
-            let kind = match l.fast {
-                Fast::None => return None,
-                Fast::Directional {
-                    l,
-                    weight,
-                    half_infinite,
-                } => {
-                    let half = match half_infinite {
-                        Some(h) => h,
-                        // L ≈ −z: ĥ for the infinite viewer is too short to normalise.
-                        None if any_specular && !setup.local_viewer => return None,
-                        None => Vec3::ZERO,
-                    };
-                    Kind::Directional { l, weight, half }
-                }
-                Fast::Positional { p } => {
-                    if p.abs().max_element() > COORD_LIMIT {
-                        return None;
-                    }
-                    if l.attenuation
-                        .is_some_and(|k| !k.iter().all(|c| c.is_finite()))
-                    {
-                        return None;
-                    }
-                    Kind::Positional {
-                        p,
-                        attenuation: l.attenuation,
-                        spot: l.spot.map(|s| KSpot {
-                            dir: s.dir,
-                            cos_cutoff: s.cos_cutoff,
-                            exponent: s.exponent,
-                        }),
-                    }
-                }
-            };
-            lights.push(kind);
-        }
-        let mut faces: [KFace; 2] = Default::default();
-        for (side, face) in faces.iter_mut().enumerate().take(faces_used) {
-            if !face.rebuild(&setup.faces[side]) {
-                return None;
-            }
-        }
-        Some(Plan {
-            lights,
-            faces,
-            two_side: setup.two_side,
-            separate: setup.separate_specular,
-            local_viewer: setup.local_viewer,
-        })
-    }
-}
 
 /// The running sums of one face over a lane group.
 #[derive(Clone, Copy)]
@@ -238,7 +89,7 @@ pub fn shade_plan(
     eye: &[Vec4],
     normal: &[Vec3],
     color: &[Vec4],
-    out: &mut ShadedVertices,
+    out: &mut LitColors<'_>,
 ) {
     let run = match accuracy {
         Accuracy::Exact => shade_lanes::<false>,
@@ -275,22 +126,28 @@ pub fn shade_plan(
 #[allow(clippy::too_many_arguments)]
 fn shade_lanes<const FAST: bool>(
     plan: &Plan,
-    faces: &[KFace; 2],
-    general: [&FaceSetup; 2],
+    faces: &[Face32; 2],
+    general: [&Face64; 2],
     setup: &LightingSetup,
     eye: &[Vec4],
     normal: &[Vec3],
-    out: &mut ShadedVertices,
+    out: &mut LitColors<'_>,
 ) {
     for (eye, normal) in eye.chunks(LANES).zip(normal.chunks(LANES)) {
         let mut g = Group::load(eye, normal, plan.local_viewer);
         let mut sums = [FaceSums::new(faces[0].base), FaceSums::new(faces[1].base)];
         for (i, light) in plan.lights.iter().enumerate() {
             match *light {
-                Kind::Directional { l, weight, half } => {
+                Light32::Directional {
+                    l,
+                    weight,
+                    half_infinite,
+                } => {
+                    // (No ĥ for L ≈ −z: the plan exists only if it is never used.)
+                    let half = half_infinite.unwrap_or(Vec3::ZERO);
                     directional::<FAST>(plan, faces, i, l, weight, half, &mut g, &mut sums)
                 }
-                Kind::Positional {
+                Light32::Positional {
                     p,
                     attenuation,
                     spot,
@@ -386,7 +243,7 @@ impl Group {
 #[inline(always)]
 fn directional<const FAST: bool>(
     plan: &Plan,
-    faces: &[KFace; 2],
+    faces: &[Face32; 2],
     i: usize,
     l: Vec3,
     weight: f32,
@@ -428,11 +285,11 @@ fn directional<const FAST: bool>(
 #[inline(always)]
 fn positional<const FAST: bool>(
     plan: &Plan,
-    faces: &[KFace; 2],
+    faces: &[Face32; 2],
     i: usize,
     p: Vec3,
     attenuation: Option<[f32; 3]>,
-    spot: Option<KSpot>,
+    spot: Option<Spot32>,
     g: &mut Group,
     sums: &mut [FaceSums; 2],
 ) {
@@ -607,7 +464,7 @@ fn flag_band(n_dot_l: &Lanes, g: &mut Group) {
 #[inline(always)]
 fn accumulate<const FAST: bool>(
     plan: &Plan,
-    faces: &[KFace; 2],
+    faces: &[Face32; 2],
     i: usize,
     weight: &Lanes,
     n_dot_l: &Lanes,
@@ -741,7 +598,7 @@ pub fn pow_fast(x: f32, s: f32) -> f32 {
 /// x^s from `p` = exp2(s·log2 x) (however computed): capped, and the x = 0 cases.
 #[inline(always)]
 fn pow_by(x: f32, s: f32, p: f32) -> f32 {
-    let p = min(p, super::SATURATION as f32);
+    let p = min(p, SATURATION as f32);
     let zero = if s == 0.0 { 1.0 } else { 0.0 };
     if x > 0.0 {
         p

@@ -1,21 +1,37 @@
 //! Fixed-function lighting, exactly as section 2.14 of the OpenGL 1.5 spec defines it.
 //!
+//! The files, from the ground up (each imports only files above it in this list):
+//!
+//! - `spec64`: the f64 pieces of the equation with the documented RULEs (homogeneous points,
+//!   unit vectors, att_i, spot_i, colour caps), shared by every f64 evaluator.
 //! - `params`: glLight / glMaterial / glLightModel / glColorMaterial arguments, decoded.
-//! - `state`: the lighting state with the spec's initial values (`LightingState`).
-//! - `setup`: per-state-change precomputation (enabled lights, colour products), cached in
-//!   `LightingState` behind a generation counter.
-//! - `geometry`: att·spot, n·VP and n·ĥ of one light at one vertex: f32, with an f64 path
-//!   wherever f32 could decide a discontinuity wrongly.
-//! - `eval`: `shade`, the per-vertex evaluation used for rendering: the specialized lane
-//!   kernel (`kernel`) where the state allows it, the general path otherwise.
-//! - `reference`: the f64 oracle, a line-by-line transcription of the spec's equation.
+//! - `lit_colors`: `LitColors`, the colour arrays lighting appends to (borrowed).
+//! - `state`: the GL state with the spec's initial values (`LightingState`, its `Light`s and
+//!   materials); it caches the set-up behind a generation counter.
+//! - `setup`: the state compiled once per change (`LightingSetup`): per enabled light its f64
+//!   form (`Light64`) and f32 form (`Light32`), per material side its colour products in f64
+//!   (`Face64`), and the specialized kernel's all-f32 `Plan` (`Face32`) when the state has one.
+//! - `geometry`: att·spot, n·VP and n·ĥ of one light at one vertex: `geometry32`, with
+//!   `geometry64` wherever f32 could decide a discontinuity wrongly.
+//! - `general`: the general per-vertex path, for any state (f64 sums).
+//! - `kernel`: the specialized lane kernel, for a `Plan`; falls back to `general` per vertex.
+//! - `eval`: `shade`, the entry point for rendering: the kernel where the state has a plan,
+//!   the general path otherwise, at the accuracy of the quality (`Accuracy::Fast` is the
+//!   `fast` quality; "fast" means nothing else here).
+//! - `per_fragment`: the `pixel` quality's per-fragment lighting on the general path.
+//! - `reference`: the f64 oracle, a transcription of the spec's equation straight from the
+//!   state, with `explain_vertex` reporting the very terms it sums.
+//!
+//! (The one import against this order: `state` names `setup::LightingSetup` for its cache.)
 //!
 //! Degenerate inputs (light at the vertex, zero attenuation, NaN, overflow) have documented
 //! answers: docs/lighting-extremes.md.
 
 pub mod eval;
+pub mod general;
 pub mod geometry;
 pub mod kernel;
+pub mod lit_colors;
 pub mod params;
 pub mod per_fragment;
 pub mod reference;
@@ -24,9 +40,5 @@ pub mod spec64;
 pub mod state;
 
 pub use eval::shade;
+pub use lit_colors::LitColors;
 pub use state::LightingState;
-
-/// The cap on every scalar factor (att·spot, its products with n·VP and (n·ĥ)^s) and on every
-/// colour component and product: 2^60. Beyond it any non-zero colour term saturates the
-/// clamped result anyway, and with it no f32 product can overflow, so ∞·0 = NaN never arises.
-pub const SATURATION: f64 = (1u64 << 60) as f64;

@@ -1,13 +1,13 @@
 //! Per-fragment lighting for the `pixel` quality mode (Phong shading, beyond OpenGL 1.x):
-//! the same equation and the same f32 evaluator as per-vertex lighting (`eval::light_vertex`),
+//! the same equation and the same f32 evaluator as per-vertex lighting (`general::light_vertex`),
 //! run by the rasterizer at each fragment on an interpolated eye position, normal and colour.
 //! See docs/pixel-mode.md for the rules.
 
 use glam::{Vec3, Vec4};
 
-use super::eval::{light_vertex, SideColor};
+use super::general::{light_vertex, SideColor};
 use super::params::LightModelParam;
-use super::setup::{FaceSetup, LightingSetup};
+use super::setup::{Face64, LightingSetup};
 use super::state::LightingState;
 
 /// A draw's lighting, snapshotted for the band threads that rasterize it at flush time.
@@ -44,7 +44,7 @@ impl PixelLighting {
 /// interpolated colour (which changes at nearly every fragment).
 #[derive(Default)]
 pub struct FragmentLighter {
-    faces: [FaceSetup; 2],
+    faces: [Face64; 2],
     /// The colour `faces` were rebuilt for; None after `begin`.
     last: Option<Vec4>,
 }

@@ -1,5 +1,5 @@
 //! The oracle: section 2.14.1 ("Lighting") of the OpenGL 1.5 specification transcribed line
-//! by line in f64, straight from `LightingState` — no precomputation, no fast paths. For tests
+//! by line in f64, straight from `LightingState` — no precomputation, no f32. For tests
 //! and accuracy reports (and `Quality::Reference` rendering); never tuned for speed.
 //!
 //! The spec's names are kept: P_pli (light position), V (vertex), VP_pli (unit vector vertex
@@ -15,13 +15,13 @@
 
 use glam::{DVec3, DVec4, Vec3, Vec4};
 
+use super::lit_colors::LitColors;
 use super::params::ColorControl;
 use super::spec64::{
     attenuation, cap, cap3, color, cos_degrees, distance, spot_cosine, spot_factor, spot_unit,
     unit, unit_from_to, Homogeneous,
 };
 use super::state::{Component, Light, LightingState, Side};
-use crate::vertex::batch::ShadedVertices;
 
 /// The colours the spec's equation gives one vertex, each clamped to [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -388,7 +388,7 @@ pub fn shade_reference(
     eye: &[Vec4],
     eye_normal: &[Vec3],
     color: &[Vec4],
-    out: &mut ShadedVertices,
+    out: &mut LitColors<'_>,
 ) {
     if !state.enabled {
         out.front.extend(color.iter().map(|&c| {

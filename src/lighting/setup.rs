@@ -1,33 +1,55 @@
 //! `LightingSetup`: what the per-vertex evaluation needs, derived from `LightingState` once
 //! per state change — the enabled lights only, each classified (directional, positional,
 //! spot, attenuated or not) and with its colour products premultiplied per material side.
+//! One form per precision: a light's `Light64` (the f64 geometry) and `Light32` (the f32
+//! geometry and the kernel), a side's `Face64` (the general path's f64 sums) and `Face32`
+//! (the kernel's f32 sums, inside its `Plan`).
 
 use glam::{DVec3, Vec3, Vec4};
 
-use super::geometry::{cos_degrees, spot_factor64, unit64};
-use super::kernel::Plan;
 use super::params::ColorControl;
-use super::state::{Component, LightingState, Material, Side};
-use super::SATURATION;
+use super::spec64::{
+    cos_degrees, spot_cosine, spot_factor, spot_unit, unit, Homogeneous, SATURATION,
+};
+use super::state::{Component, Light, LightingState, Material, Side};
 
-/// A light as the f64 (careful) path sees it.
+/// A light's f64 form, for the general path's f64 geometry (`geometry::geometry64`).
 #[derive(Clone, Copy, Debug)]
-pub enum Source {
+pub struct Light64 {
+    pub position: Position64,
+    pub spot: Option<Spot64>,
+}
+
+/// Where an f64 light is.
+#[derive(Clone, Copy, Debug)]
+pub enum Position64 {
     /// w = 0. `raw` is the eye-space xyz (the spec's rule for vertices at infinity uses it),
     /// `unit` its direction (zero for a zero vector). A NaN or infinite eye-space position is
     /// taken as (0, 0, 0, 0), the zero direction: only the light's ambient term reaches the
     /// surface (documented choice; it is what Mesa shows).
     Directional { raw: DVec3, unit: DVec3 },
-    /// w ≠ 0: the point xyz / w.
-    Positional { point: DVec3 },
+    /// w ≠ 0: the point xyz / w, and (k_c, k_l, k_q) unless they are (1, 0, 0) (the factor is
+    /// then identically 1).
+    Positional {
+        point: DVec3,
+        attenuation: Option<[f32; 3]>,
+    },
 }
 
-/// The same light prepared for the f32 (fast) path.
+/// A spot light's cone in f64 (absent when the cutoff is 180).
 #[derive(Clone, Copy, Debug)]
-pub enum Fast {
-    /// Not exactly representable for the f32 path (w ∉ {0, 1}, huge coordinates):
-    /// every vertex takes the careful path for this light.
-    None,
+pub struct Spot64 {
+    /// The unit spot direction (zero for a zero or non-finite direction).
+    pub dir: DVec3,
+    pub cos_cutoff: f64,
+    pub exponent: f32,
+}
+
+/// A light's f32 form, for the f32 geometry of the general path (`geometry::geometry32`) and
+/// the specialized kernel (`Plan`). Lights that f32 cannot represent exactly (w ∉ {0, 1},
+/// huge coordinates) have none: every vertex takes the f64 geometry for them.
+#[derive(Clone, Copy, Debug)]
+pub enum Light32 {
     /// VP is the same for every vertex, and so is att · spot (`weight`). `half_infinite` is
     /// ĥ for the infinite viewer, None where L + (0,0,1) is too short to normalise in f32.
     Directional {
@@ -35,30 +57,27 @@ pub enum Fast {
         weight: f32,
         half_infinite: Option<Vec3>,
     },
-    /// w = 1 exactly: the point, as given.
-    Positional { p: Vec3 },
+    /// w = 1 exactly: the point as given, its attenuation (as in `Position64`), its cone.
+    Positional {
+        p: Vec3,
+        attenuation: Option<[f32; 3]>,
+        spot: Option<Spot32>,
+    },
 }
 
-/// A spot light's cone; absent when the cutoff is 180.
+/// A spot light's cone in f32.
 #[derive(Clone, Copy, Debug)]
-pub struct Spot {
-    /// The unit spot direction (zero for a zero or non-finite direction).
-    pub dir64: DVec3,
+pub struct Spot32 {
     pub dir: Vec3,
-    pub cos_cutoff64: f64,
     pub cos_cutoff: f32,
     pub exponent: f32,
 }
 
-/// One enabled light.
+/// One enabled light, compiled: its f64 and f32 forms and its colours.
 #[derive(Clone, Copy, Debug)]
 pub struct LightSetup {
-    pub source: Source,
-    pub fast: Fast,
-    /// (k_c, k_l, k_q), or None where the attenuation factor is identically 1 (directional
-    /// lights, and positional ones with the default (1, 0, 0)).
-    pub attenuation: Option<[f32; 3]>,
-    pub spot: Option<Spot>,
+    pub l64: Light64,
+    pub l32: Option<Light32>,
     /// Light colours, sanitised (see `sanitize`).
     pub ambient: Vec3,
     pub diffuse: Vec3,
@@ -68,7 +87,7 @@ pub struct LightSetup {
 /// The colour products of one light with one material side. In f64: a product of two f32
 /// values is exact there, and the sums they enter may cancel terms of 2^60 (see `eval`).
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Products {
+pub struct Products64 {
     pub ambient: DVec3,
     pub diffuse: DVec3,
     pub specular: DVec3,
@@ -113,18 +132,18 @@ impl MaterialColors {
 }
 
 /// Everything that depends on one material side: e_m + a_global·a_m, the alpha, the shininess
-/// and one `Products` per enabled light.
+/// and one `Products64` per enabled light.
 #[derive(Clone, Debug, Default)]
-pub struct FaceSetup {
+pub struct Face64 {
     pub base: DVec3,
     pub alpha: f32,
     pub shininess: f32,
-    pub products: Vec<Products>,
+    pub products: Vec<Products64>,
     /// Whether any light's specular product is non-zero (otherwise ĥ is never computed).
     pub any_specular: bool,
 }
 
-impl FaceSetup {
+impl Face64 {
     /// (Re)computes into `self`, reusing its allocation (colour material does this per colour).
     pub fn rebuild(&mut self, m: &MaterialColors, lights: &[LightSetup], global_ambient: Vec3) {
         let [emission, ambient, diffuse, specular] =
@@ -138,7 +157,7 @@ impl FaceSetup {
             let diffuse = product(l.diffuse, diffuse);
             let specular = product(l.specular, specular);
             let size = |v: DVec3| v.abs().max_element();
-            Products {
+            Products64 {
                 ambient,
                 diffuse,
                 specular,
@@ -159,7 +178,7 @@ pub struct LightingSetup {
     pub two_side: bool,
     pub separate_specular: bool,
     /// Front, back.
-    pub faces: [FaceSetup; 2],
+    pub faces: [Face64; 2],
     pub materials: [MaterialColors; 2],
     /// Per side, which of (emission, ambient, diffuse, specular) follow the vertex colour;
     /// None when colour material does not touch that side.
@@ -183,7 +202,7 @@ impl LightingSetup {
         let materials =
             [Side::Front, Side::Back].map(|s| MaterialColors::from_material(state.material(s)));
         let faces = materials.map(|m| {
-            let mut f = FaceSetup::default();
+            let mut f = Face64::default();
             f.rebuild(&m, &lights, global_ambient);
             f
         });
@@ -221,76 +240,73 @@ impl LightingSetup {
     }
 }
 
-fn light_setup(l: &super::state::Light) -> LightSetup {
-    let p = l.position;
-    let source = if !p.is_finite() {
-        Source::Directional {
+fn light_setup(l: &Light) -> LightSetup {
+    let position = match Homogeneous::of_light(l.position) {
+        Homogeneous::Point(point) => Position64::Positional {
+            point,
+            attenuation: (l.attenuation != [1.0, 0.0, 0.0]).then_some(l.attenuation),
+        },
+        Homogeneous::Direction(raw) => Position64::Directional {
+            raw,
+            unit: unit(raw),
+        },
+        // (Never: a light's position is a point or a direction.)
+        Homogeneous::Undefined => Position64::Directional {
             raw: DVec3::ZERO,
             unit: DVec3::ZERO,
-        }
-    } else if p.w == 0.0 {
-        let raw = p.truncate().as_dvec3();
-        Source::Directional {
-            raw,
-            unit: unit64(raw),
-        }
-    } else {
-        Source::Positional {
-            point: p.truncate().as_dvec3() / p.w as f64,
-        }
+        },
     };
-    let spot = (l.spot_cutoff != 180.0).then(|| {
-        let d = l.spot_direction.as_dvec3();
-        let dir64 = if d.is_finite() {
-            unit64(d)
-        } else {
-            DVec3::ZERO
-        };
-        let cos_cutoff64 = cos_degrees(l.spot_cutoff as f64);
-        Spot {
-            dir64,
-            dir: dir64.as_vec3(),
-            cos_cutoff64,
-            cos_cutoff: cos_cutoff64 as f32,
-            exponent: l.spot_exponent,
-        }
+    let spot = (l.spot_cutoff != 180.0).then(|| Spot64 {
+        dir: spot_unit(l.spot_direction),
+        cos_cutoff: cos_degrees(l.spot_cutoff as f64),
+        exponent: l.spot_exponent,
     });
-    let attenuation = match source {
-        Source::Positional { .. } if l.attenuation != [1.0, 0.0, 0.0] => Some(l.attenuation),
-        _ => None,
-    };
-    let fast = match source {
-        Source::Directional { unit, .. } => {
-            let weight = spot.as_ref().map_or(1.0, |s| spot_factor64(s, unit)) as f32;
-            let h = unit + DVec3::Z;
+    let p = l.position;
+    let l32 = match position {
+        Position64::Directional { unit: l, .. } => {
+            let weight = spot.as_ref().map_or(1.0, |s| s.factor(l)) as f32;
+            let h = l + DVec3::Z;
             // Below |L + z| = 0.1 the f32 half vector loses too many digits.
-            let half_infinite = (h.length_squared() >= 0.01).then(|| unit64(h).as_vec3());
-            Fast::Directional {
-                l: unit.as_vec3(),
+            let half_infinite = (h.length_squared() >= 0.01).then(|| unit(h).as_vec3());
+            Some(Light32::Directional {
+                l: l.as_vec3(),
                 weight,
                 half_infinite,
-            }
+            })
         }
-        Source::Positional { .. }
-            if p.w == 1.0 && p.truncate().abs().max_element() <= FAST_LIMIT =>
+        Position64::Positional { attenuation, .. }
+            if p.w == 1.0 && p.truncate().abs().max_element() <= F32_LIMIT =>
         {
-            Fast::Positional { p: p.truncate() }
+            Some(Light32::Positional {
+                p: p.truncate(),
+                attenuation,
+                spot: spot.map(|s| Spot32 {
+                    dir: s.dir.as_vec3(),
+                    cos_cutoff: s.cos_cutoff as f32,
+                    exponent: s.exponent,
+                }),
+            })
         }
-        Source::Positional { .. } => Fast::None,
+        Position64::Positional { .. } => None,
     };
     LightSetup {
-        source,
-        fast,
-        attenuation,
-        spot,
+        l64: Light64 { position, spot },
+        l32,
         ambient: sanitize(l.ambient).truncate(),
         diffuse: sanitize(l.diffuse).truncate(),
         specular: sanitize(l.specular).truncate(),
     }
 }
 
-/// Coordinates up to this size take the f32 path (differences and squares stay finite).
-pub const FAST_LIMIT: f32 = 1e30;
+impl Spot64 {
+    /// spot_i for the unit vector VP (the light shines along −VP).
+    pub fn factor(&self, vp: DVec3) -> f64 {
+        spot_factor(spot_cosine(vp, self.dir), self.cos_cutoff, self.exponent)
+    }
+}
+
+/// Coordinates up to this size take the f32 geometry (differences and squares stay finite).
+pub const F32_LIMIT: f32 = 1e30;
 
 /// A colour as lighting uses it: NaN components count as 0, and magnitudes are capped at
 /// 2^60 so that no product of the evaluation can overflow f32 (documented in
@@ -303,4 +319,118 @@ pub fn sanitize(c: Vec4) -> Vec4 {
 /// A light colour times a material colour, capped at ±2^60 (see `sanitize`).
 fn product(light: Vec3, material: DVec3) -> DVec3 {
     (light.as_dvec3() * material).clamp(DVec3::splat(-SATURATION), DVec3::splat(SATURATION))
+}
+
+/// A light's colour products with one material side, in f32 (the kernel's sums).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Products32 {
+    pub ambient: Vec3,
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    /// Largest |component| of (ambient, diffuse, specular), for the cancellation guard.
+    pub size: Vec3,
+}
+
+/// A material side in f32, for the kernel.
+#[derive(Clone, Debug, Default)]
+pub struct Face32 {
+    pub base: Vec3,
+    pub alpha: f32,
+    pub shininess: f32,
+    /// Whether this side needs (n·ĥ)^s at all.
+    pub specular: bool,
+    /// x below which x^s < 2^-12 (the `fast` quality's negligible specular term).
+    pub negligible_below: f32,
+    pub products: Vec<Products32>,
+}
+
+impl Face32 {
+    /// Takes over `f` (reusing this face's allocation); false if a colour is too large for
+    /// f32 sums (then the general path lights the vertices).
+    pub fn rebuild(&mut self, f: &Face64) -> bool {
+        let small = |v: Vec3| v.is_finite() && v.abs().max_element() <= COLOR_LIMIT;
+        self.base = f.base.as_vec3();
+        self.alpha = f.alpha;
+        self.shininess = f.shininess;
+        self.specular = f.any_specular;
+        self.negligible_below = if f.shininess > 0.0 {
+            (-12.0 / f.shininess).exp2()
+        } else {
+            0.0
+        };
+        self.products.clear();
+        self.products.extend(f.products.iter().map(|p| Products32 {
+            ambient: p.ambient.as_vec3(),
+            diffuse: p.diffuse.as_vec3(),
+            specular: p.specular.as_vec3(),
+            size: p.size.as_vec3(),
+        }));
+        small(self.base)
+            && self
+                .products
+                .iter()
+                .all(|k| small(k.ambient) && small(k.diffuse) && small(k.specular))
+    }
+}
+
+/// The specialized kernel's form of a `LightingSetup` (all f32), when there is one.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    pub lights: Vec<Light32>,
+    pub faces: [Face32; 2],
+    pub two_side: bool,
+    pub separate: bool,
+    pub local_viewer: bool,
+}
+
+/// Colours and products up to this size keep f32 sums far inside one level.
+const COLOR_LIMIT: f32 = 1e6;
+/// Coordinates up to this size keep squared distances finite in f32 (the kernel's lanes).
+pub const COORD_LIMIT: f32 = 1e15;
+
+impl Plan {
+    /// The plan for `setup`, or None where only the general path follows the spec's rules
+    /// closely enough: a shininess below 1 with specular light, lights with w ∉ {0, 1} or
+    /// huge coordinates, colours beyond `COLOR_LIMIT`.
+    fn build(setup: &LightingSetup) -> Option<Plan> {
+        if setup.half_tolerance > 0.0 {
+            return None;
+        }
+        let faces_used = if setup.two_side { 2 } else { 1 };
+        let any_specular = setup.faces[..faces_used].iter().any(|f| f.any_specular);
+        let mut lights = Vec::with_capacity(setup.lights.len());
+        for light in &setup.lights {
+            let l32 = light.l32?;
+            match l32 {
+                // L ≈ −z: ĥ for the infinite viewer is too short to normalise.
+                Light32::Directional {
+                    half_infinite: None,
+                    ..
+                } if any_specular && !setup.local_viewer => return None,
+                Light32::Directional { .. } => {}
+                Light32::Positional { p, attenuation, .. } => {
+                    if p.abs().max_element() > COORD_LIMIT {
+                        return None;
+                    }
+                    if attenuation.is_some_and(|k| !k.iter().all(|c| c.is_finite())) {
+                        return None;
+                    }
+                }
+            }
+            lights.push(l32);
+        }
+        let mut faces: [Face32; 2] = Default::default();
+        for (side, face) in faces.iter_mut().enumerate().take(faces_used) {
+            if !face.rebuild(&setup.faces[side]) {
+                return None;
+            }
+        }
+        Some(Plan {
+            lights,
+            faces,
+            two_side: setup.two_side,
+            separate: setup.separate_specular,
+            local_viewer: setup.local_viewer,
+        })
+    }
 }

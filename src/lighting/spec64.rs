@@ -1,12 +1,15 @@
 //! The f64 pieces of section 2.14.1 that every f64 evaluator shares — the oracle
-//! (`reference`), the general path's f64 geometry (`geometry::careful`) and the f64 form of a
+//! (`reference`), the general path's f64 geometry (`geometry::geometry64`) and the f64 form of a
 //! light (`setup::Light64`): homogeneous points and the spec's P1P2 rules, unit vectors,
 //! att_i, spot_i and the cone's cosine, each with the RULE of docs/lighting-extremes.md where
 //! the spec gives no answer.
 
 use glam::{DVec3, Vec4};
 
-use super::SATURATION;
+/// The cap on every scalar factor (att·spot, its products with n·VP and (n·ĥ)^s) and on every
+/// colour component and product: 2^60. Beyond it any non-zero colour term saturates the
+/// clamped result anyway, and with it no f32 product can overflow, so ∞·0 = NaN never arises.
+pub const SATURATION: f64 = (1u64 << 60) as f64;
 
 /// A homogeneous point as the spec's P1P2 rules see it.
 #[derive(Clone, Copy, Debug, PartialEq)]

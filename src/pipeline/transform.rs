@@ -156,9 +156,11 @@ pub fn transform_and_shade(
         |l: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], o: &mut ShadedVertices| match t
             .quality
         {
-            Quality::Reference => shade_reference(l, e, n, c, o),
-            Quality::Fast => shade_with(l, Accuracy::Fast, e, n, c, o),
-            Quality::Exact | Quality::Pixel => shade_with(l, Accuracy::Exact, e, n, c, o),
+            Quality::Reference => shade_reference(l, e, n, c, &mut o.lit_colors()),
+            Quality::Fast => shade_with(l, Accuracy::Fast, e, n, c, &mut o.lit_colors()),
+            Quality::Exact | Quality::Pixel => {
+                shade_with(l, Accuracy::Exact, e, n, c, &mut o.lit_colors())
+            }
         };
     out.clip
         .extend(positions.iter().map(|&p| apply(&t.mvp, &t.mvp64, p)));

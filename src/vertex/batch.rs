@@ -3,6 +3,8 @@
 
 use glam::{Vec3, Vec4};
 
+use crate::lighting::LitColors;
+
 /// The per-vertex inputs: filled by glBegin/glEnd recording or by vertex-array fetch.
 #[derive(Clone, Debug, Default)]
 pub struct VertexBatch {
@@ -62,6 +64,16 @@ pub struct ShadedVertices {
 }
 
 impl ShadedVertices {
+    /// The colour arrays, for lighting to append to.
+    pub fn lit_colors(&mut self) -> LitColors<'_> {
+        LitColors {
+            front: &mut self.front,
+            front_secondary: &mut self.front_secondary,
+            back: &mut self.back,
+            back_secondary: &mut self.back_secondary,
+        }
+    }
+
     pub fn clear(&mut self) {
         self.eye.clear();
         self.eye_normal.clear();
