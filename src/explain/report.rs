@@ -69,6 +69,23 @@ fn t4(v: DVec4) -> String {
     tuple(&v.to_array())
 }
 
+/// The fragment's colour from its interpolated colour `c`: under GL_SEPARATE_SPECULAR_COLOR
+/// (`secondary`: its row's label and the interpolated secondary colour) the clamped sum of
+/// both (section 3.9), shown row by row; `c` otherwise.
+fn with_secondary(o: &mut String, c: DVec4, secondary: Option<(&str, DVec4)>) -> DVec4 {
+    let Some((label, s)) = secondary else {
+        return c;
+    };
+    row(o, label, &s.to_array());
+    let sum = v4(sum_colors(c.as_vec4(), s.as_vec4()));
+    row(
+        o,
+        "  colour sum c + s, clamped (section 3.9)",
+        &sum.to_array(),
+    );
+    sum
+}
+
 fn v4(v: Vec4) -> DVec4 {
     v.as_dvec4()
 }
@@ -492,19 +509,8 @@ fn explain_primitive(
                     };
                     let c = mix(|w| w.color);
                     row(o, "  colour = Σ_i λ_i·c_i", &c.to_array());
-                    if secondary {
-                        let s = mix(|w| w.secondary);
-                        row(o, "  secondary = Σ_i λ_i·s_i", &s.to_array());
-                        let sum = sum_colors(c.as_vec4(), s.as_vec4());
-                        row(
-                            o,
-                            "  colour sum c + s, clamped (section 3.9)",
-                            &v4(sum).to_array(),
-                        );
-                        Some(v4(sum))
-                    } else {
-                        Some(c)
-                    }
+                    let s = secondary.then(|| ("  secondary = Σ_i λ_i·s_i", mix(|w| w.secondary)));
+                    Some(with_secondary(o, c, s))
                 }
             }
         }
@@ -566,19 +572,9 @@ fn explain_primitive(
                         )
                     };
                     row(o, mix_c, &c.to_array());
-                    if secondary {
-                        let s = v4(a.secondary) * (1.0 - t) + v4(b.secondary) * t;
-                        row(o, mix_s, &s.to_array());
-                        let sum = sum_colors(c.as_vec4(), s.as_vec4());
-                        row(
-                            o,
-                            "  colour sum c + s, clamped (section 3.9)",
-                            &v4(sum).to_array(),
-                        );
-                        Some(v4(sum))
-                    } else {
-                        Some(c)
-                    }
+                    let s = secondary
+                        .then(|| (mix_s, v4(a.secondary) * (1.0 - t) + v4(b.secondary) * t));
+                    Some(with_secondary(o, c, s))
                 }
                 (LineShading::Smooth { .. }, None) => None,
             }

@@ -21,7 +21,7 @@ use super::spec64::{
     attenuation, cap, cap3, color, cos_degrees, distance, spot_cosine, spot_factor, spot_unit,
     unit, unit_from_to, Homogeneous,
 };
-use super::state::{Component, Light, LightingState, Side};
+use super::state::{Light, LightingState, Side};
 
 /// The colours the spec's equation gives one vertex, each clamped to [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,14 +90,7 @@ struct MaterialAt {
 
 fn material_at(state: &LightingState, side: Side, vertex_color: Vec4) -> MaterialAt {
     let m = state.material(side);
-    let cm = state.color_material();
-    let tracked = [
-        Component::Emission,
-        Component::Ambient,
-        Component::Diffuse,
-        Component::Specular,
-    ]
-    .map(|c| cm.tracks(side, c));
+    let tracked = state.color_material().tracked(side);
     let pick = |i: usize, own: Vec4| color(if tracked[i] { vertex_color } else { own });
     MaterialAt {
         e_cm: pick(0, m.emission),
@@ -353,23 +346,16 @@ pub fn explain_vertex(
         sums.add(terms);
     }
     let (primary, secondary) = sums.colors(&face);
-    let MaterialAt {
-        e_cm,
-        a_cm,
-        d_cm,
-        s_cm,
-        s_rm,
-        tracked,
-    } = face.m;
+    let m = face.m;
     Some(VertexTerms {
         side: face.side,
         n: face.n,
-        e_cm,
-        a_cm,
-        d_cm,
-        s_cm,
-        s_rm,
-        tracked,
+        e_cm: m.e_cm,
+        a_cm: m.a_cm,
+        d_cm: m.d_cm,
+        s_cm: m.s_cm,
+        s_rm: m.s_rm,
+        tracked: m.tracked,
         a_cs: face.a_cs,
         global_ambient: face.global_ambient(),
         local_viewer: face.v_bs,

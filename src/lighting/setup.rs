@@ -11,7 +11,7 @@ use super::params::ColorControl;
 use super::spec64::{
     cos_degrees, spot_cosine, spot_factor, spot_unit, unit, Homogeneous, SATURATION,
 };
-use super::state::{Component, Light, LightingState, Material, Side};
+use super::state::{Light, LightingState, Material, Side};
 
 /// A light's f64 form, for the general path's f64 geometry (`geometry::geometry64`).
 #[derive(Clone, Copy, Debug)]
@@ -206,15 +206,8 @@ impl LightingSetup {
             f.rebuild(&m, &lights, global_ambient);
             f
         });
-        let cm = state.color_material();
         let tracked = [Side::Front, Side::Back].map(|side| {
-            let mask = [
-                Component::Emission,
-                Component::Ambient,
-                Component::Diffuse,
-                Component::Specular,
-            ]
-            .map(|c| cm.tracks(side, c));
+            let mask = state.color_material().tracked(side);
             mask.contains(&true).then_some(mask)
         });
         // Only a side that can have a specular term needs the band (its products, or colour

@@ -181,6 +181,11 @@ impl ColorMaterial {
         };
         self.enabled && face_ok && mode_ok
     }
+
+    /// Which of (emission, ambient, diffuse, specular) of `side` follow the current colour.
+    pub fn tracked(&self, side: Side) -> [bool; 4] {
+        COMPONENTS.map(|c| self.tracks(side, c))
+    }
 }
 
 impl Material {
