@@ -85,14 +85,14 @@ pub struct LightSetup {
 }
 
 /// The colour products of one light with one material side. In f64: a product of two f32
-/// values is exact there, and the sums they enter may cancel terms of 2^60 (see `eval`).
+/// values is exact there, and the sums they enter may cancel terms of 2^60 (see `general`).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Products64 {
     pub ambient: DVec3,
     pub diffuse: DVec3,
     pub specular: DVec3,
     /// The largest |component| of each product (ambient, diffuse, specular): bounds the terms
-    /// the products make, for the rounding guard in `eval`.
+    /// the products make, for the rounding guard in `general`.
     pub size: DVec3,
 }
 
