@@ -538,10 +538,10 @@ fn check(scene: &Scene) -> Result<(), TestCaseError> {
     let state = scene.state();
     let (eye, normal, color) = scene.vertices(&state);
     let mut out = ShadedVertices::default();
-    shade(&state, &eye, &normal, &color, &mut out);
+    shade(&state, &eye, &normal, &color, &mut out.lit_colors());
     check_against_oracle(&state, &eye, &normal, &color, &out)?;
     out.clear();
-    shade_general(&state, &eye, &normal, &color, &mut out);
+    shade_general(&state, &eye, &normal, &color, &mut out.lit_colors());
     check_against_oracle(&state, &eye, &normal, &color, &out)
 }
 
@@ -625,7 +625,14 @@ fn fast_lighting_stays_within_its_measured_bound() {
         let state = scene.state();
         let (eye, normal, color) = scene.vertices(&state);
         let mut out = ShadedVertices::default();
-        shade_with(&state, Accuracy::Fast, &eye, &normal, &color, &mut out);
+        shade_with(
+            &state,
+            Accuracy::Fast,
+            &eye,
+            &normal,
+            &color,
+            &mut out.lit_colors(),
+        );
         for i in 0..eye.len() {
             let r = reference::light_vertex(&state, eye[i], normal[i], color[i]);
             let mut pairs = vec![(out.front[i], r.front)];
@@ -661,6 +668,45 @@ fn fast_lighting_stays_within_its_measured_bound() {
     );
 }
 
+/// `explain_vertex`'s terms, summed here as the spec writes the equation (e_cm + a_cm·a_cs +
+/// Σ ambient + diffuse (+ specular unless separate), clamped), are exactly the oracle's
+/// colours for both faces: the report shows what the oracle computes, term for term.
+fn check_explained_terms(scene: &Scene) -> Result<(), TestCaseError> {
+    use softgl::lighting::state::Side;
+    let state = scene.state();
+    let (eye, normal, color) = scene.vertices(&state);
+    let clamp = |c: DVec4| c.clamp(DVec4::ZERO, DVec4::ONE);
+    for i in 0..eye.len() {
+        let lit = reference::light_vertex(&state, eye[i], normal[i], color[i]);
+        for (side, want) in [
+            (Side::Front, (lit.front, lit.front_secondary)),
+            (Side::Back, (lit.back, lit.back_secondary)),
+        ] {
+            let t = reference::explain_vertex(&state, side, eye[i], normal[i], color[i])
+                .expect("lighting is on");
+            prop_assert_eq!(t.lights.len(), scene.lights.len());
+            let mut primary = t.e_cm.truncate() + t.global_ambient;
+            let mut secondary = DVec3::ZERO;
+            for l in t.lights.iter().filter(|l| l.vp.is_some()) {
+                primary += l.ambient + l.diffuse;
+                if t.separate {
+                    secondary += l.specular;
+                } else {
+                    primary += l.specular;
+                }
+            }
+            prop_assert_eq!((primary, secondary), (t.primary_sum, t.secondary_sum));
+            let got = (
+                clamp(primary.extend(t.d_cm.w)),
+                clamp(secondary.extend(0.0)),
+            );
+            prop_assert_eq!(got, want, "vertex {} {:?}", i, side);
+            prop_assert_eq!((t.primary, t.secondary), want);
+        }
+    }
+    Ok(())
+}
+
 /// `n` cases, times `SOFTGL_LIGHTING_CASES_SCALE` (default 1) for longer stress runs.
 fn cases(n: u32) -> u32 {
     let scale = std::env::var("SOFTGL_LIGHTING_CASES_SCALE")
@@ -670,7 +716,7 @@ fn cases(n: u32) -> u32 {
     n.saturating_mul(scale)
 }
 
-// 45 000 + 45 000 + 12 000 + 10 000 = 112 000 cases by default.
+// 45 000 + 45 000 + 12 000 + 4 000 + 10 000 = 116 000 cases by default.
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(45_000), max_shrink_iters: 2_000, ..ProptestConfig::default() })]
 
@@ -695,6 +741,17 @@ proptest! {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(4_000), max_shrink_iters: 2_000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn explained_terms_sum_to_the_oracles_colours(
+        scene in prop_oneof![scene(EVERYDAY), scene(EXTREME), scene(DEGENERATE)]
+    ) {
+        check_explained_terms(&scene)?;
+    }
+}
+
+proptest! {
     #![proptest_config(ProptestConfig { cases: cases(10_000), ..ProptestConfig::default() })]
 
     /// Lighting off: the current colour, clamped, and nothing else.
@@ -702,7 +759,7 @@ proptest! {
     fn unlit_vertices_get_the_clamped_colour(c in color(DEGENERATE)) {
         let state = LightingState::default();
         let mut out = ShadedVertices::default();
-        shade(&state, &[], &[], &[c], &mut out);
+        shade(&state, &[], &[], &[c], &mut out.lit_colors());
         prop_assert!(out.front_secondary.is_empty() && out.back.is_empty());
         compare("unlit", 0, out.front[0], reference::light_vertex(&state, Vec4::ZERO, Vec3::ZERO, c).front)?;
     }
