@@ -24,7 +24,7 @@ use softgl::lighting::eval::{shade_general, shade_with};
 use softgl::lighting::kernel::Accuracy;
 use softgl::lighting::params::{LightModelParam, LightParam, MaterialParam};
 use softgl::lighting::reference::shade_reference;
-use softgl::lighting::{shade, LightingState, LitColors};
+use softgl::lighting::{shade, LightingState, LitColors, LitState};
 use softgl::state::enums::Face;
 use softgl::vertex::batch::ShadedVertices;
 use std::hint::black_box;
@@ -168,11 +168,16 @@ fn eight_spots() -> LightingState {
     s
 }
 
-type Shade = fn(&LightingState, &[Vec4], &[Vec3], &[Vec4], &mut LitColors<'_>);
+type Shade = fn(&LitState, &[Vec4], &[Vec3], &[Vec4], &mut LitColors<'_>);
 
 /// The `fast` quality's evaluator.
-fn shade_fast(s: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], out: &mut LitColors<'_>) {
+fn shade_fast(s: &LitState, e: &[Vec4], n: &[Vec3], c: &[Vec4], out: &mut LitColors<'_>) {
     shade_with(s, Accuracy::Fast, e, n, c, out);
+}
+
+/// The f64 oracle (it needs no set-up).
+fn shade_oracle(s: &LitState, e: &[Vec4], n: &[Vec3], c: &[Vec4], out: &mut LitColors<'_>) {
+    shade_reference(s, e, n, c, out);
 }
 
 fn bench_lighting(c: &mut Criterion) {
@@ -182,12 +187,13 @@ fn bench_lighting(c: &mut Criterion) {
         ("1_directional_no_specular", one_directional(false)),
         ("8_positional", eight_positional()),
         ("8_spot_local_two_side", eight_spots()),
-    ];
+    ]
+    .map(|(name, s)| (name, LitState::new(s)));
     let evaluators: [(&str, Shade); 4] = [
         ("shade", shade),
         ("shade_general", shade_general),
         ("shade_fast", shade_fast),
-        ("shade_reference", shade_reference),
+        ("shade_reference", shade_oracle),
     ];
     let mut group = c.benchmark_group("lighting");
     group

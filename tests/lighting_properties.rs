@@ -17,7 +17,7 @@ use softgl::lighting::kernel::Accuracy;
 use softgl::lighting::params::{
     ColorControl, ColorMaterialMode, LightModelParam, LightParam, MaterialParam,
 };
-use softgl::lighting::{reference, shade, LightingState};
+use softgl::lighting::{reference, shade, LightingState, LitState};
 use softgl::state::enums::Face;
 use softgl::vertex::batch::ShadedVertices;
 
@@ -538,10 +538,11 @@ fn check(scene: &Scene) -> Result<(), TestCaseError> {
     let state = scene.state();
     let (eye, normal, color) = scene.vertices(&state);
     let mut out = ShadedVertices::default();
-    shade(&state, &eye, &normal, &color, &mut out.lit_colors());
+    let lit = LitState::new(state.clone());
+    shade(&lit, &eye, &normal, &color, &mut out.lit_colors());
     check_against_oracle(&state, &eye, &normal, &color, &out)?;
     out.clear();
-    shade_general(&state, &eye, &normal, &color, &mut out.lit_colors());
+    shade_general(&lit, &eye, &normal, &color, &mut out.lit_colors());
     check_against_oracle(&state, &eye, &normal, &color, &out)
 }
 
@@ -595,7 +596,7 @@ fn most_generated_states_take_the_specialized_kernel() {
         let planned = (0..n)
             .filter(|_| {
                 let s = strategy.new_tree(&mut runner).unwrap().current().state();
-                let planned = s.setup().plan.is_some();
+                let planned = LitState::new(s).setup().plan.is_some();
                 planned
             })
             .count();
@@ -626,7 +627,7 @@ fn fast_lighting_stays_within_its_measured_bound() {
         let (eye, normal, color) = scene.vertices(&state);
         let mut out = ShadedVertices::default();
         shade_with(
-            &state,
+            &LitState::new(state.clone()),
             Accuracy::Fast,
             &eye,
             &normal,
@@ -759,7 +760,7 @@ proptest! {
     fn unlit_vertices_get_the_clamped_colour(c in color(DEGENERATE)) {
         let state = LightingState::default();
         let mut out = ShadedVertices::default();
-        shade(&state, &[], &[], &[c], &mut out.lit_colors());
+        shade(&LitState::new(state.clone()), &[], &[], &[c], &mut out.lit_colors());
         prop_assert!(out.front_secondary.is_empty() && out.back.is_empty());
         compare("unlit", 0, out.front[0], reference::light_vertex(&state, Vec4::ZERO, Vec3::ZERO, c).front)?;
     }

@@ -180,7 +180,8 @@ impl Context {
         );
         let mut out = ShadedVertices::default();
         let t = self.draw_transform();
-        transform_and_shade(&t, &self.lighting, &batch, 0..1, &mut out);
+        let lit = crate::lighting::LitState::new(self.lighting.clone());
+        transform_and_shade(&t, &lit, &batch, 0..1, &mut out);
         out.front.first().copied().unwrap_or(self.current.color)
     }
 

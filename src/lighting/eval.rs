@@ -7,19 +7,18 @@ use glam::{Vec3, Vec4};
 use super::general::{clamp01, shade_general_setup};
 use super::kernel::{self, Accuracy};
 use super::lit_colors::LitColors;
-use super::state::LightingState;
+use super::setup::LitState;
 
 /// Shades one vertex per entry of `color` (with `eye` and `eye_normal` of the same length when
 /// lighting is on) and APPENDS to `out.front`, and to `out.front_secondary` when
 /// `separate_specular()`, `out.back` when `two_sided()`, `out.back_secondary` when both.
 /// Lighting off: `out.front` gets the colour clamped to [0, 1] and nothing else is appended.
 ///
-/// The precomputed setup lives inside `state` and is rebuilt here, once, if the state changed
-/// since the last call (generation counter), so `&LightingState` is enough. This is the
+/// The precomputed setup is `state`'s own (built on its first use, shared by its clones). This is the
 /// `exact` quality: the specialized kernel where the state has a plan, the general path
 /// otherwise.
 pub fn shade(
-    state: &LightingState,
+    state: &LitState,
     eye: &[Vec4],
     eye_normal: &[Vec3],
     color: &[Vec4],
@@ -30,7 +29,7 @@ pub fn shade(
 
 /// `shade` at the given accuracy (`Fast` for the `fast` quality).
 pub fn shade_with(
-    state: &LightingState,
+    state: &LitState,
     accuracy: Accuracy,
     eye: &[Vec4],
     eye_normal: &[Vec3],
@@ -43,7 +42,7 @@ pub fn shade_with(
 /// `shade` by the general path alone, whatever the state (for benchmarks and tests of the
 /// specialization).
 pub fn shade_general(
-    state: &LightingState,
+    state: &LitState,
     eye: &[Vec4],
     eye_normal: &[Vec3],
     color: &[Vec4],
@@ -55,7 +54,7 @@ pub fn shade_general(
 /// The kernel at `kernel`'s accuracy where the state has a plan, the general path where it
 /// has none or `kernel` is None.
 fn shade_by(
-    state: &LightingState,
+    state: &LitState,
     kernel: Option<Accuracy>,
     eye: &[Vec4],
     eye_normal: &[Vec3],
@@ -80,6 +79,7 @@ mod tests {
     use super::*;
     use crate::lighting::params::{LightParam, MaterialParam};
     use crate::lighting::reference;
+    use crate::lighting::LightingState;
     use crate::state::enums::Face;
     use glam::DMat4;
 
@@ -101,7 +101,13 @@ mod tests {
 
     fn shade_one(s: &LightingState, eye: Vec4, n: Vec3) -> Vec4 {
         let mut out = Arrays::default();
-        shade(s, &[eye], &[n], &[Vec4::ONE], &mut out.colors());
+        shade(
+            &LitState::new(s.clone()),
+            &[eye],
+            &[n],
+            &[Vec4::ONE],
+            &mut out.colors(),
+        );
         out.0[0][0]
     }
 
@@ -145,7 +151,7 @@ mod tests {
         let s = LightingState::default();
         let mut out = Arrays::default();
         shade(
-            &s,
+            &LitState::new(s),
             &[],
             &[],
             &[Vec4::new(2.0, -1.0, f32::NAN, 0.5)],

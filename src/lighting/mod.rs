@@ -41,4 +41,5 @@ pub mod state;
 
 pub use eval::shade;
 pub use lit_colors::LitColors;
+pub use setup::LitState;
 pub use state::LightingState;

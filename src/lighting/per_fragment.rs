@@ -7,8 +7,7 @@ use glam::{Vec3, Vec4};
 
 use super::general::{light_vertex, SideColor};
 use super::params::LightModelParam;
-use super::setup::{Face64, LightingSetup};
-use super::state::LightingState;
+use super::setup::{Face64, LightingSetup, LitState};
 
 /// A draw's lighting, snapshotted for the band threads that rasterize it at flush time.
 #[derive(Clone, Debug)]
@@ -20,10 +19,10 @@ pub struct PixelLighting {
 }
 
 impl PixelLighting {
-    pub fn new(state: &LightingState) -> Self {
+    pub fn new(state: &LitState) -> Self {
         let setup = state.setup().clone();
         let front_only = setup.two_side.then(|| {
-            let mut one_sided = state.clone();
+            let mut one_sided = (**state).clone();
             one_sided.set_light_model(LightModelParam::TwoSide(false));
             LightingSetup::build(&one_sided)
         });

@@ -5,6 +5,8 @@
 //! geometry and the kernel), a side's `Face64` (the general path's f64 sums) and `Face32`
 //! (the kernel's f32 sums, inside its `Plan`).
 
+use std::sync::{Arc, OnceLock};
+
 use glam::{DVec3, Vec3, Vec4};
 
 use super::params::ColorControl;
@@ -188,6 +190,41 @@ pub struct LightingSetup {
     pub half_tolerance: f32,
     /// The specialized kernel's form of this setup, when the state allows one.
     pub plan: Option<Plan>,
+}
+
+/// A lighting state with its set-up, built once on first use and shared by every clone (so
+/// the draws of one state snapshot, on any thread, share one build). The GL state itself
+/// (`LightingState`) holds no cache: this pairing is made by the draw path per state change.
+#[derive(Clone, Debug)]
+pub struct LitState {
+    state: LightingState,
+    /// Shared by clones made before the first build too.
+    setup: Arc<OnceLock<LightingSetup>>,
+}
+
+impl LitState {
+    pub fn new(state: LightingState) -> Self {
+        LitState {
+            state,
+            setup: Arc::new(OnceLock::new()),
+        }
+    }
+
+    /// The set-up of this state, built on the first call (counted in the state's
+    /// `setup_builds`).
+    pub fn setup(&self) -> &LightingSetup {
+        self.setup.get_or_init(|| {
+            self.state.count_setup_build();
+            LightingSetup::build(&self.state)
+        })
+    }
+}
+
+impl std::ops::Deref for LitState {
+    type Target = LightingState;
+    fn deref(&self) -> &LightingState {
+        &self.state
+    }
 }
 
 impl LightingSetup {
@@ -425,5 +462,26 @@ impl Plan {
             separate: setup.separate_specular,
             local_viewer: setup.local_viewer,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_lit_state_builds_its_setup_once_for_all_its_clones() {
+        let mut s = LightingState::default();
+        s.set_light_enabled(0, true);
+        let lit = LitState::new(s.clone());
+        let copy = lit.clone();
+        let _ = lit.setup();
+        let _ = copy.setup();
+        assert_eq!(lit.setup().lights.len(), 1);
+        assert_eq!(
+            s.setup_builds(),
+            1,
+            "one build, counted in the GL state it came from"
+        );
     }
 }

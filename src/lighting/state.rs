@@ -4,7 +4,7 @@
 //! `LightingSetup` is rebuilt only after the state really changed.
 
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 use glam::{DMat3, DMat4, Vec3, Vec4};
 
@@ -12,7 +12,6 @@ use super::params::{
     ColorControl, ColorMaterialMode, LightModelParam, LightParam, LightPname, MaterialParam,
     MaterialPname,
 };
-use super::setup::LightingSetup;
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
 use crate::state::enums::{Face, MAX_LIGHTS};
@@ -225,11 +224,8 @@ pub struct LightingState {
     current_color: Vec4,
     /// Renewed by every change the setup depends on (unique in the process).
     generation: u64,
-    /// The setup of this generation, built on first use. A clone shares it (and the
-    /// draws that share one cloned state share one build); a change starts a new one.
-    cache: OnceLock<Arc<LightingSetup>>,
-    /// How many times a setup was built by this state and its clones (diagnostics and tests
-    /// of the caching).
+    /// How many times a setup was built from this state and its clones (diagnostics and
+    /// tests of the caching: `setup::LitState` counts here).
     builds: Arc<AtomicU64>,
 }
 
@@ -243,7 +239,6 @@ impl Default for LightingState {
             color_material: ColorMaterial::default(),
             current_color: Vec4::ONE,
             generation: 0,
-            cache: OnceLock::new(),
             builds: Arc::new(AtomicU64::new(0)),
         }
     }
@@ -454,16 +449,7 @@ impl LightingState {
         })
     }
 
-    // ----- the precomputed setup -----
-
-    /// The setup for the current state, rebuilt first if the state changed since the last
-    /// build (checked by generation, so it is rebuilt at most once per change).
-    pub fn setup(&self) -> &LightingSetup {
-        self.cache.get_or_init(|| {
-            self.builds.fetch_add(1, Ordering::Relaxed);
-            Arc::new(LightingSetup::build(self))
-        })
-    }
+    // ----- what the precomputed setup (`setup::LitState`) is keyed and counted by -----
 
     /// The colour GL_COLOR_MATERIAL copies into the material (None while it is off): the
     /// one part of the state a change of which leaves the generation as it is.
@@ -476,14 +462,18 @@ impl LightingState {
         self.generation
     }
 
-    /// How many times the setup has been built.
+    /// How many times a setup has been built from this state (or a clone of it).
     pub fn setup_builds(&self) -> u64 {
         self.builds.load(Ordering::Relaxed)
     }
 
+    /// A setup was built from this state.
+    pub fn count_setup_build(&self) {
+        self.builds.fetch_add(1, Ordering::Relaxed);
+    }
+
     fn touch(&mut self) {
         self.generation = NEXT_GENERATION.fetch_add(1, Ordering::Relaxed);
-        self.cache = OnceLock::new();
     }
 
     fn apply_current_color(&mut self) {
@@ -595,16 +585,19 @@ mod tests {
     }
 
     #[test]
-    fn setup_is_rebuilt_only_after_changes() {
+    fn generations_are_renewed_by_changes_only_and_never_reused() {
         let mut s = LightingState::default();
-        let _ = s.setup();
-        let _ = s.setup();
-        assert_eq!(s.setup_builds(), 1);
+        let g0 = s.generation();
         s.on_current_color(Vec4::ZERO);
-        let _ = s.setup();
-        assert_eq!(s.setup_builds(), 1, "glColor does not invalidate the setup");
+        assert_eq!(s.generation(), g0, "glColor does not renew the generation");
+        let saved = s.clone();
         s.set_light_enabled(0, true);
-        assert_eq!(s.setup().lights.len(), 1);
-        assert_eq!(s.setup_builds(), 2);
+        let g1 = s.generation();
+        assert_ne!(g1, g0);
+        // Back to the saved state (glPopAttrib), then another change: a new number again.
+        s = saved;
+        s.set_light_enabled(1, true);
+        assert_ne!(s.generation(), g1);
+        assert_ne!(s.generation(), g0);
     }
 }

@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use glam::DMat4;
 
-use crate::lighting::LightingState;
+use crate::lighting::{LightingState, LitState};
 use crate::quality::Quality;
 use crate::raster::clip::UserPlanes;
 use crate::raster::queue::RasterQueue;
@@ -27,9 +27,9 @@ use super::{rasterize, ExplainSink, FragmentInputs, PixelInputs, Projected, Rast
 /// context keeps the last one and asks `serves` before building another).
 pub struct DrawSnapshot {
     pub transform: DrawTransform,
-    /// The lighting state with its set-up built once (`LightingState::setup`), shared by
-    /// every draw of this snapshot and every thread that runs them.
-    pub lighting: Arc<LightingState>,
+    /// The lighting state with its set-up built once (`LitState::setup`), shared by every
+    /// draw of this snapshot and every thread that runs them.
+    pub lighting: Arc<LitState>,
     pub raster: RasterState,
     pub fragment: FragmentState,
     pub viewport: Viewport,
@@ -64,9 +64,10 @@ impl DrawSnapshot {
         let lighting = match previous {
             Some(p) if same_lighting(&p.lighting, s.lighting) => Arc::clone(&p.lighting),
             _ => {
-                // Built here, once, so every clone (and every draw and thread) shares it.
-                let _ = s.lighting.setup();
-                Arc::new(s.lighting.clone())
+                // Built here, once, so every draw and thread shares it.
+                let lit = LitState::new(s.lighting.clone());
+                let _ = lit.setup();
+                Arc::new(lit)
             }
         };
         let t = s.transform;
@@ -139,7 +140,7 @@ fn same_lighting(snapshot: &LightingState, now: &LightingState) -> bool {
 /// the one before): they are lit with `lighting`, the state of their time (section 2.6.3).
 pub struct LitSegment {
     pub end: usize,
-    pub lighting: Arc<LightingState>,
+    pub lighting: Arc<LitState>,
 }
 
 /// A draw: vertices, how they are assembled, and the state they are drawn with.

@@ -15,7 +15,7 @@ use glam::{Vec3, Vec4};
 
 use crate::framebuffer::DepthBuffer;
 use crate::lighting::per_fragment::PixelLighting;
-use crate::lighting::LightingState;
+use crate::lighting::LitState;
 use crate::raster::clip::{
     clip_line, clip_polygon, clip_triangle, outcode, Outcode, UserPlanes, MAX_CLIPPED,
 };
@@ -103,7 +103,7 @@ struct Source {
 /// draw beyond its shaded vertices (which must hold `eye` and `eye_normal`).
 #[derive(Clone, Copy)]
 pub struct PixelInputs<'a> {
-    pub lighting: &'a LightingState,
+    pub lighting: &'a LitState,
     /// The vertex colours (`VertexBatch::color`), for GL_COLOR_MATERIAL.
     pub colors: &'a [Vec4],
 }

@@ -4,7 +4,7 @@
 
 use std::sync::Arc;
 
-use crate::lighting::LightingState;
+use crate::lighting::{LightingState, LitState};
 use crate::raster::queue::{RasterQueue, FLUSH_AT};
 use crate::state::enums::PrimitiveMode;
 use crate::vertex::batch::VertexBatch;
@@ -53,10 +53,11 @@ impl DrawPath {
     pub fn end_segment(&mut self, lighting: &LightingState) {
         let end = self.batch.len();
         if self.segments.last().map_or(0, |s| s.end) < end {
-            let _ = lighting.setup();
+            let lit = LitState::new(lighting.clone());
+            let _ = lit.setup();
             self.segments.push(LitSegment {
                 end,
-                lighting: Arc::new(lighting.clone()),
+                lighting: Arc::new(lit),
             });
         }
     }

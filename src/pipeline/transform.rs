@@ -8,7 +8,7 @@ use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4};
 use crate::lighting::eval::shade_with;
 use crate::lighting::kernel::Accuracy;
 use crate::lighting::reference::shade_reference;
-use crate::lighting::LightingState;
+use crate::lighting::LitState;
 use crate::quality::Quality;
 use crate::state::TransformState;
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
@@ -138,7 +138,7 @@ pub fn robust_length(v: DVec3) -> f64 {
 /// Transforms and shades `batch[range]`, appending to `out`.
 pub fn transform_and_shade(
     t: &DrawTransform,
-    lighting: &LightingState,
+    lighting: &LitState,
     batch: &VertexBatch,
     range: Range<usize>,
     out: &mut ShadedVertices,
@@ -153,16 +153,15 @@ pub fn transform_and_shade(
             *m * p
         }
     };
-    let shade_fn =
-        |l: &LightingState, e: &[Vec4], n: &[Vec3], c: &[Vec4], o: &mut ShadedVertices| match t
-            .quality
-        {
+    let shade_fn = |l: &LitState, e: &[Vec4], n: &[Vec3], c: &[Vec4], o: &mut ShadedVertices| {
+        match t.quality {
             Quality::Reference => shade_reference(l, e, n, c, &mut o.lit_colors()),
             Quality::Fast => shade_with(l, Accuracy::Fast, e, n, c, &mut o.lit_colors()),
             Quality::Exact | Quality::Pixel => {
                 shade_with(l, Accuracy::Exact, e, n, c, &mut o.lit_colors())
             }
-        };
+        }
+    };
     out.clip
         .extend(positions.iter().map(|&p| apply(&t.mvp, &t.mvp64, p)));
     if t.fog {
