@@ -66,6 +66,8 @@ pub struct Context {
     pub lists: DisplayLists,
     /// glPushAttrib / glPushClientAttrib stacks.
     pub attrib: AttribStacks,
+    /// Texture units, texture objects, environments and coordinate generation.
+    pub texture: crate::texture::TextureState,
     /// Raster position, user clip planes, stipples, other buffers' clear values, read buffer.
     pub misc: crate::state::misc::MiscState,
     /// `SOFTGL_EXPLAIN` (`softgl run --explain`): what wrote the pixel it names. None otherwise.
@@ -101,6 +103,7 @@ impl Context {
             arrays: ClientArrays::default(),
             lists: DisplayLists::default(),
             attrib: AttribStacks::default(),
+            texture: Default::default(),
             misc: Default::default(),
             explain: crate::explain::Explainer::from_env(),
         }

@@ -31,6 +31,8 @@ impl Context {
             Capability::LineStipple => self.misc.line_stipple = on,
             Capability::PolygonStipple => self.misc.polygon_stipple = on,
             Capability::ClipPlane(i) => self.misc.clip_enabled[i] = on,
+            Capability::Texture(t) => self.texture.active_unit_mut().enabled[t.index()] = on,
+            Capability::TexGen(i) => self.texture.active_unit_mut().gen[i].enabled = on,
         }
     }
 
@@ -58,6 +60,8 @@ impl Context {
             Capability::LineStipple => self.misc.line_stipple,
             Capability::PolygonStipple => self.misc.polygon_stipple,
             Capability::ClipPlane(i) => self.misc.clip_enabled[i],
+            Capability::Texture(t) => self.texture.active_unit().enabled[t.index()],
+            Capability::TexGen(i) => self.texture.active_unit().gen[i].enabled,
         }
     }
 }

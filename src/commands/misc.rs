@@ -154,7 +154,7 @@ impl Context {
             clip.w,
         );
         let color = self.raster_color(object);
-        let tex = (*t.texture.top() * self.current.tex_coord.as_dvec4()).as_vec4();
+        let tex = (*t.textures[0].top() * self.current.tex_coord.as_dvec4()).as_vec4();
         let r = &mut self.misc.raster_pos;
         r.position = position;
         r.valid = true;

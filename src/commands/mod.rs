@@ -7,3 +7,4 @@ pub mod matrix;
 pub mod misc;
 pub mod query;
 pub mod rasterization;
+pub mod texture;

@@ -39,6 +39,9 @@ impl Context {
         if let Some(v) = self.get_misc(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.get_texture(pname) {
+            return Ok(v);
+        }
         let t = &self.transform;
         let r = &self.raster;
         let f = &self.fragment;
@@ -63,10 +66,10 @@ impl Context {
             GL_TEXTURE_MATRIX => matrix(t.stack(MatrixMode::Texture).top()),
             GL_MODELVIEW_STACK_DEPTH => GetValue::int(t.modelview.depth() as i64),
             GL_PROJECTION_STACK_DEPTH => GetValue::int(t.projection.depth() as i64),
-            GL_TEXTURE_STACK_DEPTH => GetValue::int(t.texture.depth() as i64),
+            GL_TEXTURE_STACK_DEPTH => GetValue::int(t.stack(MatrixMode::Texture).depth() as i64),
             GL_MAX_MODELVIEW_STACK_DEPTH => GetValue::int(t.modelview.max_depth() as i64),
             GL_MAX_PROJECTION_STACK_DEPTH => GetValue::int(t.projection.max_depth() as i64),
-            GL_MAX_TEXTURE_STACK_DEPTH => GetValue::int(t.texture.max_depth() as i64),
+            GL_MAX_TEXTURE_STACK_DEPTH => GetValue::int(t.textures[0].max_depth() as i64),
             GL_VIEWPORT => {
                 let v = &t.viewport;
                 GetValue::Ints(vec![
@@ -140,6 +143,14 @@ impl Context {
             GL_UNPACK_ROW_LENGTH => GetValue::int(ps.unpack_row_length as i64),
             GL_UNPACK_SKIP_ROWS => GetValue::int(ps.unpack_skip_rows as i64),
             GL_UNPACK_SKIP_PIXELS => GetValue::int(ps.unpack_skip_pixels as i64),
+            GL_PACK_IMAGE_HEIGHT => GetValue::int(ps.pack_image_height as i64),
+            GL_PACK_SKIP_IMAGES => GetValue::int(ps.pack_skip_images as i64),
+            GL_PACK_SWAP_BYTES => GetValue::bool(ps.pack_swap_bytes),
+            GL_PACK_LSB_FIRST => GetValue::bool(ps.pack_lsb_first),
+            GL_UNPACK_IMAGE_HEIGHT => GetValue::int(ps.unpack_image_height as i64),
+            GL_UNPACK_SKIP_IMAGES => GetValue::int(ps.unpack_skip_images as i64),
+            GL_UNPACK_SWAP_BYTES => GetValue::bool(ps.unpack_swap_bytes),
+            GL_UNPACK_LSB_FIRST => GetValue::bool(ps.unpack_lsb_first),
             _ => return Err(GlError::bad_enum("glGet parameter", pname)),
         })
     }
@@ -177,9 +188,20 @@ impl Context {
             GL_UNPACK_ROW_LENGTH => &mut ps.unpack_row_length,
             GL_UNPACK_SKIP_ROWS => &mut ps.unpack_skip_rows,
             GL_UNPACK_SKIP_PIXELS => &mut ps.unpack_skip_pixels,
-            // Accepted and ignored: byte swapping and LSB-first apply to no format softgl reads.
+            GL_PACK_IMAGE_HEIGHT => &mut ps.pack_image_height,
+            GL_PACK_SKIP_IMAGES => &mut ps.pack_skip_images,
+            GL_UNPACK_IMAGE_HEIGHT => &mut ps.unpack_image_height,
+            GL_UNPACK_SKIP_IMAGES => &mut ps.unpack_skip_images,
+            // Byte order: the texture commands honour these (glReadPixels does not yet).
             GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST => {
-                return Ok(())
+                let flag = match pname {
+                    GL_PACK_SWAP_BYTES => &mut ps.pack_swap_bytes,
+                    GL_PACK_LSB_FIRST => &mut ps.pack_lsb_first,
+                    GL_UNPACK_SWAP_BYTES => &mut ps.unpack_swap_bytes,
+                    _ => &mut ps.unpack_lsb_first,
+                };
+                *flag = value != 0;
+                return Ok(());
             }
             _ => return Err(GlError::bad_enum("glPixelStore parameter", pname)),
         };

@@ -11,13 +11,16 @@ use crate::state::arrays::ClientArrays;
 use crate::state::enums::{Capability, MatrixMode, ShadeModel, MAX_CLIP_PLANES, MAX_LIGHTS};
 use crate::state::get::GetValue;
 use crate::state::{CurrentAttribs, FragmentState, Hints, PixelStore, RasterState, Viewport};
+use crate::texture::object::Target;
+use crate::texture::state::TextureUnit;
+use crate::texture::MAX_TEXTURE_UNITS;
 
 /// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (the spec's minimum).
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, in the order `capability_slot` numbers them.
-const CAPABILITIES: [Capability; 20 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
+const CAPABILITIES: [Capability; 28 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
     Capability::CullFace,
     Capability::DepthTest,
     Capability::Blend,
@@ -52,6 +55,14 @@ const CAPABILITIES: [Capability; 20 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
     Capability::ClipPlane(3),
     Capability::ClipPlane(4),
     Capability::ClipPlane(5),
+    Capability::Texture(Target::Tex1D),
+    Capability::Texture(Target::Tex2D),
+    Capability::Texture(Target::Tex3D),
+    Capability::Texture(Target::CubeMap),
+    Capability::TexGen(0),
+    Capability::TexGen(1),
+    Capability::TexGen(2),
+    Capability::TexGen(3),
 ];
 
 /// The index of `c` in `CAPABILITIES`. No wildcard arm on purpose: a new capability does
@@ -80,6 +91,8 @@ fn capability_slot(c: Capability) -> usize {
         Capability::LineStipple => 18 + MAX_LIGHTS,
         Capability::PolygonStipple => 19 + MAX_LIGHTS,
         Capability::ClipPlane(i) => 20 + MAX_LIGHTS + i,
+        Capability::Texture(t) => 20 + MAX_LIGHTS + MAX_CLIP_PLANES + t.index(),
+        Capability::TexGen(i) => 24 + MAX_LIGHTS + MAX_CLIP_PLANES + i,
     }
 }
 
@@ -120,6 +133,21 @@ enum Saved {
     List(u32),
     /// GL_SCISSOR_BIT: GL_SCISSOR_TEST and the scissor box.
     Scissor(FragmentState),
+    /// GL_ENABLE_BIT's texture part: every unit's target and texgen enables (the slots of
+    /// `Enable` hold only the active unit's).
+    TextureEnables(Box<[TextureUnit; MAX_TEXTURE_UNITS]>),
+    /// GL_TEXTURE_BIT: the active unit, and per unit its enables, bindings, environment
+    /// and texgen state; the parameters of the bound objects (section 6.1.14).
+    Texture(Box<TextureSaved>),
+}
+
+/// What GL_TEXTURE_BIT saves.
+#[derive(Clone, Debug)]
+struct TextureSaved {
+    active: usize,
+    units: [TextureUnit; MAX_TEXTURE_UNITS],
+    /// (target, name, parameters) of every object bound to a unit.
+    params: Vec<(Target, u32, crate::texture::params::TexParams)>,
 }
 
 /// One saved group of client state.
@@ -203,6 +231,22 @@ impl Context {
         }
         if on(GL_ENABLE_BIT) {
             entry.push(Saved::Enable(CAPABILITIES.map(|c| self.is_enabled(c))));
+            entry.push(Saved::TextureEnables(Box::new(self.texture.units)));
+        }
+        if on(GL_TEXTURE_BIT) {
+            let t = &self.texture;
+            let mut params = Vec::new();
+            for u in &t.units {
+                for target in Target::ALL {
+                    let name = u.bound[target.index()];
+                    params.push((target, name, t.objects.get(target, name).params));
+                }
+            }
+            entry.push(Saved::Texture(Box::new(TextureSaved {
+                active: t.active,
+                units: t.units,
+                params,
+            })));
         }
         if on(GL_COLOR_BUFFER_BIT) {
             entry.push(Saved::ColorBuffer(self.fragment));
@@ -299,6 +343,35 @@ impl Context {
             Saved::Enable(on) => {
                 for c in CAPABILITIES {
                     self.set_capability(c, on[capability_slot(c)]);
+                }
+            }
+            Saved::TextureEnables(units) => {
+                for (u, saved) in self.texture.units.iter_mut().zip(*units) {
+                    u.enabled = saved.enabled;
+                    for (g, s) in u.gen.iter_mut().zip(saved.gen) {
+                        g.enabled = s.enabled;
+                    }
+                }
+            }
+            Saved::Texture(s) => {
+                let t = &mut self.texture;
+                t.active = s.active;
+                self.transform.texture_unit = s.active;
+                t.units = s.units;
+                // Objects deleted since the push are not brought back (their names now
+                // name the default texture, which `get_mut` falls back to: skip those).
+                for (target, name, params) in s.params {
+                    if name == 0 || t.objects.is_texture(name) {
+                        t.objects.get_mut(target, name).params = params;
+                    }
+                }
+                for u in &mut t.units {
+                    for target in Target::ALL {
+                        let name = u.bound[target.index()];
+                        if name != 0 && !t.objects.is_texture(name) {
+                            u.bound[target.index()] = 0;
+                        }
+                    }
                 }
             }
             Saved::ColorBuffer(s) => {

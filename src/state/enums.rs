@@ -190,6 +190,10 @@ pub enum Capability {
     LineStipple,
     PolygonStipple,
     ClipPlane(usize),
+    /// GL_TEXTURE_1D / 2D / 3D / CUBE_MAP of the active texture unit.
+    Texture(crate::texture::object::Target),
+    /// GL_TEXTURE_GEN_S … Q of the active texture unit.
+    TexGen(usize),
 }
 
 /// softgl has the eight lights GL requires at least (GL_MAX_LIGHTS).
@@ -227,6 +231,13 @@ impl Capability {
             v if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&v) => {
                 Capability::ClipPlane((v - GL_CLIP_PLANE0) as usize)
             }
+            GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
+                Capability::Texture(crate::texture::object::Target::from_gl(value)?)
+            }
+            GL_TEXTURE_GEN_S => Capability::TexGen(0),
+            GL_TEXTURE_GEN_T => Capability::TexGen(1),
+            GL_TEXTURE_GEN_R => Capability::TexGen(2),
+            GL_TEXTURE_GEN_Q => Capability::TexGen(3),
             _ => return Err(GlError::bad_enum("capability", value)),
         })
     }

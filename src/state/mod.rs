@@ -75,7 +75,11 @@ pub struct TransformState {
     pub mode: MatrixMode,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
-    pub texture: MatrixStack,
+    /// One texture matrix stack per texture unit (section 2.11.2).
+    pub textures: [MatrixStack; crate::texture::MAX_TEXTURE_UNITS],
+    /// GL_ACTIVE_TEXTURE's unit, mirrored here by glActiveTexture: the stack
+    /// glMatrixMode(GL_TEXTURE) selects.
+    pub texture_unit: usize,
     pub normalize: bool,
     pub rescale_normal: bool,
     pub viewport: Viewport,
@@ -87,7 +91,8 @@ impl Default for TransformState {
             mode: MatrixMode::ModelView,
             modelview: MatrixStack::new(MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(PROJECTION_STACK_DEPTH),
-            texture: MatrixStack::new(TEXTURE_STACK_DEPTH),
+            textures: std::array::from_fn(|_| MatrixStack::new(TEXTURE_STACK_DEPTH)),
+            texture_unit: 0,
             normalize: false,
             rescale_normal: false,
             viewport: Viewport::default(),
@@ -100,7 +105,7 @@ impl TransformState {
         match mode {
             MatrixMode::ModelView => &self.modelview,
             MatrixMode::Projection => &self.projection,
-            MatrixMode::Texture => &self.texture,
+            MatrixMode::Texture => &self.textures[self.texture_unit],
         }
     }
 
@@ -108,7 +113,7 @@ impl TransformState {
         match self.mode {
             MatrixMode::ModelView => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
-            MatrixMode::Texture => &mut self.texture,
+            MatrixMode::Texture => &mut self.textures[self.texture_unit],
         }
     }
 
@@ -280,7 +285,8 @@ impl Default for Hints {
     }
 }
 
-/// Pixel storage modes that glReadPixels honours (table 6.20).
+/// Pixel storage modes (table 6.20): glReadPixels honours the first four pack ones; the
+/// texture commands all of them (`texture_unpack`, `texture_pack`).
 #[derive(Clone, Copy, Debug)]
 pub struct PixelStore {
     pub pack_alignment: i32,
@@ -291,6 +297,45 @@ pub struct PixelStore {
     pub unpack_row_length: i32,
     pub unpack_skip_rows: i32,
     pub unpack_skip_pixels: i32,
+    /// GL_{UN,}PACK_IMAGE_HEIGHT, _SKIP_IMAGES (1.2), _SWAP_BYTES, _LSB_FIRST.
+    pub pack_image_height: i32,
+    pub pack_skip_images: i32,
+    pub pack_swap_bytes: bool,
+    pub pack_lsb_first: bool,
+    pub unpack_image_height: i32,
+    pub unpack_skip_images: i32,
+    pub unpack_swap_bytes: bool,
+    pub unpack_lsb_first: bool,
+}
+
+impl PixelStore {
+    /// The GL_UNPACK_* modes as the texture unit reads client images.
+    pub fn texture_unpack(&self) -> crate::texture::pixels::PixelStorage {
+        crate::texture::pixels::PixelStorage {
+            alignment: self.unpack_alignment,
+            row_length: self.unpack_row_length,
+            skip_rows: self.unpack_skip_rows,
+            skip_pixels: self.unpack_skip_pixels,
+            image_height: self.unpack_image_height,
+            skip_images: self.unpack_skip_images,
+            swap_bytes: self.unpack_swap_bytes,
+            lsb_first: self.unpack_lsb_first,
+        }
+    }
+
+    /// The GL_PACK_* modes (glGetTexImage).
+    pub fn texture_pack(&self) -> crate::texture::pixels::PixelStorage {
+        crate::texture::pixels::PixelStorage {
+            alignment: self.pack_alignment,
+            row_length: self.pack_row_length,
+            skip_rows: self.pack_skip_rows,
+            skip_pixels: self.pack_skip_pixels,
+            image_height: self.pack_image_height,
+            skip_images: self.pack_skip_images,
+            swap_bytes: self.pack_swap_bytes,
+            lsb_first: self.pack_lsb_first,
+        }
+    }
 }
 
 impl Default for PixelStore {
@@ -304,6 +349,14 @@ impl Default for PixelStore {
             unpack_row_length: 0,
             unpack_skip_rows: 0,
             unpack_skip_pixels: 0,
+            pack_image_height: 0,
+            pack_skip_images: 0,
+            pack_swap_bytes: false,
+            pack_lsb_first: false,
+            unpack_image_height: 0,
+            unpack_skip_images: 0,
+            unpack_swap_bytes: false,
+            unpack_lsb_first: false,
         }
     }
 }

@@ -32,7 +32,27 @@ pub fn to_byte(c: f32) -> u8 {
     (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
 }
 
+/// What glGetTexLevelParameter reports of a level (also kept for proxy targets, which have
+/// no texels).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LevelInfo {
+    /// Sizes with the border (GL_TEXTURE_WIDTH/HEIGHT/DEPTH).
+    pub full: [usize; 3],
+    pub border: usize,
+    pub internal_format: i32,
+    pub base: BaseFormat,
+}
+
 impl TexImage {
+    pub fn info(&self) -> LevelInfo {
+        LevelInfo {
+            full: self.full,
+            border: self.border,
+            internal_format: self.internal_format,
+            base: self.base,
+        }
+    }
+
     /// An image from RGBA groups in [0, 1], `full` = sizes including the border of the
     /// dimensions that have one (`dims` of them: 1, 2 or 3).
     pub fn from_rgba(

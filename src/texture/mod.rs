@@ -35,6 +35,7 @@
 pub mod env;
 pub mod format;
 pub mod image;
+pub mod mipmap;
 pub mod object;
 pub mod params;
 pub mod pixels;

@@ -19,8 +19,6 @@ pub enum Target {
     CubeMap,
 }
 
-pub const TARGETS: [Target; 4] = [Target::Tex1D, Target::Tex2D, Target::Tex3D, Target::CubeMap];
-
 /// GL_MAX_TEXTURE_SIZE (1D, 2D, cube faces): 4096, as llvmpipe reports 8192 and the 1.x
 /// minimum is 64; at 4 bytes a texel a 4096² level is 64 MiB.
 pub const MAX_TEXTURE_SIZE: usize = 4096;
@@ -30,6 +28,8 @@ pub const MAX_3D_TEXTURE_SIZE: usize = 256;
 pub const MAX_LEVELS: usize = 13;
 
 impl Target {
+    pub const ALL: [Target; 4] = [Target::Tex1D, Target::Tex2D, Target::Tex3D, Target::CubeMap];
+
     pub fn from_gl(v: u32) -> GlResult<Target> {
         Ok(match v {
             GL_TEXTURE_1D => Target::Tex1D,
@@ -244,7 +244,7 @@ impl Default for TextureTable {
     fn default() -> Self {
         TextureTable {
             objects: HashMap::new(),
-            defaults: TARGETS.map(TextureObject::new),
+            defaults: Target::ALL.map(TextureObject::new),
             next_name: 1,
         }
     }

@@ -4,7 +4,8 @@
 use glam::Vec4;
 
 use super::env::TexEnv;
-use super::object::{Target, TextureObject, TextureTable, TARGETS};
+use super::image::LevelInfo;
+use super::object::{Target, TextureObject, TextureTable, MAX_LEVELS};
 use super::texgen::{default_coord_gens, CoordGen};
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
@@ -55,6 +56,8 @@ pub struct TextureState {
     /// The current texture coordinates of units 1 …: unit 0's are `CurrentAttribs::tex_coord`
     /// (where glTexCoord has always put them).
     pub current_coords_above_0: [Vec4; MAX_TEXTURE_UNITS - 1],
+    /// The levels of the proxy targets (sizes and format only), by `Target::index`.
+    pub proxies: [[Option<LevelInfo>; MAX_LEVELS]; 4],
 }
 
 impl Default for TextureState {
@@ -65,6 +68,7 @@ impl Default for TextureState {
             units: [TextureUnit::default(); MAX_TEXTURE_UNITS],
             objects: TextureTable::default(),
             current_coords_above_0: [Vec4::new(0.0, 0.0, 0.0, 1.0); MAX_TEXTURE_UNITS - 1],
+            proxies: [[None; MAX_LEVELS]; 4],
         }
     }
 }
@@ -139,9 +143,5 @@ impl TextureState {
     /// Names bound to each target of a unit, for glGet (GL_TEXTURE_BINDING_*).
     pub fn binding(&self, target: Target) -> u32 {
         self.active_unit().bound[target.index()]
-    }
-
-    pub fn targets() -> [Target; 4] {
-        TARGETS
     }
 }

@@ -704,6 +704,13 @@ proptest! {
         // tested with q = 1.
         let q = if coord.iter().any(|c| c.abs() > 1e5) { 1.0 } else { q };
         let coord = [coord[0], coord[1], coord[2], q];
+        if target == Target::CubeMap {
+            // At a face's edge (the minor coordinate within 1e-6 of the major one) f32 cannot
+            // tell the edge texel from the one beyond it: such directions are left out.
+            let m = coord[..3].iter().map(|c| (*c as f64).abs()).fold(0.0, f64::max);
+            let near_edge = coord[..3].iter().filter(|c| ((c.abs() as f64) - m).abs() <= 1e-6 * m).count() > 1;
+            prop_assume!(!near_edge || m == 0.0);
+        }
         let got = t.sample(coord, lambda, unit_bias);
         let want = reference::sample(&t, coord.map(|c| c as f64), lambda as f64, unit_bias as f64);
         for k in 0..4 {
