@@ -652,6 +652,13 @@ fn env_and_texgen_state() {
     let mut back = [0f32; 4];
     unsafe { glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, back.as_mut_ptr()) };
     assert_eq!(back, [0.25, 0.5, 1.0, 0.0], "clamped at specification");
+    let mut ints = [0i32; 4];
+    unsafe { glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, ints.as_mut_ptr()) };
+    assert_eq!(
+        ints[2],
+        i32::MAX,
+        "colours map onto the whole integer range"
+    );
     glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB as i32);
     assert_eq!(env_int(GL_COMBINE_RGB) as u32, GL_DOT3_RGB);
     glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_DOT3_RGB as i32);
@@ -867,4 +874,107 @@ fn generate_mipmap_fills_the_chain() {
         )
     };
     assert_eq!(out, [100; 4], "the average of the whole image");
+}
+
+#[test]
+fn glu_mipmaps_and_scale_image() {
+    let _o = Offscreen::new(8, 8);
+    // 3 × 2 → scaled to 4 × 2 (Mesa's nearest power of two), then 2 × 1, 1 × 1.
+    let px = [200u8; 3 * 2 * 3];
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    let r = unsafe {
+        gluBuild2DMipmaps(
+            GL_TEXTURE_2D,
+            GL_RGB as i32,
+            3,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            px.as_ptr().cast(),
+        )
+    };
+    assert_eq!(r, 0);
+    assert_eq!(error(), GL_NO_ERROR);
+    assert_eq!(
+        integer(GL_UNPACK_ALIGNMENT),
+        1,
+        "the unpack state is restored"
+    );
+    assert_eq!(level_int(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 4);
+    assert_eq!(level_int(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH), 2);
+    assert_eq!(level_int(GL_TEXTURE_2D, 1, GL_TEXTURE_HEIGHT), 1);
+    assert_eq!(level_int(GL_TEXTURE_2D, 2, GL_TEXTURE_WIDTH), 1);
+    assert_eq!(level_int(GL_TEXTURE_2D, 3, GL_TEXTURE_WIDTH), 0);
+    assert_eq!(
+        level_int(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT) as u32,
+        GL_RGB
+    );
+    let mut out = [0u8; 3];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(out, [200; 3]);
+    let bad = unsafe {
+        gluBuild2DMipmaps(
+            GL_TEXTURE_2D,
+            3,
+            0,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            px.as_ptr().cast(),
+        )
+    };
+    assert_eq!(bad as u32, GLU_INVALID_VALUE);
+    let bad = unsafe {
+        gluBuild2DMipmaps(
+            GL_TEXTURE_2D,
+            3,
+            2,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_SHORT_4_4_4_4,
+            px.as_ptr().cast(),
+        )
+    };
+    assert_eq!(bad as u32, GLU_INVALID_OPERATION);
+    let r = unsafe {
+        gluBuild1DMipmaps(
+            GL_TEXTURE_1D,
+            GL_LUMINANCE as i32,
+            5,
+            GL_LUMINANCE,
+            GL_UNSIGNED_BYTE,
+            px.as_ptr().cast(),
+        )
+    };
+    assert_eq!(r, 0);
+    assert_eq!(level_int(GL_TEXTURE_1D, 0, GL_TEXTURE_WIDTH), 4);
+    assert_eq!(level_int(GL_TEXTURE_1D, 2, GL_TEXTURE_WIDTH), 1);
+    // gluScaleImage: 2 × 1 luminance → 4 × 1 replicates each pixel twice.
+    let src = [10u8, 250];
+    let mut dst = [0u8; 4];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    let r = unsafe {
+        gluScaleImage(
+            GL_LUMINANCE,
+            2,
+            1,
+            GL_UNSIGNED_BYTE,
+            src.as_ptr().cast(),
+            4,
+            1,
+            GL_UNSIGNED_BYTE,
+            dst.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(r, 0);
+    assert_eq!(dst, [10, 10, 250, 250]);
+    assert_eq!(error(), GL_NO_ERROR);
 }

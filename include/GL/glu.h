@@ -107,6 +107,11 @@ GLAPI GLint APIENTRY gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ, 
 /* A static description of a GL or GLU error code; NULL for unknown codes. */
 GLAPI const GLubyte *APIENTRY gluErrorString(GLenum error);
 
+/* ---- Mipmaps and image scaling ------------------------------------------ */
+GLAPI GLint APIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type, const void *data);
+GLAPI GLint APIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *data);
+GLAPI GLint APIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void *dataIn, GLsizei wOut, GLsizei hOut, GLenum typeOut, GLvoid *dataOut);
+
 /* GLU_VERSION: "1.3"; GLU_EXTENSIONS: "" (none).  NULL for other names. */
 GLAPI const GLubyte *APIENTRY gluGetString(GLenum name);
 

@@ -145,9 +145,12 @@ pub fn check_region(
     })
 }
 
-/// A query answer of (values, whether they are enums) as a GetValue.
+/// A query answer of (values, whether they are enums) as a GetValue. Colours (the border
+/// and environment colours) are normalized: glGet*iv maps [0, 1] onto the integer range.
 fn values(v: (Vec<f64>, bool)) -> GetValue {
-    if v.1 {
+    if v.0.len() == 4 {
+        GetValue::Normalized(v.0)
+    } else if v.1 {
         GetValue::Enums(v.0.iter().map(|&x| x as u32).collect())
     } else {
         GetValue::Floats(v.0)

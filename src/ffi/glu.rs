@@ -378,3 +378,237 @@ pub unsafe extern "C" fn gluPartialDisk(
         })
     }
 }
+
+// ---- Mipmaps and image scaling -------------------------------------------------------
+
+use crate::gl::{
+    GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE, GL_FLOAT, GL_RGBA,
+    GL_UNPACK_ALIGNMENT, GL_UNPACK_LSB_FIRST, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS,
+    GL_UNPACK_SKIP_ROWS, GL_UNPACK_SWAP_BYTES,
+};
+use crate::texture::pixels::{
+    unpack_image, write_rgba, ImageLayout, PixelFormat, PixelSource, PixelType,
+};
+
+/// A GLU error code for a bad format/type pair (Mesa GLU's order: enum, then operation).
+fn glu_pixel_source(format: GLenum, ty: GLenum) -> Result<PixelSource, GLint> {
+    let f = PixelFormat::from_gl(format).map_err(|_| GLU_INVALID_ENUM as GLint)?;
+    let t = PixelType::from_gl(ty).map_err(|_| GLU_INVALID_ENUM as GLint)?;
+    PixelSource::new(f, t).map_err(|_| GLU_INVALID_OPERATION as GLint)
+}
+
+/// Reads a client image through the current unpack state (None without a context).
+///
+/// # Safety
+/// `data` holds the image the unpack state describes.
+unsafe fn glu_read(
+    w: usize,
+    h: usize,
+    src: PixelSource,
+    data: *const GLvoid,
+) -> Option<Vec<[f32; 4]>> {
+    if data.is_null() {
+        return None;
+    }
+    super::entry::with_context("gluBuildMipmaps", |ctx| {
+        let st = ctx.pixel_store.texture_unpack();
+        let layout = ImageLayout::new(w, h, 1, src, &st);
+        // SAFETY: the caller's buffer holds the image its unpack state describes.
+        let bytes = unsafe { std::slice::from_raw_parts(data as *const u8, layout.total) };
+        unpack_image(bytes, w, h, 1, src, &st).ok()
+    })
+}
+
+/// gluBuild1DMipmaps / gluBuild2DMipmaps (`h` = 1 and 1D for the first).
+#[allow(clippy::too_many_arguments)]
+unsafe fn build_mipmaps(
+    one_d: bool,
+    target: GLenum,
+    internal_format: GLint,
+    w: GLsizei,
+    h: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    data: *const GLvoid,
+) -> GLint {
+    if w < 1 || h < 1 {
+        return GLU_INVALID_VALUE as GLint;
+    }
+    let src = match glu_pixel_source(format, ty) {
+        Ok(s) => s,
+        Err(e) => return e,
+    };
+    let (w, h) = (w as usize, h as usize);
+    // SAFETY: as the C API states.
+    let Some(rgba) = (unsafe { glu_read(w, h, src, data) }) else {
+        return 0;
+    };
+    let max = crate::texture::object::MAX_TEXTURE_SIZE;
+    let (mut lw, mut lh) = (
+        glu::mipmap::nearest_power(w).min(max),
+        glu::mipmap::nearest_power(h).min(max),
+    );
+    let mut img = if (lw, lh) == (w, h) {
+        rgba
+    } else {
+        glu::mipmap::scale_rgba(&rgba, w, h, lw, lh)
+    };
+    // Mesa's GLU sets its own unpack state around its glTexImage calls, then restores it.
+    let saved: Vec<(GLenum, GLint)> = [
+        GL_UNPACK_ALIGNMENT,
+        GL_UNPACK_ROW_LENGTH,
+        GL_UNPACK_SKIP_ROWS,
+        GL_UNPACK_SKIP_PIXELS,
+        GL_UNPACK_SWAP_BYTES,
+        GL_UNPACK_LSB_FIRST,
+    ]
+    .iter()
+    .map(|&p| {
+        let mut v = 0;
+        // SAFETY: one integer.
+        unsafe { super::glGetIntegerv(p, &mut v) };
+        (p, v)
+    })
+    .collect();
+    for &(p, _) in &saved {
+        super::glPixelStorei(p, if p == GL_UNPACK_ALIGNMENT { 1 } else { 0 });
+    }
+    let mut level = 0;
+    loop {
+        // SAFETY: `img` holds lw × lh RGBA floats.
+        unsafe {
+            if one_d {
+                super::glTexImage1D(
+                    target,
+                    level,
+                    internal_format,
+                    lw as GLsizei,
+                    0,
+                    GL_RGBA,
+                    GL_FLOAT,
+                    img.as_ptr().cast(),
+                );
+            } else {
+                super::glTexImage2D(
+                    target,
+                    level,
+                    internal_format,
+                    lw as GLsizei,
+                    lh as GLsizei,
+                    0,
+                    GL_RGBA,
+                    GL_FLOAT,
+                    img.as_ptr().cast(),
+                );
+            }
+        }
+        if lw == 1 && lh == 1 {
+            break;
+        }
+        let (next, size) = crate::texture::mipmap::box_halve(&img, [lw, lh, 1]);
+        img = next;
+        (lw, lh) = (size[0], size[1]);
+        level += 1;
+    }
+    for (p, v) in saved {
+        super::glPixelStorei(p, v);
+    }
+    0
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild1DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    data: *const GLvoid,
+) -> GLint {
+    guarded(
+        "gluBuild1DMipmaps",
+        GLU_INVALID_OPERATION as GLint,
+        || unsafe { build_mipmaps(true, target, internal_format, width, 1, format, ty, data) },
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild2DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    data: *const GLvoid,
+) -> GLint {
+    guarded(
+        "gluBuild2DMipmaps",
+        GLU_INVALID_OPERATION as GLint,
+        || unsafe {
+            build_mipmaps(
+                false,
+                target,
+                internal_format,
+                width,
+                height,
+                format,
+                ty,
+                data,
+            )
+        },
+    )
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluScaleImage(
+    format: GLenum,
+    w_in: GLint,
+    h_in: GLint,
+    type_in: GLenum,
+    data_in: *const GLvoid,
+    w_out: GLint,
+    h_out: GLint,
+    type_out: GLenum,
+    data_out: *mut GLvoid,
+) -> GLint {
+    guarded("gluScaleImage", GLU_INVALID_OPERATION as GLint, || {
+        if w_in < 0 || h_in < 0 || w_out < 0 || h_out < 0 {
+            return GLU_INVALID_VALUE as GLint;
+        }
+        let (src, dst) = match (
+            glu_pixel_source(format, type_in),
+            glu_pixel_source(format, type_out),
+        ) {
+            (Ok(s), Ok(d)) => (s, d),
+            (Err(e), _) | (_, Err(e)) => return e,
+        };
+        if w_in == 0 || h_in == 0 || w_out == 0 || h_out == 0 || data_out.is_null() {
+            return 0;
+        }
+        let (wi, hi, wo, ho) = (w_in as usize, h_in as usize, w_out as usize, h_out as usize);
+        // SAFETY: as the C API states.
+        let Some(rgba) = (unsafe { glu_read(wi, hi, src, data_in) }) else {
+            return 0;
+        };
+        let scaled = glu::mipmap::scale_rgba(&rgba, wi, hi, wo, ho);
+        super::entry::with_context("gluScaleImage", |ctx| {
+            let st = ctx.pixel_store.texture_pack();
+            let layout = ImageLayout::new(wo, ho, 1, dst, &st);
+            // SAFETY: the caller's buffer holds the image its pack state describes.
+            let out = unsafe { std::slice::from_raw_parts_mut(data_out as *mut u8, layout.total) };
+            for y in 0..ho {
+                for x in 0..wo {
+                    write_rgba(
+                        scaled[y * wo + x],
+                        &mut out[layout.offset(x, y, 0)..],
+                        dst,
+                        st.swap_bytes,
+                    );
+                }
+            }
+        });
+        0
+    })
+}

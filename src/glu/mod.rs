@@ -16,12 +16,14 @@
 //! cylinder   gluCylinder
 //! disk       gluDisk, gluPartialDisk
 //! strings    gluErrorString, gluGetString
+//! mipmap     gluScaleImage, gluBuild1DMipmaps, gluBuild2DMipmaps (box filters)
 //! ```
 
 pub mod cylinder;
 pub mod disk;
 pub mod emit;
 pub mod matrix;
+pub mod mipmap;
 pub mod project;
 pub mod quadric;
 pub mod sphere;
