@@ -638,6 +638,13 @@ fn multitexture_selectors_and_per_unit_state() {
         &floats(GL_CURRENT_TEXTURE_COORDS)[..4],
         &[1.0, 2.0, 3.0, 4.0]
     );
+    // GL_CURRENT_BIT keeps every unit's coordinates.
+    glActiveTexture(GL_TEXTURE1);
+    glPushAttrib(GL_CURRENT_BIT);
+    glMultiTexCoord2f(GL_TEXTURE1, 9.0, 9.0);
+    glPopAttrib();
+    assert_eq!(&floats(GL_CURRENT_TEXTURE_COORDS)[..2], &[0.25, 0.5]);
+    glActiveTexture(GL_TEXTURE0);
     glClientActiveTextureARB(GL_TEXTURE3_ARB);
     assert_eq!(integer(GL_CLIENT_ACTIVE_TEXTURE) as u32, GL_TEXTURE3);
     glMultiTexCoord1i(GL_TEXTURE0 + 9, 1);

@@ -105,7 +105,8 @@ enum Saved {
     Misc(u32, Box<crate::state::misc::MiscState>),
     /// GL_CURRENT_BIT: the current colour, secondary colour, normal, texture coordinates,
     /// index and edge flag.
-    Current(CurrentAttribs),
+    /// With the texture coordinates of units 1 … (unit 0's are in `CurrentAttribs`).
+    Current(CurrentAttribs, [glam::Vec4; MAX_TEXTURE_UNITS - 1]),
     /// GL_POINT_BIT: point size and GL_POINT_SMOOTH.
     Point(RasterState),
     /// GL_LINE_BIT: line width and GL_LINE_SMOOTH.
@@ -201,7 +202,8 @@ impl Context {
         let on = |bit: u32| mask & bit != 0;
         let mut entry = Vec::new();
         if on(GL_CURRENT_BIT) {
-            entry.push(Saved::Current(self.current));
+            let units = self.texture.current_coords_above_0;
+            entry.push(Saved::Current(self.current, units));
         }
         if on(GL_POINT_BIT) {
             entry.push(Saved::Point(self.raster));
@@ -293,7 +295,10 @@ impl Context {
 
     fn restore(&mut self, saved: Saved) {
         match saved {
-            Saved::Current(c) => self.current = c,
+            Saved::Current(c, units) => {
+                self.current = c;
+                self.texture.current_coords_above_0 = units;
+            }
             Saved::Point(s) => {
                 let r = &mut self.raster;
                 r.point_size = s.point_size;
