@@ -668,23 +668,29 @@ fn tex_gen_mode(name: &'static str, coord: GLenum, pname: GLenum, v: f64) {
 }
 
 /// glTexGen*v: the mode, or a plane of four values.
-fn tex_gen_vector(
+///
+/// # Safety
+/// `params` is NULL or holds one value (GL_TEXTURE_GEN_MODE) or four (a plane).
+unsafe fn tex_gen_vector<T: Copy + Into<f64>>(
     name: &'static str,
     coord: GLenum,
     pname: GLenum,
-    v: Option<[f64; 4]>,
-    first: Option<f64>,
+    params: *const T,
 ) {
     if pname == GL_TEXTURE_GEN_MODE {
-        match first {
-            Some(m) => tex_gen_mode(name, coord, pname, m),
+        // SAFETY: one value.
+        match unsafe { read_array::<T, 1>(params) } {
+            Some([m]) => tex_gen_mode(name, coord, pname, m.into()),
             None => gl_command(name, Inside::Forbidden, |_| Err(null_pointer("params"))),
         }
         return;
     }
+    // SAFETY: a plane is four values.
+    let plane =
+        unsafe { read_array::<T, 4>(params) }.map(|p| Vec4::from_array(p.map(|x| x.into() as f32)));
     gl_record(name, Inside::Forbidden, move |ctx| {
-        let p = v.ok_or_else(|| null_pointer("params"))?;
-        ctx.tex_gen_plane(coord, pname, Vec4::from_array(p.map(|x| x as f32)))
+        let p = plane.ok_or_else(|| null_pointer("params"))?;
+        ctx.tex_gen_plane(coord, pname, p)
     });
 }
 
@@ -705,41 +711,17 @@ pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
-    let plane = (pname != GL_TEXTURE_GEN_MODE)
-        .then(|| unsafe { read_array::<GLint, 4>(params) })
-        .flatten();
-    let first = unsafe { read_array::<GLint, 1>(params) };
-    tex_gen_vector(
-        "glTexGeniv",
-        coord,
-        pname,
-        plane.map(|p| p.map(|x| x as f64)),
-        first.map(|[x]| x as f64),
-    );
+    unsafe { tex_gen_vector("glTexGeniv", coord, pname, params) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
-    let plane = (pname != GL_TEXTURE_GEN_MODE)
-        .then(|| unsafe { read_array::<GLfloat, 4>(params) })
-        .flatten();
-    let first = unsafe { read_array::<GLfloat, 1>(params) };
-    tex_gen_vector(
-        "glTexGenfv",
-        coord,
-        pname,
-        plane.map(|p| p.map(|x| x as f64)),
-        first.map(|[x]| x as f64),
-    );
+    unsafe { tex_gen_vector("glTexGenfv", coord, pname, params) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
-    let plane = (pname != GL_TEXTURE_GEN_MODE)
-        .then(|| unsafe { read_array::<GLdouble, 4>(params) })
-        .flatten();
-    let first = unsafe { read_array::<GLdouble, 1>(params) };
-    tex_gen_vector("glTexGendv", coord, pname, plane, first.map(|[x]| x));
+    unsafe { tex_gen_vector("glTexGendv", coord, pname, params) }
 }
 
 #[no_mangle]
