@@ -15,7 +15,7 @@ use crate::state::get::GetValue;
 use crate::texture::env::EnvParam;
 use crate::texture::format::BaseFormat;
 use crate::texture::image::{LevelInfo, TexImage};
-use crate::texture::object::{ImageTarget, Target, MAX_LEVELS};
+use crate::texture::object::{ImageTarget, Target};
 use crate::texture::params::{TexParam, MAX_LOD_BIAS};
 use crate::texture::pixels::{write_rgba, ImageLayout, PixelSource};
 use crate::texture::state::{unit_index, MAX_TEXTURE_UNITS};
@@ -314,16 +314,9 @@ impl Context {
     /// glTexParameter on the active unit's binding of `target`.
     pub fn tex_parameter(&mut self, target: u32, p: TexParam) -> GlResult {
         let target = Target::from_gl(target)?;
-        let obj = self.texture.bound_object_mut(target);
-        obj.params.set(p);
-        if matches!(p, TexParam::GenerateMipmap(true)) {
-            let b = obj.params.base_level;
-            if (0..MAX_LEVELS as i32).contains(&b) {
-                for face in 0..target.faces() {
-                    crate::texture::mipmap::generate(obj, face, b as usize);
-                }
-            }
-        }
+        // Setting GENERATE_MIPMAP generates nothing: levels follow the next change of the
+        // base level (section 3.8.8 of 1.4).
+        self.texture.bound_object_mut(target).params.set(p);
         Ok(())
     }
 
