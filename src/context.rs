@@ -32,8 +32,6 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     /// Inside glBegin/glEnd: the mode and progress.
     pub immediate: Option<Immediate>,
-    /// Texture units, objects and environments (section 3.8).
-    pub texture: crate::texture::TextureState,
     /// The drawing machinery: recording, recorded draws, the raster queue (no GL state).
     pub draw: DrawPath,
     /// Whether the viewport has been set by the first OSMesaMakeCurrent (GL sets it then).
@@ -44,6 +42,8 @@ pub struct Context {
     pub lists: DisplayLists,
     /// glPushAttrib / glPushClientAttrib stacks.
     pub attrib: AttribStacks,
+    /// Texture units, texture objects, environments and coordinate generation.
+    pub texture: crate::texture::TextureState,
     /// Raster position, user clip planes, stipples, other buffers' clear values, read buffer.
     pub misc: crate::state::misc::MiscState,
     /// `SOFTGL_EXPLAIN` (`softgl run --explain`): what wrote the pixel it names. None otherwise.
@@ -70,12 +70,12 @@ impl Context {
             quality: Quality::from_env().unwrap_or_default(),
             framebuffer: Framebuffer::default(),
             immediate: None,
-            texture: Default::default(),
             draw: DrawPath::default(),
             viewport_initialized: false,
             arrays: ClientArrays::default(),
             lists: DisplayLists::default(),
             attrib: AttribStacks::default(),
+            texture: Default::default(),
             misc: Default::default(),
             explain: crate::explain::Explainer::from_env(),
         }

@@ -91,14 +91,7 @@ impl Context {
 
     /// The current texture coordinates of every unit.
     pub fn current_tex_coords(&self) -> TexCoords {
-        let above = &self.texture.current_coords_above_0;
-        std::array::from_fn(|u| {
-            if u == 0 {
-                self.current.tex_coord
-            } else {
-                above[u - 1]
-            }
-        })
+        std::array::from_fn(|u| self.current_tex_coord(u))
     }
 
     /// The state snapshot a draw now takes (the last one again while nothing changed).

@@ -88,13 +88,7 @@ impl DrawSnapshot {
             texture: s
                 .texture
                 .any_enabled()
-                .then(|| {
-                    let m = *t.texture.top();
-                    DrawTexture::new(
-                        s.texture,
-                        std::array::from_fn(|u| if u == 0 { m } else { DMat4::IDENTITY }),
-                    )
-                })
+                .then(|| DrawTexture::new(s.texture, std::array::from_fn(|u| *t.textures[u].top())))
                 .flatten(),
             modelview: *t.modelview(),
             projection: *t.projection.top(),
