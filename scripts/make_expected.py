@@ -117,7 +117,7 @@ def write_png(path, w, h, rgb):
 
 def render(name, source, compiler, driver, workdir, out_dir):
     exe = os.path.join(workdir, name)
-    cmd = [compiler, "-O1", "-Wall", "-I/usr/include", source, "-o", exe, "-lOSMesa", "-lm"]
+    cmd = [compiler, "-O1", "-Wall", "-I/usr/include", source, "-o", exe, "-lOSMesa", "-lGLU", "-lm"]
     built = subprocess.run(cmd, capture_output=True, text=True)
     if built.returncode != 0:
         fail("%s: compiling failed:\n  %s\n%s%s" % (name, " ".join(cmd), built.stdout, built.stderr))

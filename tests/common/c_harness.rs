@@ -239,13 +239,14 @@ pub fn compile(h: &Harness, source: &Path, exe: &Path, against: Against) -> Resu
             cmd.arg(source).arg("-o").arg(exe);
             cmd.arg("-L").arg(lib);
             cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
-            cmd.args(["-lOSMesa", "-lGL", "-lm"]);
+            cmd.args(["-lOSMesa", "-lGLU", "-lGL", "-lm"]);
         }
         Against::Mesa => {
             require_mesa()?;
             cmd.arg("-I/usr/include");
             cmd.arg(source).arg("-o").arg(exe);
-            cmd.args(["-lOSMesa", "-lm"]);
+            // GLU too: the texturing programs use gluPerspective, gluBuild2DMipmaps, quadrics.
+            cmd.args(["-lOSMesa", "-lGLU", "-lm"]);
         }
     }
     let line = format!("{cmd:?}");
