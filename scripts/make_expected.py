@@ -61,6 +61,8 @@ def check_tools():
             fail("the compiler '%s' is not installed: %s" % (tool, hint))
     if not os.path.exists("/usr/include/GL/osmesa.h"):
         fail("Mesa's /usr/include/GL/osmesa.h is missing: " + INSTALL_HINT)
+    if not os.path.exists("/usr/include/GL/glu.h"):
+        fail("Mesa's /usr/include/GL/glu.h is missing: apt-get install libglu1-mesa-dev")
     lib = subprocess.run(["cc", "-print-file-name=libOSMesa.so"],
                          capture_output=True, text=True).stdout.strip()
     if not os.path.isabs(lib) or not os.path.exists(lib):

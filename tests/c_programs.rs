@@ -33,7 +33,13 @@ use std::path::{Path, PathBuf};
 ///   attenuation) done in another order than llvmpipe's compiled shader, and the error
 ///   is then interpolated and rounded again: two levels, and the same 1% for edges and
 ///   for vertices that fall right on a spot cone's edge.
-const TOLERANCES: &[(&str, u8, f64)] = &[("light_", 2, 0.99), ("", 1, 0.99)];
+/// * Texturing scenes (`tex_*`): llvmpipe filters with fixed-point weights (8 bits of
+///   sub-texel position) and an approximate, per-2x2-quad level of detail, while a
+///   spec-exact implementation interpolates in float with the exact lambda: GL_LINEAR
+///   and mipmap blends differ by a level or two, and pixels where the chosen texel or
+///   mip level flips (NEAREST edges, level seams) differ fully. Two levels and 99% is
+///   a starting point, to be measured once softgl textures and adjusted per program.
+const TOLERANCES: &[(&str, u8, f64)] = &[("light_", 2, 0.99), ("tex_", 2, 0.99), ("", 1, 0.99)];
 
 fn tolerance(name: &str) -> (u8, f64) {
     let (_, tol, share) = TOLERANCES
@@ -99,6 +105,14 @@ c_program_tests! {
     attrib_lighting_block => "attrib_lighting_block.c",
     misc_rect_clip_blend => "misc_rect_clip_blend.c",
     fog_modes => "fog_modes.c",
+    tex_checker => "tex_checker.c",
+    tex_mipmap_plane => "tex_mipmap_plane.c",
+    tex_objects_env => "tex_objects_env.c",
+    tex_texgen => "tex_texgen.c",
+    tex_lit_quadrics => "tex_lit_quadrics.c",
+    tex_copy_framebuffer => "tex_copy_framebuffer.c",
+    tex_multitexture => "tex_multitexture.c",
+    tex_arrays => "tex_arrays.c",
 }
 
 fn stem(file: &str) -> &str {

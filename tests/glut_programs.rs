@@ -197,6 +197,7 @@ glut_program_tests! {
     glut_wire_shapes,
     glut_timer,
     glut_text,
+    glut_tex_teapot,
 }
 
 #[test]

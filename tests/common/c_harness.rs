@@ -20,7 +20,7 @@ use std::time::{Duration, Instant};
 pub const AGAINST_MESA_VAR: &str = "SOFTGL_TEST_AGAINST_MESA";
 
 pub const MESA_HINT: &str =
-    "install Mesa's OSMesa development files: apt-get install libosmesa6-dev";
+    "install Mesa's OSMesa and GLU development files: apt-get install libosmesa6-dev libglu1-mesa-dev";
 
 /// How long one test program may run (a debug build of softgl is slow, but not this slow).
 const RUN_TIMEOUT: Duration = Duration::from_secs(180);
