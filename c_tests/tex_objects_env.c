@@ -190,8 +190,12 @@ static void env(GLenum mode)
 
 static void display(void)
 {
-    static const GLfloat rgbw[4][4] = {
-        {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
+    /* Red, green, cyan, magenta: the colour at each corner is affine in x and y
+     * (c2 = c1 + c3 - c0), so the quad looks the same whichever diagonal splits it
+     * into triangles (the split is the implementation's choice). */
+    static const GLfloat rgcm[4][4] = {
+        {0.9f, 0.1f, 0.1f, 1}, {0.1f, 0.9f, 0.1f, 1}, {0.1f, 0.9f, 0.9f, 1},
+        {0.9f, 0.1f, 0.9f, 1}};
     static const GLfloat blue_magenta[4][4] = {
         {0.1f, 0.1f, 0.8f, 1}, {0.7f, 0.1f, 0.7f, 1}, {0.7f, 0.1f, 0.7f, 1},
         {0.1f, 0.1f, 0.8f, 1}};
@@ -204,7 +208,7 @@ static void display(void)
 
     glBindTexture(GL_TEXTURE_2D, tex[DISC]);
     env(GL_DECAL);
-    cell_quad(0, 0, 0, 0, 1, 1, rgbw);
+    cell_quad(0, 0, 0, 0, 1, 1, rgcm);
 
     stripes(1, 0);
     env(GL_MODULATE);
@@ -252,7 +256,7 @@ static void display(void)
 
     glBindTexture(GL_TEXTURE_2D, tex[XOR]);
     glDeleteTextures(1, &tex[XOR]); /* bound: GL_TEXTURE_2D reverts to texture 0 */
-    cell_quad(3, 2, 0, 0, 1, 1, rgbw);
+    cell_quad(3, 2, 0, 0, 1, 1, rgcm);
 
     glDeleteTextures(2, unused_names);
 }
