@@ -61,6 +61,8 @@ def check_tools():
             fail("the compiler '%s' is not installed: %s" % (tool, hint))
     if not os.path.exists("/usr/include/GL/osmesa.h"):
         fail("Mesa's /usr/include/GL/osmesa.h is missing: " + INSTALL_HINT)
+    if not os.path.exists("/usr/include/GL/glu.h"):
+        fail("Mesa's /usr/include/GL/glu.h is missing: apt-get install libglu1-mesa-dev")
     lib = subprocess.run(["cc", "-print-file-name=libOSMesa.so"],
                          capture_output=True, text=True).stdout.strip()
     if not os.path.isabs(lib) or not os.path.exists(lib):
@@ -117,7 +119,7 @@ def write_png(path, w, h, rgb):
 
 def render(name, source, compiler, driver, workdir, out_dir):
     exe = os.path.join(workdir, name)
-    cmd = [compiler, "-O1", "-Wall", "-I/usr/include", source, "-o", exe, "-lOSMesa", "-lm"]
+    cmd = [compiler, "-O1", "-Wall", "-I/usr/include", source, "-o", exe, "-lOSMesa", "-lGLU", "-lm"]
     built = subprocess.run(cmd, capture_output=True, text=True)
     if built.returncode != 0:
         fail("%s: compiling failed:\n  %s\n%s%s" % (name, " ".join(cmd), built.stdout, built.stderr))

@@ -20,7 +20,7 @@ use std::time::{Duration, Instant};
 pub const AGAINST_MESA_VAR: &str = "SOFTGL_TEST_AGAINST_MESA";
 
 pub const MESA_HINT: &str =
-    "install Mesa's OSMesa development files: apt-get install libosmesa6-dev";
+    "install Mesa's OSMesa and GLU development files: apt-get install libosmesa6-dev libglu1-mesa-dev";
 
 /// How long one test program may run (a debug build of softgl is slow, but not this slow).
 const RUN_TIMEOUT: Duration = Duration::from_secs(180);
@@ -239,13 +239,14 @@ pub fn compile(h: &Harness, source: &Path, exe: &Path, against: Against) -> Resu
             cmd.arg(source).arg("-o").arg(exe);
             cmd.arg("-L").arg(lib);
             cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
-            cmd.args(["-lOSMesa", "-lGL", "-lm"]);
+            cmd.args(["-lOSMesa", "-lGLU", "-lGL", "-lm"]);
         }
         Against::Mesa => {
             require_mesa()?;
             cmd.arg("-I/usr/include");
             cmd.arg(source).arg("-o").arg(exe);
-            cmd.args(["-lOSMesa", "-lm"]);
+            // GLU too: the texturing programs use gluPerspective, gluBuild2DMipmaps, quadrics.
+            cmd.args(["-lOSMesa", "-lGLU", "-lm"]);
         }
     }
     let line = format!("{cmd:?}");
