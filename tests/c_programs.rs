@@ -37,9 +37,20 @@ use std::path::{Path, PathBuf};
 ///   sub-texel position) and an approximate, per-2x2-quad level of detail, while a
 ///   spec-exact implementation interpolates in float with the exact lambda: GL_LINEAR
 ///   and mipmap blends differ by a level or two, and pixels where the chosen texel or
-///   mip level flips (NEAREST edges, level seams) differ fully. Two levels and 99% is
-///   a starting point, to be measured once softgl textures and adjusted per program.
-const TOLERANCES: &[(&str, u8, f64)] = &[("light_", 2, 0.99), ("tex_", 2, 0.99), ("", 1, 0.99)];
+///   mip level flips (NEAREST edges, level seams) differ fully. Measured: every `tex_`
+///   program but one has ≥ 99.97% of its pixels within 2 levels of llvmpipe.
+/// * `tex_mipmap_plane` shows the level of detail itself (strips of distinctly coloured
+///   levels and their blends): 87.5% of its pixels are within 2 levels of llvmpipe, the
+///   rest on band edges one or two rows apart, alternating by row pairs where llvmpipe
+///   takes one λ per 2×2 quad (llvmpipe and softpipe differ on 19% of it themselves).
+///   softgl's λ is the spec's exact ρ: tests/texture_lod.rs checks the level of every
+///   pixel against an f64 transcription of section 3.8.8 instead.
+const TOLERANCES: &[(&str, u8, f64)] = &[
+    ("light_", 2, 0.99),
+    ("tex_mipmap_plane", 2, 0.85),
+    ("tex_", 2, 0.99),
+    ("", 1, 0.99),
+];
 
 fn tolerance(name: &str) -> (u8, f64) {
     let (_, tol, share) = TOLERANCES

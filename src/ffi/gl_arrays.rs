@@ -188,8 +188,8 @@ unsafe fn view<'a>(a: &ArrayState, first: usize, last: usize) -> GlResult<Option
     Ok(Some(ArrayView::new(bytes, first, a)))
 }
 
-/// The enabled arrays as views of elements `first..=last`. `all`: texture coordinates and
-/// colour indices too (glArrayElement sets them; a draw has no use for them).
+/// The enabled arrays as views of elements `first..=last`. `all`: colour indices too
+/// (glArrayElement sets them; a draw has no use for them).
 ///
 /// # Safety
 /// As for `view`.
@@ -206,11 +206,7 @@ unsafe fn sources<'a>(
             normal: view(&arrays.normal, first, last)?,
             color: view(&arrays.color, first, last)?,
             edge: view(&arrays.edge_flag, first, last)?,
-            tex_coord: if all {
-                view(&arrays.tex_coord, first, last)?
-            } else {
-                None
-            },
+            tex_coord: view(&arrays.tex_coord, first, last)?,
             index: if all {
                 view(&arrays.index, first, last)?
             } else {
