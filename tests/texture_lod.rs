@@ -85,34 +85,32 @@ fn spec_level(px: i32, py: i32, margin: f64) -> Option<usize> {
 #[test]
 fn every_pixel_takes_the_level_of_the_specs_lambda() {
     let c = Offscreen::new(SIZE, SIZE);
-    unsafe {
-        glMatrixMode(GL_PROJECTION);
-        glLoadIdentity();
-        glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 100.0);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        upload_chain();
-        glTexParameteri(
-            GL_TEXTURE_2D,
-            GL_TEXTURE_MIN_FILTER,
-            GL_NEAREST_MIPMAP_NEAREST as i32,
-        );
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
-        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
-        glEnable(GL_TEXTURE_2D);
-        glBegin(GL_QUADS);
-        for (x, z) in [
-            (-20.0f32, -1.5f32),
-            (20.0, -1.5),
-            (20.0, -60.0),
-            (-20.0, -60.0),
-        ] {
-            glTexCoord2f(x * SCALE as f32, z * SCALE as f32);
-            glVertex3f(x, -1.0, z);
-        }
-        glEnd();
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 100.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    upload_chain();
+    glTexParameteri(
+        GL_TEXTURE_2D,
+        GL_TEXTURE_MIN_FILTER,
+        GL_NEAREST_MIPMAP_NEAREST as i32,
+    );
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_QUADS);
+    for (x, z) in [
+        (-20.0f32, -1.5f32),
+        (20.0, -1.5),
+        (20.0, -60.0),
+        (-20.0, -60.0),
+    ] {
+        glTexCoord2f(x * SCALE as f32, z * SCALE as f32);
+        glVertex3f(x, -1.0, z);
     }
+    glEnd();
     assert_eq!(error(), GL_NO_ERROR);
     let (mut checked, mut wrong, mut seen) = (0, Vec::new(), [0usize; LEVELS]);
     for py in 0..SIZE {
