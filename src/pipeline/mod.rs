@@ -403,10 +403,23 @@ impl PrimitiveRasterizer<'_, '_> {
             return;
         }
         let w = self.window_vertex(i, false);
+        // A point's texture coordinates are constant over it: sampled once, magnified
+        // (their derivatives are zero, λ = −∞), before the colour sum and fog.
+        let primary = match (
+            self.pixel.as_ref().and_then(|p| p.texture),
+            self.sh.tex.get(i as usize),
+        ) {
+            (Some(t), Some(tc)) => Vec4::from_array(t.shade(
+                &tc.map(|c| c.to_array()),
+                &[f32::NEG_INFINITY; MAX_TEXTURE_UNITS],
+                w.color.to_array(),
+            )),
+            _ => w.color,
+        };
         let color = if self.secondary {
-            sum_colors(w.color, w.secondary)
+            sum_colors(primary, w.secondary)
         } else {
-            w.color
+            primary
         };
         let color = self.fog.map_or(color, |f| f.apply(color, w.fog));
         let src = Source {
