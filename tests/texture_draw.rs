@@ -37,7 +37,7 @@ fn points_take_the_texel_under_their_coordinates() {
     glEnable(GL_TEXTURE_2D);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    unsafe { glOrtho(0.0, 16.0, 0.0, 16.0, -1.0, 1.0) };
+    glOrtho(0.0, 16.0, 0.0, 16.0, -1.0, 1.0);
     glMatrixMode(GL_MODELVIEW);
     glColor3f(1.0, 1.0, 0.5);
     glBegin(GL_POINTS);
