@@ -38,29 +38,41 @@ pub const PANIC_EXIT_STATUS: i32 = 70;
 /// The environment variable that makes an entry point panic, for tests.
 pub const TEST_PANIC_VAR: &str = "SOFTGL_TEST_PANIC";
 
-thread_local! {
+/// The boundary's per-thread state, in one thread-local so that an entry point looks it up
+/// once (a cdylib's thread-locals cost a `__tls_get_addr` call per lookup, and glVertex is
+/// called millions of times a frame).
+struct ThreadState {
     /// The context current on this thread (OSMesaMakeCurrent, GLUT's windows); null when
     /// none is.
-    static CURRENT: Cell<*mut Context> = const { Cell::new(std::ptr::null_mut()) };
+    current: Cell<*mut Context>,
     /// Boundaries entered on this thread and not yet left (nested: glutMainLoop → glVertex).
-    static DEPTH: Cell<u32> = const { Cell::new(0) };
+    depth: Cell<u32>,
+}
+
+thread_local! {
+    static STATE: ThreadState = const {
+        ThreadState {
+            current: Cell::new(std::ptr::null_mut()),
+            depth: Cell::new(0),
+        }
+    };
     /// The last caught panic's message and place, for the one-line report.
     static LAST_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
 }
 
 /// The raw current pointer. Only `entry::with_context` dereferences it.
 pub fn current_ptr() -> *mut Context {
-    CURRENT.with(|c| c.get())
+    STATE.with(|s| s.current.get())
 }
 
 /// Makes `ctx` the context GL calls go to. It must stay where it is (boxed) until
 /// [`clear_current`] or another `set_current`.
 pub fn set_current(ctx: &mut Context) {
-    CURRENT.with(|c| c.set(ctx));
+    STATE.with(|s| s.current.set(ctx));
 }
 
 pub fn clear_current() {
-    CURRENT.with(|c| c.set(std::ptr::null_mut()));
+    STATE.with(|s| s.current.set(std::ptr::null_mut()));
 }
 
 /// What an entry point returns after a caught panic (or with no current context).
@@ -135,17 +147,44 @@ pub fn guard_or_exit(name: &str, f: impl FnOnce()) {
 
 /// `f` with its panic caught: Err(one line saying what panicked where).
 fn run_caught<R>(name: &str, f: impl FnOnce() -> R) -> Result<R, String> {
+    with_caught(name, |_| f())
+}
+
+/// [`guard_or`] whose closure is given the current context pointer (one thread-local
+/// lookup for both: the GL commands' path, `entry::with_context`).
+#[inline(always)]
+pub fn guard_current<R>(
+    name: &str,
+    fallback: impl FnOnce() -> R,
+    f: impl FnOnce(*mut Context) -> R,
+) -> R {
+    match with_caught(name, f) {
+        Ok(r) => r,
+        Err(what) => {
+            eprintln!(
+                "softgl: internal error in {name}: {what} (a bug in softgl; the call was ignored)"
+            );
+            fallback()
+        }
+    }
+}
+
+/// `f(current pointer)` with its panic caught: Err(one line saying what panicked where).
+#[inline(always)]
+fn with_caught<R>(name: &str, f: impl FnOnce(*mut Context) -> R) -> Result<R, String> {
     install_quiet_hook();
-    let depth = DEPTH.with(|d| {
-        let depth = d.get();
-        d.set(depth + 1);
-        depth
-    });
+    // One small lookup, inlined; the state lives as long as the thread, which outlives
+    // this call.
+    let s: *const ThreadState = STATE.with(|s| s as *const ThreadState);
+    // SAFETY: a pointer to this thread's live thread-local, used on this thread only.
+    let s = unsafe { &*s };
+    let depth = s.depth.get();
+    s.depth.set(depth + 1);
     let result = catch_unwind(AssertUnwindSafe(|| {
         test_panic_point(name);
-        f()
+        f(s.current.get())
     }));
-    DEPTH.with(|d| d.set(depth));
+    s.depth.set(depth);
     result.map_err(|_| {
         LAST_PANIC
             .with(|p| p.borrow_mut().take())
@@ -155,6 +194,7 @@ fn run_caught<R>(name: &str, f: impl FnOnce() -> R) -> Result<R, String> {
 
 /// Panics if the tests asked `name` to (SOFTGL_TEST_PANIC); the check is one load after
 /// the first call.
+#[inline(always)]
 fn test_panic_point(name: &str) {
     static TARGET: OnceLock<Option<String>> = OnceLock::new();
     let target = TARGET.get_or_init(|| std::env::var(TEST_PANIC_VAR).ok());
@@ -165,12 +205,13 @@ fn test_panic_point(name: &str) {
 
 /// Replaces the panic report with a note for [`run_caught`] while a boundary is active;
 /// panics elsewhere (the host's own Rust code, tests) are reported as before.
+#[inline(always)]
 fn install_quiet_hook() {
     static INSTALL: Once = Once::new();
     INSTALL.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if DEPTH.with(|d| d.get()) == 0 {
+            if STATE.with(|s| s.depth.get()) == 0 {
                 return previous(info);
             }
             let payload = info.payload();

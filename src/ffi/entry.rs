@@ -8,8 +8,8 @@
 
 use std::rc::Rc;
 
+use super::boundary::guard_current;
 pub use super::boundary::read_array;
-use super::boundary::{current_ptr, guard_or};
 use crate::context::Context;
 use crate::error::{debug_enabled, GlError, GlResult};
 use crate::lists::{ListCommand, ListMode, Run};
@@ -32,8 +32,7 @@ pub enum Inside {
 /// `R::default()`; a panic is caught (the boundary), reported on stderr and never crosses
 /// into C, and `R::default()` is returned.
 pub fn with_context<R: Default>(name: &'static str, f: impl FnOnce(&mut Context) -> R) -> R {
-    guard_or(name, R::default, || {
-        let ptr = current_ptr();
+    guard_current(name, R::default, |ptr| {
         if ptr.is_null() {
             if debug_enabled() {
                 eprintln!("softgl: {name} called with no current context (ignored)");

@@ -39,6 +39,8 @@ pub struct Deferred {
     in_flight: VecDeque<Pending<(Vec<Draw>, RasterQueue)>>,
     /// The calling thread's working space.
     scratch: Scratch,
+    /// Vertices of the last recorded draw (what a fresh batch makes room for).
+    last_len: usize,
 }
 
 impl Deferred {
@@ -50,13 +52,20 @@ impl Deferred {
         self.vertices
     }
 
-    /// An emptied batch for the next draw to record into (no allocation once warm).
+    /// An emptied batch for the next draw to record into (no allocation once warm; before,
+    /// one allocation per column sized like the last draw, instead of growing it vertex
+    /// by vertex).
     pub fn fresh_batch(&mut self) -> VertexBatch {
-        self.spare.pop().unwrap_or_default()
+        self.spare.pop().unwrap_or_else(|| {
+            let mut b = VertexBatch::default();
+            b.reserve(self.last_len);
+            b
+        })
     }
 
     /// Records `draw` for transform and lighting later, on a worker thread or the caller's.
     pub fn record(&mut self, draw: Draw) {
+        self.last_len = draw.batch.len();
         self.vertices += draw.batch.len();
         self.local_vertices += draw.batch.len();
         self.draws.push(draw);

@@ -73,7 +73,7 @@ impl DrawSnapshot {
         let t = s.transform;
         let transform = match previous {
             Some(p) if p.same_matrices(t) => p.transform.clone(),
-            _ => DrawTransform::new(t),
+            _ => DrawTransform::new_after(t, previous.map(|p| &p.transform)),
         }
         .with_quality(s.quality)
         .with_fog(s.fragment.fog.enabled);

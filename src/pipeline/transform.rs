@@ -32,12 +32,34 @@ pub struct DrawTransform {
     /// The same in f32, for normals of ordinary size (see `eye_normal`).
     pub normal32: Mat3,
     pub normalize: bool,
+    /// GL_RESCALE_NORMAL as it was (already folded into `normal`).
+    pub rescale_normal: bool,
 }
 
 impl DrawTransform {
     pub fn new(t: &TransformState) -> Self {
+        Self::new_after(t, None)
+    }
+
+    /// `new`, taking the normal matrices from `previous` when its modelview has the same
+    /// upper 3×3 (a glTranslate between draws changes only the positions' transform).
+    pub fn new_after(t: &TransformState, previous: Option<&DrawTransform>) -> Self {
         let mv: DMat4 = *t.modelview();
         let mvp = *t.projection.top() * mv;
+        let same_normals = previous.filter(|p| {
+            p.normalize == t.normalize
+                && p.rescale_normal == t.rescale_normal
+                && DMat3::from_mat4(p.modelview64) == DMat3::from_mat4(mv)
+        });
+        if let Some(p) = same_normals {
+            return DrawTransform {
+                modelview: mv.as_mat4(),
+                mvp: mvp.as_mat4(),
+                modelview64: mv,
+                mvp64: mvp,
+                ..p.clone()
+            };
+        }
         let normal = normal_matrix(&mv);
         let mut rescaled = normal;
         if t.rescale_normal && !t.normalize {
@@ -58,6 +80,7 @@ impl DrawTransform {
             normal: rescaled,
             normal32: rescaled.as_mat3(),
             normalize: t.normalize,
+            rescale_normal: t.rescale_normal,
         }
     }
 

@@ -43,6 +43,14 @@ impl VertexBatch {
         self.tex.clear();
     }
 
+    /// Room for `n` more vertices (no reallocation while they are pushed).
+    pub fn reserve(&mut self, n: usize) {
+        self.position.reserve(n);
+        self.normal.reserve(n);
+        self.color.reserve(n);
+        self.edge.reserve(n);
+    }
+
     pub fn push(&mut self, position: Vec4, normal: Vec3, color: Vec4, edge: bool) {
         self.position.push(position);
         self.normal.push(normal);

@@ -228,6 +228,7 @@ impl Context {
         let textured = self.texture.any_enabled();
         let current_tex = self.current_tex_coords();
         self.draw.begin(textured);
+        self.draw.batch.reserve(position.len());
         for (i, &p) in position.iter().enumerate() {
             let normal = v.normal.as_ref().map_or(c.normal, |n| n[i]);
             let color = v.color.as_ref().map_or(c.color, |col| col[i]);
