@@ -191,7 +191,7 @@ pub enum Capability {
     PolygonStipple,
     ClipPlane(usize),
     /// GL_TEXTURE_1D / 2D / 3D / CUBE_MAP of the active texture unit.
-    Texture(crate::texture::object::Target),
+    Texture(crate::texture::target::Target),
     /// GL_TEXTURE_GEN_S … Q of the active texture unit.
     TexGen(usize),
 }
@@ -232,7 +232,7 @@ impl Capability {
                 Capability::ClipPlane((v - GL_CLIP_PLANE0) as usize)
             }
             GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
-                Capability::Texture(crate::texture::object::Target::from_gl(value)?)
+                Capability::Texture(crate::texture::target::Target::from_gl(value)?)
             }
             GL_TEXTURE_GEN_S => Capability::TexGen(0),
             GL_TEXTURE_GEN_T => Capability::TexGen(1),

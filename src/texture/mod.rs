@@ -42,6 +42,7 @@ pub mod pixels;
 pub mod sampler;
 pub mod snapshot;
 pub mod state;
+pub mod target;
 pub mod texgen;
 
 #[cfg(test)]

@@ -10,8 +10,8 @@ use std::sync::Arc;
 
 use super::format::BaseFormat;
 use super::image::TexImage;
-use super::object::Target;
 use super::params::{MagFilter, MinFilter, TexParams, Wrap, MAX_LOD_BIAS};
+use super::target::Target;
 
 /// A complete texture as a unit samples it: levels base … q of each face, its parameters.
 #[derive(Clone, Debug)]

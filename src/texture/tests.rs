@@ -662,7 +662,9 @@ fn target_strategy() -> impl Strategy<Value = Target> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(3000))]
+    // Cube-map ties and f32-unrepresentable directions are rejected (see the body): allow
+    // for them.
+    #![proptest_config(ProptestConfig { max_global_rejects: 1 << 20, ..ProptestConfig::with_cases(3000) })]
 
     #[test]
     fn sampler_matches_reference(
@@ -710,6 +712,24 @@ proptest! {
             let m = coord[..3].iter().map(|c| (*c as f64).abs()).fold(0.0, f64::max);
             let near_edge = coord[..3].iter().filter(|c| ((c.abs() as f64) - m).abs() <= 1e-6 * m).count() > 1;
             prop_assume!(!near_edge || m == 0.0);
+            // Nor can it hold 1 + r for a minor coordinate r·m with 0 < |r| < 10⁻⁶ (the face
+            // coordinate (1 + r)/2 rounds to the centre line, which may be a texel boundary).
+            let tiny = coord[..3].iter().any(|c| {
+                let r = (*c as f64).abs() / m;
+                r > 0.0 && r < 1e-6
+            });
+            prop_assume!(!tiny);
+            // A face coordinate (c/m + 1)/2 exactly on a texel boundary of some level (2/7 of
+            // a 7-texel face) is a tie that f32 and f64 round to different sides of.
+            let major = coord[..3].iter().position(|c| (c.abs() as f64) == m);
+            let tie = coord[..3].iter().enumerate().any(|(i, c)| {
+                let r = ((*c as f64) / m + 1.0) / 2.0;
+                Some(i) != major && (1..=8).any(|n| {
+                    let u = r * n as f64;
+                    (u - u.round()).abs() < 1e-4
+                })
+            });
+            prop_assume!(!tie);
         }
         let got = t.sample(coord, lambda, unit_bias);
         let want = reference::sample(&t, coord.map(|c| c as f64), lambda as f64, unit_bias as f64);
