@@ -3,6 +3,7 @@
 
 pub mod bitmap;
 pub mod enable;
+pub mod explain;
 pub mod framebuffer;
 pub mod immediate;
 pub mod matrix;

@@ -26,7 +26,6 @@ use std::sync::OnceLock;
 
 use glam::{Vec3, Vec4};
 
-use crate::context::Context;
 use crate::framebuffer::Framebuffer;
 use crate::lighting::state::Side;
 use crate::lighting::LightingState;
@@ -376,21 +375,14 @@ fn same_lighting(a: &LightingState, b: &LightingState) -> bool {
         && a.color_material() == b.color_material()
 }
 
-impl Context {
-    /// Explain mode: frame `frame` was written (to `picture`, if it was saved): explain the
-    /// pixel as it is in it.
-    pub fn explain_frame(&mut self, frame: usize, picture: Option<&str>) {
-        if self.explain.is_none() {
-            return;
-        }
-        self.flush_raster();
-        let Some(e) = self.explain.as_deref_mut() else {
-            return;
-        };
-        let text = report::frame_report(e, &self.framebuffer, frame, picture);
-        e.frames += 1;
-        e.draws = 0;
-        match &e.out {
+impl Explainer {
+    /// Frame `frame` was written (to `picture`, if it was saved) and `fb` holds it: explain
+    /// the pixel as it is in it (stdout, or `SOFTGL_EXPLAIN_OUT`).
+    pub fn frame_written(&mut self, fb: &Framebuffer, frame: usize, picture: Option<&str>) {
+        let text = report::frame_report(self, fb, frame, picture);
+        self.frames += 1;
+        self.draws = 0;
+        match &self.out {
             Some(path) => {
                 if let Err(err) = std::fs::write(path, &text) {
                     eprintln!(

@@ -113,6 +113,8 @@ fn filter(tex: &CompleteTexture, img: &TexImage, linear: bool, st: [f64; 3]) -> 
 
 /// Table 3.21, in f64.
 fn cube(rx: f64, ry: f64, rz: f64) -> (usize, f64, f64) {
+    let z = |c: f64| if c.is_nan() { 0.0 } else { c };
+    let (rx, ry, rz) = (z(rx), z(ry), z(rz));
     let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
     let (f, sc, tc, ma) = if ax >= ay && ax >= az {
         if rx >= 0.0 {

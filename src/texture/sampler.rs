@@ -255,6 +255,9 @@ impl CompleteTexture {
 /// Ties go to X, then Y. A zero or NaN direction picks a face and samples its (0, 0) corner
 /// region (its s, t are NaN, read as 0).
 pub fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32) {
+    // A NaN component (undefined in GL) counts as 0, as NaN coordinates do elsewhere.
+    let z = |c: f32| if c.is_nan() { 0.0 } else { c };
+    let (rx, ry, rz) = (z(rx), z(ry), z(rz));
     let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
     let (face, sc, tc, ma) = if ax >= ay && ax >= az {
         if rx >= 0.0 {
