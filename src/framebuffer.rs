@@ -1,5 +1,5 @@
-//! The framebuffer: an RGBA8-family colour buffer (the caller's memory for OSMesa, or our own)
-//! and a depth buffer. Coordinates are GL window coordinates: (0, 0) is the lower-left pixel.
+//! The framebuffer: an RGBA8-family colour buffer (the caller's memory for OSMesa, or our own),
+//! a depth buffer and a stencil buffer. Coordinates are GL window coordinates: (0, 0) is the lower-left pixel.
 
 /// Colour buffer layouts OSMesa offers (bytes in memory order).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -199,11 +199,37 @@ pub fn quantize_depth(z: f64, max: u32) -> u32 {
     ((z * max as f64 + 0.5) as u32).min(max)
 }
 
+/// Stencil values of `bits` bits (1–8), one byte per pixel, rows bottom first.
+pub struct StencilBuffer {
+    pub bits: u32,
+    pub width: usize,
+    pub height: usize,
+    pub data: Vec<u8>,
+}
+
+impl StencilBuffer {
+    /// A buffer of `bits` bits, cleared to 0.
+    pub fn new(bits: u32, width: usize, height: usize) -> Self {
+        StencilBuffer {
+            bits: bits.clamp(1, 8),
+            width,
+            height,
+            data: vec![0; width * height],
+        }
+    }
+
+    #[inline]
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        y * self.width + x
+    }
+}
+
 /// The drawable: what OSMesaMakeCurrent binds. Empty until a buffer is bound.
 #[derive(Default)]
 pub struct Framebuffer {
     pub color: Option<ColorBuffer>,
     pub depth: Option<DepthBuffer>,
+    pub stencil: Option<StencilBuffer>,
 }
 
 impl Framebuffer {
@@ -238,6 +264,7 @@ pub struct Band<'a> {
     pub width: usize,
     pub color: Option<ColorBand<'a>>,
     pub depth: Option<DepthBand<'a>>,
+    pub stencil: Option<StencilBand<'a>>,
 }
 
 pub struct ColorBand<'a> {
@@ -404,6 +431,30 @@ impl DepthBand<'_> {
     }
 }
 
+/// A band's rows of the stencil buffer, addressed as `DepthBand` addresses depth (the same
+/// index for the same pixel).
+pub struct StencilBand<'a> {
+    data: &'a mut [u8],
+    width: usize,
+    y0: usize,
+    pub bits: u32,
+}
+
+impl StencilBand<'_> {
+    #[inline(always)]
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        (y - self.y0) * self.width + x
+    }
+    #[inline(always)]
+    pub fn get(&self, i: usize) -> u8 {
+        self.data[i]
+    }
+    #[inline(always)]
+    pub fn set(&mut self, i: usize, v: u8) {
+        self.data[i] = v;
+    }
+}
+
 impl Framebuffer {
     /// Splits the framebuffer into bands of `rows` rows each (the last one shorter): band i
     /// holds window rows [i·rows, (i+1)·rows).
@@ -467,6 +518,26 @@ impl Framebuffer {
                     .collect()
             }
         };
+        let mut stencils: Vec<Option<StencilBand<'_>>> = match self.stencil.as_mut() {
+            None => (0..n).map(|_| None).collect(),
+            Some(s) => {
+                let bits = s.bits;
+                let mut rest: &mut [u8] = &mut s.data[..];
+                bounds
+                    .iter()
+                    .map(|&(y0, y1)| {
+                        let (chunk, tail) = std::mem::take(&mut rest).split_at_mut((y1 - y0) * w);
+                        rest = tail;
+                        Some(StencilBand {
+                            data: chunk,
+                            width: w,
+                            y0,
+                            bits,
+                        })
+                    })
+                    .collect()
+            }
+        };
         bounds
             .iter()
             .enumerate()
@@ -476,6 +547,7 @@ impl Framebuffer {
                 width: w,
                 color: colors[i].take(),
                 depth: depths[i].take(),
+                stencil: stencils[i].take(),
             })
             .collect()
     }
@@ -584,6 +656,7 @@ mod tests {
             let mut fb = Framebuffer {
                 color: ColorBuffer::new(storage, 3, 7, PixelFormat::Rgba, 5, y_up),
                 depth: Some(DepthBuffer::new(24, 3, 7)),
+                stencil: Some(StencilBuffer::new(8, 3, 7)),
             };
             for mut band in fb.bands(3) {
                 // bands of 3 rows: 3, 3 and 1
@@ -594,6 +667,9 @@ mod tests {
                     let d = band.depth.as_mut().unwrap();
                     let i = d.index(1, y);
                     d.set(i, y as u32);
+                    let s = band.stencil.as_mut().unwrap();
+                    assert_eq!(s.index(1, y), i, "stencil and depth share addresses");
+                    s.set(i, 10 + y as u8);
                 }
             }
             let c = fb.color.as_ref().unwrap();
@@ -601,6 +677,8 @@ mod tests {
                 assert_eq!(c.get(2, y), [y as u8, 1, 2, 3]);
                 let d = fb.depth.as_ref().unwrap();
                 assert_eq!(d.data[d.index(1, y)], y as u32);
+                let s = fb.stencil.as_ref().unwrap();
+                assert_eq!(s.data[s.index(1, y)], 10 + y as u8);
             }
         }
     }

@@ -4,6 +4,7 @@
  * Header-only (static functions) so every test program is a single .c file:
  *
  *     offscreen_begin(128, 128);   // context + RGBA8 colour buffer + 24-bit depth
+ *     (or offscreen_begin_ext(128, 128, 24, 8, 0): with 8 stencil bits too)
  *     ... draw ...
  *     offscreen_write_ppm(argv[1]);
  *     offscreen_end();
@@ -24,9 +25,11 @@ static unsigned char *offscreen_buf = NULL;
 static int offscreen_w = 0;
 static int offscreen_h = 0;
 
-static void offscreen_begin(int w, int h)
+/* Like offscreen_begin, with the depth, stencil and accumulation bits given to
+ * OSMesaCreateContextExt (offscreen_begin is offscreen_begin_ext(w, h, 24, 0, 0)). */
+static void offscreen_begin_ext(int w, int h, int depth, int stencil, int accum)
 {
-    offscreen_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    offscreen_ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, NULL);
     if (offscreen_ctx == NULL) {
         fprintf(stderr, "offscreen: OSMesaCreateContextExt failed\n");
         exit(1);
@@ -43,6 +46,12 @@ static void offscreen_begin(int w, int h)
     offscreen_w = w;
     offscreen_h = h;
     glViewport(0, 0, w, h);
+}
+
+/* (inline: a program calling only offscreen_begin_ext has no "unused" warning) */
+static inline void offscreen_begin(int w, int h)
+{
+    offscreen_begin_ext(w, h, 24, 0, 0);
 }
 
 static void offscreen_write_ppm(const char *path)

@@ -970,6 +970,15 @@ typedef ptrdiff_t GLsizeiptr;     /* byte size of a buffer object */
 #define GL_INCR_WRAP 0x8507
 #define GL_DECR_WRAP 0x8508
 
+/* 2.0: two-sided stencil state */
+#define GL_STENCIL_BACK_FUNC 0x8800
+#define GL_STENCIL_BACK_FAIL 0x8801
+#define GL_STENCIL_BACK_PASS_DEPTH_FAIL 0x8802
+#define GL_STENCIL_BACK_PASS_DEPTH_PASS 0x8803
+#define GL_STENCIL_BACK_REF 0x8CA3
+#define GL_STENCIL_BACK_VALUE_MASK 0x8CA4
+#define GL_STENCIL_BACK_WRITEMASK 0x8CA5
+
 /* ====================================================================
  * OpenGL 1.5 tokens
  * ==================================================================== */
@@ -1290,13 +1299,17 @@ GLAPI void APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height
 /* Per-fragment operations */
 GLAPI void APIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 GLAPI void APIENTRY glAlphaFunc(GLenum func, GLclampf ref);
+GLAPI void APIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask);
+GLAPI void APIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 GLAPI void APIENTRY glDepthFunc(GLenum func);
 GLAPI void APIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor);
+GLAPI void APIENTRY glLogicOp(GLenum opcode);
 
 /* Whole framebuffer: buffer selection and write masks */
 GLAPI void APIENTRY glDrawBuffer(GLenum mode);
 GLAPI void APIENTRY glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha);
 GLAPI void APIENTRY glDepthMask(GLboolean flag);
+GLAPI void APIENTRY glStencilMask(GLuint mask);
 
 /* Whole framebuffer: clearing */
 GLAPI void APIENTRY glClear(GLbitfield mask);
@@ -1537,6 +1550,11 @@ GLAPI void APIENTRY glWindowPos2s(GLshort x, GLshort y);
 GLAPI void APIENTRY glWindowPos3s(GLshort x, GLshort y, GLshort z);
 GLAPI void APIENTRY glWindowPos2sv(const GLshort *v);
 GLAPI void APIENTRY glWindowPos3sv(const GLshort *v);
+
+/* 2.0: two-sided stencil (per-facing stencil state) */
+GLAPI void APIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask);
+GLAPI void APIENTRY glStencilOpSeparate(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass);
+GLAPI void APIENTRY glStencilMaskSeparate(GLenum face, GLuint mask);
 
 
 /* ====================================================================

@@ -33,6 +33,9 @@ impl Context {
             Capability::ClipPlane(i) => self.misc.clip_enabled[i] = on,
             Capability::Texture(t) => self.texture.active_unit_mut().enabled[t.index()] = on,
             Capability::TexGen(i) => self.texture.active_unit_mut().gen[i].enabled = on,
+            Capability::StencilTest => self.fragment.stencil.test = on,
+            Capability::ColorLogicOp => self.fragment.color_logic_op = on,
+            Capability::IndexLogicOp => self.fragment.index_logic_op = on,
         }
     }
 
@@ -62,6 +65,9 @@ impl Context {
             Capability::ClipPlane(i) => self.misc.clip_enabled[i],
             Capability::Texture(t) => self.texture.active_unit().enabled[t.index()],
             Capability::TexGen(i) => self.texture.active_unit().gen[i].enabled,
+            Capability::StencilTest => self.fragment.stencil.test,
+            Capability::ColorLogicOp => self.fragment.color_logic_op,
+            Capability::IndexLogicOp => self.fragment.index_logic_op,
         }
     }
 }

@@ -22,6 +22,9 @@ pub enum ReadFormat {
     Luminance,
     LuminanceAlpha,
     Depth,
+    /// Stencil indices, read as integers (no pixel transfer: softgl has no index shift,
+    /// offset or maps).
+    Stencil,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -46,12 +49,7 @@ impl ReadFormat {
             GL_LUMINANCE => ReadFormat::Luminance,
             GL_LUMINANCE_ALPHA => ReadFormat::LuminanceAlpha,
             GL_DEPTH_COMPONENT => ReadFormat::Depth,
-            // A valid format naming a buffer softgl does not have (section 4.3.2).
-            GL_STENCIL_INDEX => {
-                return Err(GlError::invalid_operation(
-                    "glReadPixels: GL_STENCIL_INDEX with no stencil buffer (softgl has none)",
-                ))
-            }
+            GL_STENCIL_INDEX => ReadFormat::Stencil,
             _ => return Err(GlError::bad_enum("glReadPixels format", v)),
         })
     }
@@ -136,17 +134,36 @@ impl Context {
         let color = (mask & GL_COLOR_BUFFER_BIT != 0 && f.draw_buffer != GL_NONE)
             .then(|| to_unorm8(f.clear_color));
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && f.depth_mask).then_some(f.clear_depth);
-        if rect.is_empty() || (color.is_none() && depth.is_none()) {
+        // The clear value and the front write mask cut to the buffer's bits (section 4.2.3).
+        let stencil = self
+            .framebuffer
+            .stencil
+            .as_ref()
+            .filter(|_| mask & GL_STENCIL_BUFFER_BIT != 0)
+            .map(|s| {
+                let max = crate::state::stencil::stencil_max(s.bits);
+                let value = (self.misc.clear_stencil as u32 & max as u32) as u8;
+                (value, (f.stencil.front.write_mask & max as u32) as u8)
+            })
+            .filter(|&(_, write_mask)| write_mask != 0);
+        if rect.is_empty() || (color.is_none() && depth.is_none() && stencil.is_none()) {
             return Ok(());
         }
         // The clear comes after every draw recorded before it.
         self.run_deferred();
-        self.draw.queue.push(RasterPrim::Clear {
-            rect,
-            color,
-            depth,
-            mask: f.color_mask,
-        });
+        if color.is_some() || depth.is_some() {
+            self.draw.queue.push(RasterPrim::Clear {
+                rect,
+                color,
+                depth,
+                mask: f.color_mask,
+            });
+        }
+        if let Some((value, mask)) = stencil {
+            self.draw
+                .queue
+                .push(RasterPrim::ClearStencil { rect, value, mask });
+        }
         Ok(())
     }
 
@@ -207,6 +224,9 @@ impl Context {
                 "glReadPixels: GL_DEPTH_COMPONENT with no depth buffer",
             ));
         }
+        if format == ReadFormat::Stencil {
+            return self.read_stencil(x, y, w, h, ty, layout, out);
+        }
         let (fw, fh) = (
             self.framebuffer.width() as i64,
             self.framebuffer.height() as i64,
@@ -234,6 +254,48 @@ impl Context {
                             .copy_from_slice(&((v * u32::MAX as f64).round() as u32).to_ne_bytes()),
                         ReadType::Float => out[o..o + 4].copy_from_slice(&(v as f32).to_ne_bytes()),
                     }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// glReadPixels(GL_STENCIL_INDEX): each index as an integer of the type (GL_FLOAT: its
+    /// value as a float), pixels outside the window left as they were.
+    #[allow(clippy::too_many_arguments)]
+    fn read_stencil(
+        &self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        ty: ReadType,
+        layout: &PackLayout,
+        out: &mut [u8],
+    ) -> GlResult {
+        let Some(s) = self.framebuffer.stencil.as_ref() else {
+            return Err(GlError::invalid_operation(
+                "glReadPixels: GL_STENCIL_INDEX with no stencil buffer",
+            ));
+        };
+        for row in 0..h as i64 {
+            let wy = y as i64 + row;
+            for col in 0..w as i64 {
+                let wx = x as i64 + col;
+                if wx < 0 || wy < 0 || wx >= s.width as i64 || wy >= s.height as i64 {
+                    continue;
+                }
+                let v = s.data[s.index(wx as usize, wy as usize)];
+                let o = layout.skip + row as usize * layout.row_stride + col as usize * ty.size();
+                match ty {
+                    ReadType::UnsignedByte => out[o] = v,
+                    ReadType::UnsignedShort => {
+                        out[o..o + 2].copy_from_slice(&(v as u16).to_ne_bytes())
+                    }
+                    ReadType::UnsignedInt => {
+                        out[o..o + 4].copy_from_slice(&(v as u32).to_ne_bytes())
+                    }
+                    ReadType::Float => out[o..o + 4].copy_from_slice(&(v as f32).to_ne_bytes()),
                 }
             }
         }
@@ -268,7 +330,7 @@ impl Context {
             ReadFormat::Alpha => &[c[3]],
             ReadFormat::Luminance => &[(c[0] + c[1] + c[2]).min(1.0)],
             ReadFormat::LuminanceAlpha => &[(c[0] + c[1] + c[2]).min(1.0), c[3]],
-            ReadFormat::Depth => unreachable!(),
+            ReadFormat::Depth | ReadFormat::Stencil => unreachable!(),
         };
         out[..values.len()].copy_from_slice(values);
         values.len()

@@ -9,4 +9,5 @@ pub mod matrix;
 pub mod misc;
 pub mod query;
 pub mod rasterization;
+pub mod stencil;
 pub mod texture;

@@ -22,6 +22,8 @@ pub struct OsMesaContext {
     format: PixelFormat,
     format_enum: GLenum,
     depth_bits: u32,
+    /// Stencil bits the context was asked for (0–8; 0: no stencil buffer).
+    stencil_bits: u32,
     /// The bound buffer: pointer, width, height.
     buffer: Option<(*mut u8, usize, usize)>,
     row_length: usize,
@@ -92,6 +94,7 @@ fn create(format: GLenum, depth_bits: GLint) -> *mut OsMesaContext {
         format: pf,
         format_enum: format,
         depth_bits: depth_format_bits(depth_bits),
+        stencil_bits: 0,
         buffer: None,
         row_length: 0,
         y_up: true,
@@ -112,11 +115,27 @@ pub extern "C" fn OSMesaCreateContext(
 pub extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
     depth_bits: GLint,
-    _stencil_bits: GLint,
+    stencil_bits: GLint,
     _accum_bits: GLint,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
-    guard("OSMesaCreateContextExt", || create(format, depth_bits))
+    guard("OSMesaCreateContextExt", || {
+        with_stencil(create(format, depth_bits), stencil_bits)
+    })
+}
+
+/// Stencil bits as softgl gives them: the number asked for, at most 8 (Mesa rounds any
+/// positive request up to 8).
+fn stencil_format_bits(bits: GLint) -> u32 {
+    bits.clamp(0, 8) as u32
+}
+
+/// Sets a new context's stencil bits (a null handle passes through).
+fn with_stencil(handle: *mut OsMesaContext, bits: GLint) -> *mut OsMesaContext {
+    if let Some(om) = live_context("OSMesaCreateContextExt", handle) {
+        om.stencil_bits = stencil_format_bits(bits);
+    }
+    handle
 }
 
 /// Attribute list of (name, value) pairs ending with 0.
@@ -127,6 +146,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
 ) -> *mut OsMesaContext {
     guard("OSMesaCreateContextAttribs", || {
         let (mut format, mut depth, mut major, mut minor) = (OSMESA_RGBA, 24, 1, 0);
+        let mut stencil = 0;
         let mut profile = OSMESA_COMPAT_PROFILE;
         if !attribs.is_null() {
             for i in (0..).step_by(2).take(256) {
@@ -143,7 +163,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                 match name as u32 {
                     OSMESA_FORMAT => format = value as u32,
                     OSMESA_DEPTH_BITS => depth = value,
-                    OSMESA_STENCIL_BITS | OSMESA_ACCUM_BITS => {}
+                    OSMESA_STENCIL_BITS => stencil = value,
+                    OSMESA_ACCUM_BITS => {}
                     OSMESA_PROFILE => profile = value as u32,
                     OSMESA_CONTEXT_MAJOR_VERSION => major = value,
                     OSMESA_CONTEXT_MINOR_VERSION => minor = value,
@@ -160,7 +181,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             debug("OSMesaCreateContextAttribs: softgl offers a compatibility profile up to OpenGL 1.5");
             return std::ptr::null_mut();
         }
-        create(format, depth)
+        with_stencil(create(format, depth), stencil)
     })
 }
 
@@ -208,6 +229,7 @@ fn rebind(om: &mut OsMesaContext) -> bool {
     ) {
         Some(cb) => {
             om.ctx.bind_drawable(cb, om.depth_bits);
+            om.ctx.bind_stencil(om.stencil_bits);
             true
         }
         None => false,

@@ -41,8 +41,8 @@ pub fn get(g: &Glut, what: u32) -> Option<i32> {
         GLUT_WINDOW_DEPTH_SIZE => window.map_or(0, |w| w.depth_bits() as i32),
         GLUT_WINDOW_DOUBLEBUFFER => has(GLUT_DOUBLE),
         GLUT_WINDOW_RGBA => i32::from(window.is_some()),
-        GLUT_WINDOW_STENCIL_SIZE
-        | GLUT_WINDOW_ACCUM_RED_SIZE
+        GLUT_WINDOW_STENCIL_SIZE => window.map_or(0, |w| w.stencil_bits() as i32),
+        GLUT_WINDOW_ACCUM_RED_SIZE
         | GLUT_WINDOW_ACCUM_GREEN_SIZE
         | GLUT_WINDOW_ACCUM_BLUE_SIZE
         | GLUT_WINDOW_ACCUM_ALPHA_SIZE

@@ -15,6 +15,9 @@ pub const DEFAULT_SIZE: (i32, i32) = (300, 300);
 /// freeglut window (GL_DEPTH_BITS = 32); without GLUT_DEPTH there is no depth buffer.
 pub const DEPTH_BITS: u32 = 32;
 
+/// Stencil bits of a window asked for with GLUT_STENCIL (Mesa's visuals: 8).
+pub const STENCIL_BITS: u32 = 8;
+
 /// How a context becomes the one GL calls go to. The current-context pointer belongs to the
 /// C boundary, which hands its setter over at glutInit (`set_context_binder`), so that
 /// nothing here holds a raw pointer or imports the boundary.
@@ -84,11 +87,20 @@ impl Window {
         }
     }
 
-    /// A fresh colour buffer (and depth buffer) of the window's size.
+    pub fn stencil_bits(&self) -> u32 {
+        if self.mode & GLUT_STENCIL != 0 {
+            STENCIL_BITS
+        } else {
+            0
+        }
+    }
+
+    /// A fresh colour buffer (and depth and stencil buffers) of the window's size.
     fn bind_buffer(&mut self) {
         let (w, h) = (self.width.max(1) as usize, self.height.max(1) as usize);
         let depth = self.depth_bits();
         self.ctx.bind_drawable(ColorBuffer::owned(w, h), depth);
+        self.ctx.bind_stencil(self.stencil_bits());
     }
 
     /// glutReshapeWindow: new buffers, then reshape and redisplay.

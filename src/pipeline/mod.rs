@@ -237,8 +237,16 @@ pub fn rasterize(
                 texture_index: None,
             })
         },
+        stencil_facings: None,
+        stencil_front: true,
     };
     prims.queue.set_state(inputs.fragment);
+    let st = &inputs.fragment.stencil;
+    if st.test && st.front != st.back {
+        let mut back = *inputs.fragment;
+        back.stencil.front = st.back;
+        prims.stencil_facings = Some(Box::new([*inputs.fragment, back]));
+    }
     assemble(mode, n, &batch.edge, split, |p| prims.primitive(p));
 }
 
@@ -264,6 +272,12 @@ struct PrimitiveRasterizer<'a, 'e> {
     explain: Option<ExplainSink<'e>>,
     /// Pixel mode or texturing: filled triangles take per-fragment inputs.
     pixel: Option<PixelDraw<'a>>,
+    /// Two-sided stencil (GL_STENCIL_TEST with facings that differ, OpenGL 2.0): the state
+    /// front-facing primitives are queued with, and the back-facing one (whose front
+    /// stencil state is the back's); None otherwise, costing the draw nothing.
+    stencil_facings: Option<Box<[FragmentState; 2]>>,
+    /// Whether the state last queued is the front-facing one.
+    stencil_front: bool,
 }
 
 /// The line stipple counter of a draw (section 3.4.2): 0 at glBegin, carried from segment to
@@ -304,9 +318,22 @@ pub struct FragmentInputs<'a> {
 }
 
 impl PrimitiveRasterizer<'_, '_> {
+    /// Two-sided stencil: the next primitives are of facing `front` (points, lines and
+    /// bitmaps are front-facing; polygons drawn as lines or points keep their facing).
+    #[inline(always)]
+    fn stencil_facing(&mut self, front: bool) {
+        if let Some(states) = &self.stencil_facings {
+            if front != self.stencil_front {
+                self.stencil_front = front;
+                self.queue.set_state(&states[usize::from(!front)]);
+            }
+        }
+    }
+
     /// Queues `prim`; in explain mode, notes its origin if it may touch the pixel.
     #[inline]
     fn push(&mut self, prim: RasterPrim, src: Source, front: bool, drawn_from: [usize; 3]) {
+        self.stencil_facing(front);
         if let Some(e) = self.explain.as_mut() {
             if prim.may_touch(e.pixel.0, e.pixel.1) {
                 e.found.push(PrimOrigin {
@@ -529,6 +556,7 @@ impl PrimitiveRasterizer<'_, '_> {
                 let affine =
                     self.affine && self.fog.is_none() && nearly_affine_weights([w[0], w[1], w[2]]);
                 let offset = self.fill_offset();
+                self.stencil_facing(front);
                 self.queue
                     .push_triangle(v.map(|i| base + i), self.secondary, affine, offset);
                 return;
@@ -701,6 +729,7 @@ impl PrimitiveRasterizer<'_, '_> {
                 texture,
                 front,
             };
+            self.stencil_facing(front);
             self.queue.push_phong(prim, attrs);
         }
     }

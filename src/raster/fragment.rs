@@ -1,19 +1,23 @@
 //! Per-fragment operations (section 4.1): scissor (as a rectangle the rasterizers stay in),
-//! alpha test, depth test, blending, colour mask, and the write — into one band of rows.
+//! alpha test, stencil test, depth test, blending or the logic op, colour mask, and the
+//! write — into one band of rows.
 
 use glam::{Vec4, Vec4Swizzles};
 
-use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand};
+use super::logic_op::logic_op_pixel;
+use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand, StencilBand};
 use crate::gl::GL_NONE;
-use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc};
+use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp};
 use crate::state::fog::Fog;
+use crate::state::stencil::StencilTest;
 use crate::state::{FragmentState, PolygonStipple};
 
-/// A pixel's addresses in the colour and depth buffers of a band.
+/// A pixel's addresses in the colour buffer and in the depth and stencil buffers of a band
+/// (which share one index).
 #[derive(Clone, Copy, Debug)]
 pub struct Cursor {
     color: usize,
-    depth: usize,
+    pixel: usize,
     step: usize,
 }
 
@@ -29,7 +33,7 @@ impl Cursor {
     pub fn next(self) -> Cursor {
         Cursor {
             color: self.color + self.step,
-            depth: self.depth + 1,
+            pixel: self.pixel + 1,
             step: self.step,
         }
     }
@@ -91,11 +95,17 @@ impl FragmentProbe for NoProbe {
 pub struct FragmentOps<'a, P = NoProbe> {
     color: Option<ColorBand<'a>>,
     depth: Option<DepthBand<'a>>,
+    stencil_buffer: Option<StencilBand<'a>>,
     /// The band's own rows × the window's columns; `rect` is this ∩ the scissor box.
     band_rect: PixelRect,
     pub rect: PixelRect,
     depth_test: Option<(CompareFunc, bool)>,
     alpha: Option<(CompareFunc, f32)>,
+    /// GL_STENCIL_TEST with a stencil buffer: the test of front-facing primitives (a
+    /// back-facing one is queued with a state whose front is the back's).
+    stencil: Option<StencilTest>,
+    /// GL_COLOR_LOGIC_OP: replaces blending.
+    logic_op: Option<LogicOp>,
     /// Source and destination factors, equation, constant colour.
     blend: Option<(BlendFactor, BlendFactor, BlendEquation, Vec4)>,
     mask: [bool; 4],
@@ -296,10 +306,13 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         let mut ops = FragmentOps {
             color: band.color,
             depth: band.depth,
+            stencil_buffer: band.stencil,
             band_rect,
             rect: band_rect,
             depth_test: None,
             alpha: None,
+            stencil: None,
+            logic_op: None,
             blend: None,
             mask: [true; 4],
             depth_resolution,
@@ -330,6 +343,12 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         self.alpha = s
             .alpha_test
             .then_some((s.alpha_func, s.alpha_ref.clamp(0.0, 1.0)));
+        // Without a stencil buffer the stencil test always passes (section 4.1.5).
+        self.stencil = match &self.stencil_buffer {
+            Some(b) if s.stencil.test => Some(StencilTest::new(&s.stencil.front, b.bits)),
+            _ => None,
+        };
+        self.logic_op = s.color_logic_op.then_some(s.logic_op);
         self.blend = s
             .blend
             .then_some((s.blend_src, s.blend_dst, s.blend_equation, s.blend_color));
@@ -343,6 +362,8 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         let plain = !P::ACTIVE
             && self.polygon_stipple.is_none()
             && self.alpha.is_none()
+            && self.stencil.is_none()
+            && self.logic_op.is_none()
             && self.blend.is_none()
             && self.fog.is_none()
             && self.mask == [true; 4];
@@ -433,10 +454,32 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         }
     }
 
-    /// Whether any fragment can change the framebuffer (colour mask, depth writes, scissor).
+    /// glClear of the stencil buffer in this band's part of `rect` (cut to the scissor box):
+    /// the bits of `mask` (glStencilMask) take those of `value`.
+    pub fn clear_stencil(&mut self, rect: PixelRect, value: u8, mask: u8) {
+        let Some(sb) = self.stencil_buffer.as_mut() else {
+            return;
+        };
+        let (y0, y1) = (
+            rect.y0.max(self.band_rect.y0),
+            rect.y1.min(self.band_rect.y1),
+        );
+        let (x0, x1) = (rect.x0.max(0), rect.x1.min(self.band_rect.x1));
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let i = sb.index(x as usize, y as usize);
+                sb.set(i, (sb.get(i) & !mask) | (value & mask));
+            }
+        }
+    }
+
+    /// Whether any fragment can change the framebuffer (colour mask, depth or stencil
+    /// writes, scissor).
     pub fn writes_anything(&self) -> bool {
         !self.rect.is_empty()
-            && (self.mask.iter().any(|&m| m) || self.depth_test.is_some_and(|d| d.1))
+            && (self.mask.iter().any(|&m| m)
+                || self.depth_test.is_some_and(|d| d.1)
+                || self.stencil.is_some_and(|s| s.writes()))
     }
 
     /// One fragment at pixel (x, y), inside `rect`, window depth z in [0, 1], colour in
@@ -453,9 +496,11 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
     pub fn cursor(&self, x: i32, y: i32) -> Cursor {
         debug_assert!(self.rect.contains(x, y));
         let (xu, yu) = (x as usize, y as usize);
+        // (Row-major in the band, as `DepthBand::index` and `StencilBand::index` address.)
+        let pixel = (yu - self.band_rect.y0 as usize) * self.band_rect.x1 as usize + xu;
         Cursor {
             color: self.color.as_ref().map_or(0, |c| c.offset(xu, yu)),
-            depth: self.depth.as_ref().map_or(0, |d| d.index(xu, yu)),
+            pixel,
             step: self.color.as_ref().map_or(0, |c| c.bytes_per_pixel()),
         }
     }
@@ -473,17 +518,21 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
                 return;
             }
         }
-        if let Some((func, write)) = self.depth_test {
+        if let Some(st) = self.stencil {
+            if !self.stencil_and_depth(st, at.pixel, z) {
+                return;
+            }
+        } else if let Some((func, write)) = self.depth_test {
             let depth = self
                 .depth
                 .as_mut()
                 .expect("depth test prepared with a depth buffer");
             let incoming = depth.quantize(z);
-            if !func.passes(incoming, depth.get(at.depth)) {
+            if !func.passes(incoming, depth.get(at.pixel)) {
                 return;
             }
             if write {
-                depth.set(at.depth, incoming);
+                depth.set(at.pixel, incoming);
             }
         }
         let Some(cb) = self.color.as_mut() else {
@@ -498,15 +547,20 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         } else {
             [0; 4]
         };
-        let out = match self.blend {
-            None => to_unorm8(color),
-            Some(b) => {
-                let d = cb.get_at(at.color);
-                let dst_color =
-                    Vec4::new(d[0] as f32, d[1] as f32, d[2] as f32, d[3] as f32) / 255.0;
-                let color = color.clamp(Vec4::ZERO, Vec4::ONE);
-                let blended = blend(b, color, dst_color);
-                to_unorm8(blended)
+        let out = if let Some(op) = self.logic_op {
+            // The logic op takes precedence over blending (section 4.1.7).
+            logic_op_pixel(op, to_unorm8(color), cb.get_at(at.color))
+        } else {
+            match self.blend {
+                None => to_unorm8(color),
+                Some(b) => {
+                    let d = cb.get_at(at.color);
+                    let dst_color =
+                        Vec4::new(d[0] as f32, d[1] as f32, d[2] as f32, d[3] as f32) / 255.0;
+                    let color = color.clamp(Vec4::ZERO, Vec4::ONE);
+                    let blended = blend(b, color, dst_color);
+                    to_unorm8(blended)
+                }
             }
         };
         cb.put_at(at.color, out, self.mask);
@@ -514,6 +568,42 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             let after = cb.get_at(at.color);
             self.probe.written(at, z, color, before, after, self.mask);
         }
+    }
+}
+
+impl<P: FragmentProbe> FragmentOps<'_, P> {
+    /// The stencil test at pixel index `i`, then the depth test (which passes when off or
+    /// without a depth buffer), and the stencil operation their outcome picks (sfail, dpfail
+    /// or dppass); the depth write of a fragment passing both. Whether the fragment lives on.
+    #[inline(always)]
+    fn stencil_and_depth(&mut self, st: StencilTest, i: usize, z: f64) -> bool {
+        let sb = self
+            .stencil_buffer
+            .as_mut()
+            .expect("stencil test prepared with a stencil buffer");
+        let stored = sb.get(i);
+        if !st.passes(stored) {
+            sb.set(i, st.apply(st.fail, stored));
+            return false;
+        }
+        let depth_passes = match (self.depth_test, self.depth.as_mut()) {
+            (Some((func, write)), Some(depth)) => {
+                let incoming = depth.quantize(z);
+                let pass = func.passes(incoming, depth.get(i));
+                if pass && write {
+                    depth.set(i, incoming);
+                }
+                pass
+            }
+            _ => true,
+        };
+        let op = if depth_passes {
+            st.depth_pass
+        } else {
+            st.depth_fail
+        };
+        sb.set(i, st.apply(op, stored));
+        depth_passes
     }
 }
 

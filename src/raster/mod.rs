@@ -5,6 +5,7 @@ pub mod bitmap;
 pub mod clip;
 pub mod fragment;
 pub mod line;
+pub mod logic_op;
 pub mod phong;
 pub mod point;
 pub mod queue;

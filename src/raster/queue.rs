@@ -63,6 +63,13 @@ pub enum RasterPrim {
         depth: Option<f64>,
         mask: [bool; 4],
     },
+    /// glClear of the stencil buffer in `rect` (window ∩ scissor): the bits of `mask` take
+    /// those of `value`.
+    ClearStencil {
+        rect: PixelRect,
+        value: u8,
+        mask: u8,
+    },
 }
 
 /// What wrote window pixel (x, y) last in a `flush_probed` (for `softgl run --explain`).
@@ -794,6 +801,7 @@ fn draw_band<P: FragmentProbe>(
                 depth,
                 mask,
             } => ops.clear(rect, color, depth, mask),
+            &RasterPrim::ClearStencil { rect, value, mask } => ops.clear_stencil(rect, value, mask),
         }
     }
     ops.probe
@@ -855,7 +863,9 @@ fn cols_of(p: &RasterPrim) -> (i32, i32) {
         RasterPrim::Line { a, b, width, .. } => span(a.x.min(b.x), a.x.max(b.x), width / 2.0 + 1.0),
         RasterPrim::Point { x, size, .. } => span(*x, *x, size / 2.0 + 1.0),
         RasterPrim::Bitmap(b) => (b.x, b.x.saturating_add(b.width as i32 - 1)),
-        RasterPrim::Clear { rect, .. } => (rect.x0, rect.x1 - 1),
+        RasterPrim::Clear { rect, .. } | RasterPrim::ClearStencil { rect, .. } => {
+            (rect.x0, rect.x1 - 1)
+        }
     }
 }
 
@@ -866,7 +876,9 @@ fn rows_of(p: &RasterPrim) -> (i32, i32) {
         RasterPrim::Line { a, b, width, .. } => span(a.y.min(b.y), a.y.max(b.y), width / 2.0 + 1.0),
         RasterPrim::Point { y, size, .. } => span(*y, *y, size / 2.0 + 1.0),
         RasterPrim::Bitmap(b) => (b.y, b.y.saturating_add(b.height as i32 - 1)),
-        RasterPrim::Clear { rect, .. } => (rect.y0, rect.y1 - 1),
+        RasterPrim::Clear { rect, .. } | RasterPrim::ClearStencil { rect, .. } => {
+            (rect.y0, rect.y1 - 1)
+        }
     }
 }
 

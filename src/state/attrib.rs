@@ -21,7 +21,7 @@ pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, in the order `capability_slot` numbers them.
-const CAPABILITIES: [Capability; 28 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
+const CAPABILITIES: [Capability; 31 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
     Capability::CullFace,
     Capability::DepthTest,
     Capability::Blend,
@@ -64,6 +64,9 @@ const CAPABILITIES: [Capability; 28 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
     Capability::TexGen(1),
     Capability::TexGen(2),
     Capability::TexGen(3),
+    Capability::StencilTest,
+    Capability::ColorLogicOp,
+    Capability::IndexLogicOp,
 ];
 
 /// The index of `c` in `CAPABILITIES`. No wildcard arm on purpose: a new capability does
@@ -94,6 +97,9 @@ fn capability_slot(c: Capability) -> usize {
         Capability::ClipPlane(i) => 20 + MAX_LIGHTS + i,
         Capability::Texture(t) => 20 + MAX_LIGHTS + MAX_CLIP_PLANES + t.index(),
         Capability::TexGen(i) => 24 + MAX_LIGHTS + MAX_CLIP_PLANES + i,
+        Capability::StencilTest => 28 + MAX_LIGHTS + MAX_CLIP_PLANES,
+        Capability::ColorLogicOp => 29 + MAX_LIGHTS + MAX_CLIP_PLANES,
+        Capability::IndexLogicOp => 30 + MAX_LIGHTS + MAX_CLIP_PLANES,
     }
 }
 
@@ -127,8 +133,12 @@ enum Saved {
     Transform(MatrixMode, bool, bool),
     /// GL_ENABLE_BIT: every enable, slot by slot as `CAPABILITIES` lists them.
     Enable([bool; CAPABILITIES.len()]),
-    /// GL_COLOR_BUFFER_BIT: alpha test, blending, dithering, clear colour, colour mask.
+    /// GL_COLOR_BUFFER_BIT: alpha test, blending, dithering, clear colour, colour mask,
+    /// logic op.
     ColorBuffer(FragmentState),
+    /// GL_STENCIL_BUFFER_BIT: GL_STENCIL_TEST, both facings' functions, operations and
+    /// masks (the clear value is in `Misc`).
+    StencilBuffer(crate::state::stencil::StencilState),
     /// GL_HINT_BIT: every hint, softgl's quality hint too.
     Hint(Hints, Quality),
     /// GL_LIST_BIT: the list base.
@@ -253,6 +263,9 @@ impl Context {
         }
         if on(GL_COLOR_BUFFER_BIT) {
             entry.push(Saved::ColorBuffer(self.fragment));
+        }
+        if on(GL_STENCIL_BUFFER_BIT) {
+            entry.push(Saved::StencilBuffer(self.fragment.stencil));
         }
         if on(GL_HINT_BIT) {
             entry.push(Saved::Hint(self.hints, self.quality));
@@ -394,7 +407,11 @@ impl Context {
                 f.blend_equation = s.blend_equation;
                 f.blend_color = s.blend_color;
                 f.draw_buffer = s.draw_buffer;
+                f.color_logic_op = s.color_logic_op;
+                f.index_logic_op = s.index_logic_op;
+                f.logic_op = s.logic_op;
             }
+            Saved::StencilBuffer(s) => self.fragment.stencil = s,
             Saved::Misc(bits, s) => {
                 // Which group holds what: the "attribute" column of the spec's state tables.
                 let m = &mut self.misc;

@@ -146,6 +146,42 @@ gl_enum!(
     }
 );
 
+gl_enum!(
+    /// glStencilOp's operations (GL_INCR_WRAP and GL_DECR_WRAP are OpenGL 1.4's).
+    StencilOp, "stencil operation" {
+        Keep = GL_KEEP,
+        Zero = GL_ZERO,
+        Replace = GL_REPLACE,
+        Incr = GL_INCR,
+        Decr = GL_DECR,
+        Invert = GL_INVERT,
+        IncrWrap = GL_INCR_WRAP,
+        DecrWrap = GL_DECR_WRAP,
+    }
+);
+
+gl_enum!(
+    /// glLogicOp's sixteen operations (table 4.2).
+    LogicOp, "logic op" {
+        Clear = GL_CLEAR,
+        And = GL_AND,
+        AndReverse = GL_AND_REVERSE,
+        Copy = GL_COPY,
+        AndInverted = GL_AND_INVERTED,
+        Noop = GL_NOOP,
+        Xor = GL_XOR,
+        Or = GL_OR,
+        Nor = GL_NOR,
+        Equiv = GL_EQUIV,
+        Invert = GL_INVERT,
+        OrReverse = GL_OR_REVERSE,
+        CopyInverted = GL_COPY_INVERTED,
+        OrInverted = GL_OR_INVERTED,
+        Nand = GL_NAND,
+        Set = GL_SET,
+    }
+);
+
 gl_enum!(HintMode, "hint mode" {
     DontCare = GL_DONT_CARE,
     Fastest = GL_FASTEST,
@@ -194,6 +230,11 @@ pub enum Capability {
     Texture(crate::texture::object::Target),
     /// GL_TEXTURE_GEN_S … Q of the active texture unit.
     TexGen(usize),
+    StencilTest,
+    /// GL_COLOR_LOGIC_OP; GL_INDEX_LOGIC_OP (= GL_LOGIC_OP) is kept but has no effect in
+    /// RGBA mode.
+    ColorLogicOp,
+    IndexLogicOp,
 }
 
 /// softgl has the eight lights GL requires at least (GL_MAX_LIGHTS).
@@ -238,6 +279,9 @@ impl Capability {
             GL_TEXTURE_GEN_T => Capability::TexGen(1),
             GL_TEXTURE_GEN_R => Capability::TexGen(2),
             GL_TEXTURE_GEN_Q => Capability::TexGen(3),
+            GL_STENCIL_TEST => Capability::StencilTest,
+            GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
+            GL_INDEX_LOGIC_OP => Capability::IndexLogicOp,
             _ => return Err(GlError::bad_enum("capability", value)),
         })
     }

@@ -10,12 +10,13 @@ pub mod matrix;
 pub mod misc;
 pub mod normalized;
 pub mod raster_pos;
+pub mod stencil;
 
 use glam::{DMat4, Vec3, Vec4};
 
 use enums::{
-    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, HintMode, MatrixMode, PolygonMode,
-    ShadeModel,
+    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, HintMode, LogicOp, MatrixMode,
+    PolygonMode, ShadeModel,
 };
 use matrix::{MatrixStack, MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH, TEXTURE_STACK_DEPTH};
 
@@ -224,6 +225,13 @@ pub struct FragmentState {
     /// GL_POLYGON_STIPPLE's pattern while it is enabled (taken from `MiscState` when a draw
     /// is recorded); applies to filled polygons only.
     pub polygon_stipple: Option<PolygonStipple>,
+    /// GL_STENCIL_TEST and glStencilFunc / glStencilOp / glStencilMask (section 4.1.5).
+    pub stencil: stencil::StencilState,
+    /// GL_COLOR_LOGIC_OP and glLogicOp (section 4.1.7): replaces blending when enabled.
+    pub color_logic_op: bool,
+    pub logic_op: LogicOp,
+    /// GL_INDEX_LOGIC_OP: a capability of colour-index mode, stored only.
+    pub index_logic_op: bool,
 }
 
 /// A 32 × 32 polygon stipple: row `y mod 32` (bottom first), bit 31 − (x mod 32) for column
@@ -265,6 +273,10 @@ impl Default for FragmentState {
             draw_buffer: crate::gl::GL_FRONT,
             fog: fog::Fog::default(),
             polygon_stipple: None,
+            stencil: stencil::StencilState::default(),
+            color_logic_op: false,
+            logic_op: LogicOp::Copy,
+            index_logic_op: false,
         }
     }
 }
