@@ -25,8 +25,8 @@ static void mirror_quad(void)
 {
     glBegin(GL_QUADS);
     glNormal3f(0.0f, 1.0f, 0.0f);
-    glVertex3f(-1.2f, 0.0f, 1.0f);
-    glVertex3f(1.0f, 0.0f, 1.0f);
+    glVertex3f(-1.2f, 0.0f, 1.6f);
+    glVertex3f(1.0f, 0.0f, 1.6f);
     glVertex3f(1.0f, 0.0f, -1.2f);
     glVertex3f(-1.2f, 0.0f, -1.2f);
     glEnd();
@@ -42,7 +42,7 @@ static void objects(void)
     glMaterialf(GL_FRONT, GL_SHININESS, 32.0f);
 
     glPushMatrix();
-    glTranslatef(-0.3f, 0.75f, 0.2f);
+    glTranslatef(-0.3f, 1.0f, 0.4f);
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, red);
     draw_sphere(0.6f, 24, 16);
     glPopMatrix();
@@ -111,7 +111,7 @@ int main(int argc, char **argv)
     glStencilFunc(GL_EQUAL, 1, 0xff);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glColor4f(0.7f, 0.8f, 0.9f, 0.35f);
+    glColor4f(0.6f, 0.7f, 0.8f, 0.25f);
     mirror_quad();
     glDisable(GL_BLEND);
     glDisable(GL_STENCIL_TEST);

@@ -74,7 +74,7 @@ static void scene(int stencilled)
         glStencilFunc(GL_ALWAYS, 1, 0xff);
         glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     }
-    draw_floor(-1.4f, -1.4f, 1.4f, 1.4f, 8);
+    draw_floor(-1.1f, -1.1f, 1.1f, 1.1f, 8);
 
     /* The shadow: on the floor (no depth test), translucent black. */
     glDisable(GL_LIGHTING);

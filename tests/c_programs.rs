@@ -124,6 +124,9 @@ c_program_tests! {
     tex_copy_framebuffer => "tex_copy_framebuffer.c",
     tex_multitexture => "tex_multitexture.c",
     tex_arrays => "tex_arrays.c",
+    stencil_mirror => "stencil_mirror.c",
+    stencil_shadow => "stencil_shadow.c",
+    logic_op => "logic_op.c",
 }
 
 fn stem(file: &str) -> &str {
