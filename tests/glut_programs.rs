@@ -198,6 +198,7 @@ glut_program_tests! {
     glut_timer,
     glut_text,
     glut_tex_teapot,
+    glut_stencil_outline,
 }
 
 #[test]
