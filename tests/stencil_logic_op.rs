@@ -28,8 +28,9 @@ fn window(w: i32, h: i32, stencil: i32) -> Offscreen {
     Offscreen { ctx, buf, w, h }
 }
 
-/// The stencil value at window (x, y), by glReadPixels(GL_STENCIL_INDEX).
-fn stencil_at(x: i32, y: i32) -> u8 {
+/// glReadPixels(GL_STENCIL_INDEX) of window pixel (x, y) as one byte (the error, if any,
+/// stays pending).
+fn read_stencil(x: i32, y: i32) -> u8 {
     let mut v = [0u8; 4];
     unsafe {
         glReadPixels(
@@ -42,8 +43,14 @@ fn stencil_at(x: i32, y: i32) -> u8 {
             v.as_mut_ptr().cast(),
         )
     };
-    assert_eq!(error(), GL_NO_ERROR);
     v[0]
+}
+
+/// The stencil value at window (x, y).
+fn stencil_at(x: i32, y: i32) -> u8 {
+    let v = read_stencil(x, y);
+    assert_eq!(error(), GL_NO_ERROR);
+    v
 }
 
 /// Sets the stencil of column `x` (one pixel wide, all rows) to `v` by a scissored clear.
@@ -71,42 +78,59 @@ fn after_op(bits: i32, start: &[i32], op: u32, reference: i32) -> Vec<u8> {
     (0..n).map(|x| stencil_at(x, 0)).collect()
 }
 
-#[test]
-fn every_operation_at_eight_bits() {
-    let start = [0, 1, 0x5a, 254, 255];
-    let cases: [(u32, [u8; 5]); 8] = [
-        (GL_KEEP, [0, 1, 0x5a, 254, 255]),
-        (GL_ZERO, [0; 5]),
-        (GL_REPLACE, [0x33; 5]),
-        (GL_INCR, [1, 2, 0x5b, 255, 255]),
-        (GL_DECR, [0, 0, 0x59, 253, 254]),
-        (GL_INVERT, [255, 254, 0xa5, 1, 0]),
-        (GL_INCR_WRAP, [1, 2, 0x5b, 255, 0]),
-        (GL_DECR_WRAP, [255, 0, 0x59, 253, 254]),
-    ];
-    for (op, want) in cases {
-        assert_eq!(after_op(8, &start, op, 0x33), want, "op {op:#x}");
+/// The eight operations, in the order the tables below give their results.
+const OPS: [u32; 8] = [
+    GL_KEEP,
+    GL_ZERO,
+    GL_REPLACE,
+    GL_INCR,
+    GL_DECR,
+    GL_INVERT,
+    GL_INCR_WRAP,
+    GL_DECR_WRAP,
+];
+
+/// Each of `OPS` on columns holding `start` gives the row of `want` of the same index.
+fn check_every_op(bits: i32, start: [i32; 5], reference: i32, want: [[u8; 5]; 8]) {
+    for (op, want) in OPS.into_iter().zip(want) {
+        assert_eq!(
+            after_op(bits, &start, op, reference),
+            want,
+            "op {op:#x}, {bits} bits"
+        );
     }
 }
 
 #[test]
-fn every_operation_with_three_bits_wraps_and_clamps_at_seven() {
-    // The clear value 0x1ff is cut to the buffer's 3 bits: 7.
-    let start = [0, 1, 6, 7, 0x1ff];
-    let cases: [(u32, [u8; 5]); 8] = [
-        (GL_KEEP, [0, 1, 6, 7, 7]),
-        (GL_ZERO, [0; 5]),
-        // The reference 100 is clamped to 2^3 − 1.
-        (GL_REPLACE, [7; 5]),
-        (GL_INCR, [1, 2, 7, 7, 7]),
-        (GL_DECR, [0, 0, 5, 6, 6]),
-        (GL_INVERT, [7, 6, 1, 0, 0]),
-        (GL_INCR_WRAP, [1, 2, 7, 0, 0]),
-        (GL_DECR_WRAP, [7, 0, 5, 6, 6]),
+fn every_operation_at_eight_bits() {
+    let want = [
+        [0, 1, 0x5a, 254, 255],
+        [0; 5],
+        [0x33; 5],
+        [1, 2, 0x5b, 255, 255],
+        [0, 0, 0x59, 253, 254],
+        [255, 254, 0xa5, 1, 0],
+        [1, 2, 0x5b, 255, 0],
+        [255, 0, 0x59, 253, 254],
     ];
-    for (op, want) in cases {
-        assert_eq!(after_op(3, &start, op, 100), want, "op {op:#x}");
-    }
+    check_every_op(8, [0, 1, 0x5a, 254, 255], 0x33, want);
+}
+
+#[test]
+fn every_operation_with_three_bits_wraps_and_clamps_at_seven() {
+    // The clear value 0x1ff is cut to the buffer's 3 bits: 7; GL_REPLACE writes the
+    // reference 100 clamped to 2^3 − 1.
+    let want = [
+        [0, 1, 6, 7, 7],
+        [0; 5],
+        [7; 5],
+        [1, 2, 7, 7, 7],
+        [0, 0, 5, 6, 6],
+        [7, 6, 1, 0, 0],
+        [1, 2, 7, 0, 0],
+        [7, 0, 5, 6, 6],
+    ];
+    check_every_op(3, [0, 1, 6, 7, 0x1ff], 100, want);
     let _o = window(1, 1, 3);
     assert_eq!(integer(GL_STENCIL_BITS), 3);
     glStencilFunc(GL_LESS, 100, 0xff);
@@ -318,18 +342,7 @@ fn without_a_stencil_buffer_the_test_passes() {
     assert_eq!(o.pixel(1, 1), [9, 8, 7, 255]);
     glClear(GL_STENCIL_BUFFER_BIT);
     assert_eq!(error(), GL_NO_ERROR);
-    let mut v = [0u8; 4];
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            1,
-            1,
-            GL_STENCIL_INDEX,
-            GL_UNSIGNED_BYTE,
-            v.as_mut_ptr().cast(),
-        )
-    };
+    read_stencil(0, 0);
     assert_eq!(error(), GL_INVALID_OPERATION);
     assert_eq!(
         integer(GL_STENCIL_REF),
@@ -615,6 +628,17 @@ fn bitmaps_and_textured_triangles_are_stencilled() {
             [10, 20, 30, 255]
         ]
     );
+    // Pixel mode: lit per fragment, through the same per-fragment operations.
+    glDisable(GL_TEXTURE_2D);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glHint(GL_LIGHTING_QUALITY_HINT_SOFTGL, GL_SOFTGL_QUALITY_PIXEL);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glNormal3f(0.0, 0.0, 1.0);
+    glRecti(0, 0, 4, 1);
+    glDisable(GL_LIGHTING);
+    let lit: Vec<bool> = (0..4).map(|x| o.pixel(x, 0)[..3] != [0, 0, 0]).collect();
+    assert_eq!(lit, [false, true, false, true]);
     assert_eq!(error(), GL_NO_ERROR);
 }
 
