@@ -126,6 +126,7 @@ c_program_tests! {
     tex_arrays => "tex_arrays.c",
     stencil_mirror => "stencil_mirror.c",
     stencil_shadow => "stencil_shadow.c",
+    stencil_capping => "stencil_capping.c",
     logic_op => "logic_op.c",
 }
 
