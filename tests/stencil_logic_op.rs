@@ -717,3 +717,38 @@ fn logic_ops_combine_bits_instead_of_blending() {
     assert_eq!(o.pixel(0, 0), [1, 2, 3, 4]);
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+/// Enough primitives for a flush on several threads, each with bands of its own: the
+/// stencil rows of every band are the band's (row y counts the rectangles reaching it).
+#[test]
+fn stencil_counts_agree_across_bands_and_threads() {
+    let (w, h, n) = (16, 256, 3000);
+    let _o = window(w, h, 8);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_STENCIL_TEST);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR_WRAP);
+    for k in 0..n {
+        glRecti(0, k % h, w, h);
+    }
+    let mut got = vec![0u8; (w * h) as usize];
+    unsafe {
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(
+            0,
+            0,
+            w,
+            h,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_BYTE,
+            got.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_NO_ERROR);
+    for y in 0..h {
+        // Rectangles k with k mod h <= y: n / h full rounds of y + 1, and the rest.
+        let count = (n / h) * (y + 1) + (y + 1).min(n % h);
+        for x in 0..w {
+            assert_eq!(got[(y * w + x) as usize], (count % 256) as u8, "({x}, {y})");
+        }
+    }
+}
