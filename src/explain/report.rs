@@ -588,7 +588,7 @@ fn explain_primitive(
             row(o, "  colour", &v4(c).to_array());
             Some(v4(c))
         }
-        RasterPrim::Clear { .. } | RasterPrim::Bitmap(_) => None,
+        RasterPrim::Clear { .. } | RasterPrim::Bitmap(_) | RasterPrim::Pixels(_) => None,
     };
     line!(o);
     fragment_block(

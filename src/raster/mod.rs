@@ -6,6 +6,7 @@ pub mod clip;
 pub mod fragment;
 pub mod line;
 pub mod phong;
+pub mod pixels;
 pub mod point;
 pub mod queue;
 pub mod triangle;

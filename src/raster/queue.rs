@@ -13,6 +13,7 @@ use super::bitmap::{rasterize_bitmap, BitmapPlacement};
 use super::fragment::{Cursor, FragmentOps, FragmentProbe, NoProbe, PixelRect};
 use super::line::{rasterize_line, LineShading};
 use super::phong::{rasterize_phong, PhongPrim};
+use super::pixels::{rasterize_pixels, PixelsKind, PixelsPlacement, NO_TEXTURE};
 use super::point::rasterize_point;
 use super::triangle::{rasterize_triangle, DepthOffset, TriangleShading};
 use super::WinVertex;
@@ -56,6 +57,9 @@ pub enum RasterPrim {
     },
     /// glBitmap: its rows are in the queue's side table (`RasterQueue::push_bitmap`).
     Bitmap(BitmapPlacement),
+    /// glDrawPixels / glCopyPixels: its groups are in the queue's side tables
+    /// (`RasterQueue::push_pixels`).
+    Pixels(PixelsPlacement),
     /// glClear of `rect` (window ∩ scissor): colour and/or depth, colour mask applied.
     Clear {
         rect: PixelRect,
@@ -285,6 +289,10 @@ pub struct RasterQueue {
     textures: Vec<Arc<TextureSnapshot>>,
     /// The rows of the queued bitmaps (`BitmapPlacement::bits` indexes it).
     bitmap_rows: Vec<u8>,
+    /// The groups of the queued pixel rectangles (`PixelsPlacement::data` indexes the one
+    /// its kind names).
+    pixel_colors: Vec<[f32; 4]>,
+    pixel_depths: Vec<f64>,
 }
 
 impl RasterQueue {
@@ -344,6 +352,13 @@ impl RasterQueue {
         let bitmap_base = self.bitmap_rows.len() as u32;
         let other_bitmaps = !other.bitmap_rows.is_empty();
         self.bitmap_rows.append(&mut other.bitmap_rows);
+        let (colors_base, depths_base) = (
+            self.pixel_colors.len() as u32,
+            self.pixel_depths.len() as u32,
+        );
+        let other_pixels = !other.pixel_colors.is_empty() || !other.pixel_depths.is_empty();
+        self.pixel_colors.append(&mut other.pixel_colors);
+        self.pixel_depths.append(&mut other.pixel_depths);
         let other_phong = !other.phong.is_empty();
         self.phong.extend(other.phong.drain(..).map(|mut p| {
             if p.lighting != PhongPrim::NONE {
@@ -364,6 +379,19 @@ impl RasterQueue {
             for p in other.runs.iter_mut().flat_map(|r| r.others.iter_mut()) {
                 if let RasterPrim::Bitmap(b) = p {
                     b.bits += bitmap_base;
+                }
+            }
+        }
+        if other_pixels {
+            for p in other.runs.iter_mut().flat_map(|r| r.others.iter_mut()) {
+                if let RasterPrim::Pixels(p) = p {
+                    p.data += match p.kind {
+                        PixelsKind::Colors { .. } => colors_base,
+                        PixelsKind::Depths { .. } => depths_base,
+                    };
+                    if p.texture != NO_TEXTURE {
+                        p.texture += texture_base;
+                    }
                 }
             }
         }
@@ -418,6 +446,31 @@ impl RasterQueue {
         b.bits = self.bitmap_rows.len() as u32;
         self.bitmap_rows.extend_from_slice(&rows[..b.len()]);
         self.push(RasterPrim::Bitmap(b));
+    }
+
+    /// Queues a pixel rectangle of colour groups (`p.kind` is `Colors`) or depth groups
+    /// (`Depths`), row by row from the bottom; `texture`: the units that texture it.
+    pub fn push_pixels(
+        &mut self,
+        mut p: PixelsPlacement,
+        colors: &[[f32; 4]],
+        depths: &[f64],
+        texture: Option<Arc<TextureSnapshot>>,
+    ) {
+        p.data = match p.kind {
+            PixelsKind::Colors { .. } => {
+                let at = self.pixel_colors.len();
+                self.pixel_colors.extend_from_slice(&colors[..p.len()]);
+                at
+            }
+            PixelsKind::Depths { .. } => {
+                let at = self.pixel_depths.len();
+                self.pixel_depths.extend_from_slice(&depths[..p.len()]);
+                at
+            }
+        } as u32;
+        p.texture = texture.map_or(NO_TEXTURE, |t| self.push_texture(t));
+        self.push(RasterPrim::Pixels(p));
     }
 
     /// The rows of a queued bitmap.
@@ -534,6 +587,8 @@ impl RasterQueue {
             lightings: &self.lightings[..],
             textures: &self.textures[..],
             bitmap_rows: &self.bitmap_rows[..],
+            pixel_colors: &self.pixel_colors[..],
+            pixel_depths: &self.pixel_depths[..],
         };
         // Band i goes to thread i mod threads, which bins the queue for its own bands.
         let mut per_thread: Vec<Vec<(Band<'_>, &mut Vec<u32>)>> =
@@ -626,6 +681,8 @@ impl RasterQueue {
         self.lightings.clear();
         self.textures.clear();
         self.bitmap_rows.clear();
+        self.pixel_colors.clear();
+        self.pixel_depths.clear();
         let last = self.states.last().copied();
         self.states.clear();
         self.states.extend(last);
@@ -640,6 +697,8 @@ struct SideTables<'a> {
     lightings: &'a [PixelLighting],
     textures: &'a [Arc<TextureSnapshot>],
     bitmap_rows: &'a [u8],
+    pixel_colors: &'a [[f32; 4]],
+    pixel_depths: &'a [f64],
 }
 
 /// A run of the queue as a flush reads it: items `first..` in queue order.
@@ -788,6 +847,15 @@ fn draw_band<P: FragmentProbe>(
                 let rows = &tables.bitmap_rows[b.bits as usize..b.bits as usize + b.len()];
                 rasterize_bitmap(b, rows, &mut ops)
             }
+            RasterPrim::Pixels(p) => {
+                let (at, n) = (p.data as usize, p.len());
+                let (colors, depths) = match p.kind {
+                    PixelsKind::Colors { .. } => (&tables.pixel_colors[at..at + n], &[][..]),
+                    PixelsKind::Depths { .. } => (&[][..], &tables.pixel_depths[at..at + n]),
+                };
+                let t = tables.textures.get(p.texture as usize).map(|t| &**t);
+                rasterize_pixels(p, colors, depths, t, &mut ops)
+            }
             &RasterPrim::Clear {
                 rect,
                 color,
@@ -855,6 +923,7 @@ fn cols_of(p: &RasterPrim) -> (i32, i32) {
         RasterPrim::Line { a, b, width, .. } => span(a.x.min(b.x), a.x.max(b.x), width / 2.0 + 1.0),
         RasterPrim::Point { x, size, .. } => span(*x, *x, size / 2.0 + 1.0),
         RasterPrim::Bitmap(b) => (b.x, b.x.saturating_add(b.width as i32 - 1)),
+        RasterPrim::Pixels(p) => (p.cover.x0, p.cover.x1.saturating_sub(1)),
         RasterPrim::Clear { rect, .. } => (rect.x0, rect.x1 - 1),
     }
 }
@@ -866,6 +935,7 @@ fn rows_of(p: &RasterPrim) -> (i32, i32) {
         RasterPrim::Line { a, b, width, .. } => span(a.y.min(b.y), a.y.max(b.y), width / 2.0 + 1.0),
         RasterPrim::Point { y, size, .. } => span(*y, *y, size / 2.0 + 1.0),
         RasterPrim::Bitmap(b) => (b.y, b.y.saturating_add(b.height as i32 - 1)),
+        RasterPrim::Pixels(p) => (p.cover.y0, p.cover.y1.saturating_sub(1)),
         RasterPrim::Clear { rect, .. } => (rect.y0, rect.y1 - 1),
     }
 }

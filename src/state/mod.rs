@@ -9,6 +9,7 @@ pub mod get;
 pub mod matrix;
 pub mod misc;
 pub mod normalized;
+pub mod pixel_transfer;
 pub mod raster_pos;
 
 use glam::{DMat4, Vec3, Vec4};

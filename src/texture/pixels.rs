@@ -302,23 +302,35 @@ impl ImageLayout {
 /// One element of `ty` at `b` (its bytes, swapped first when SWAP_BYTES is set), converted
 /// by Table 2.9: unsigned c / (2^b − 1), signed (2c + 1) / (2^b − 1), float as is.
 fn element(ty: PixelType, b: &[u8], swap: bool) -> f32 {
+    element_f64(ty, b, swap) as f32
+}
+
+/// `element` in double precision (depth components: a 32-bit unsigned depth keeps its
+/// resolution).
+fn element_f64(ty: PixelType, b: &[u8], swap: bool) -> f64 {
     let mut bytes = [0u8; 4];
     let n = ty.size();
     bytes[..n].copy_from_slice(&b[..n]);
     if swap {
         bytes[..n].reverse();
     }
-    let signed = |c: f64, bits: i32| ((2.0 * c + 1.0) / (2f64.powi(bits) - 1.0)) as f32;
+    let signed = |c: f64, bits: i32| (2.0 * c + 1.0) / (2f64.powi(bits) - 1.0);
     match ty {
-        PixelType::UnsignedByte => bytes[0] as f32 / 255.0,
+        PixelType::UnsignedByte => bytes[0] as f64 / 255.0,
         PixelType::Byte => signed(bytes[0] as i8 as f64, 8),
-        PixelType::UnsignedShort => u16::from_ne_bytes([bytes[0], bytes[1]]) as f32 / 65535.0,
+        PixelType::UnsignedShort => u16::from_ne_bytes([bytes[0], bytes[1]]) as f64 / 65535.0,
         PixelType::Short => signed(i16::from_ne_bytes([bytes[0], bytes[1]]) as f64, 16),
-        PixelType::UnsignedInt => (u32::from_ne_bytes(bytes) as f64 / u32::MAX as f64) as f32,
+        PixelType::UnsignedInt => u32::from_ne_bytes(bytes) as f64 / u32::MAX as f64,
         PixelType::Int => signed(i32::from_ne_bytes(bytes) as f64, 32),
-        PixelType::Float => f32::from_ne_bytes(bytes),
+        PixelType::Float => f32::from_ne_bytes(bytes) as f64,
         PixelType::Packed(_) => unreachable!("packed pixels are read whole"),
     }
+}
+
+/// One depth component (GL_DEPTH_COMPONENT) of a non-packed type at byte `at`, converted by
+/// table 2.9 and not clamped (the pixel transfer's scale and bias come first).
+pub fn read_depth(data: &[u8], at: usize, ty: PixelType, swap: bool) -> f64 {
+    element_f64(ty, &data[at..], swap)
 }
 
 /// A packed pixel's value (host byte order, after SWAP_BYTES).
@@ -338,6 +350,12 @@ fn packed_value(p: Packed, b: &[u8], swap: bool) -> u32 {
 /// The RGBA group (clamped to [0, 1], section 3.8.1's final conversion) of the pixel at
 /// byte `at` of `data`. NaN floats become 0.
 pub fn read_rgba(data: &[u8], at: usize, src: PixelSource, swap: bool) -> [f32; 4] {
+    read_group(data, at, src, swap).map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
+}
+
+/// The pixel at byte `at` of `data` as an RGBA group before any clamping (section 3.6.4's
+/// conversion to float and expansion to RGBA): what the pixel transfer operations take.
+pub fn read_group(data: &[u8], at: usize, src: PixelSource, swap: bool) -> [f32; 4] {
     let mut e = [0f32; 4];
     let n = src.format.components();
     match src.ty {
@@ -355,9 +373,7 @@ pub fn read_rgba(data: &[u8], at: usize, src: PixelSource, swap: bool) -> [f32; 
             }
         }
     }
-    src.format
-        .to_rgba(&e)
-        .map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
+    src.format.to_rgba(&e)
 }
 
 /// Unpacks a w×h×d image into RGBA groups, row by row from the first (section 3.6.4).
@@ -444,6 +460,30 @@ pub fn write_rgba(c: [f32; 4], out: &mut [u8], src: PixelSource, swap: bool) {
             for (k, &v) in e[..n].iter().enumerate() {
                 write_element(ty, v, &mut out[k * s..], swap);
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod conversion_tests {
+    use super::*;
+
+    /// Reading 8- and 16-bit unsigned components through the f64 conversion gives the very
+    /// f32 a single-precision division gives (no double rounding on any value).
+    #[test]
+    fn unsigned_components_round_once() {
+        for v in 0..=255u8 {
+            assert_eq!(
+                element(PixelType::UnsignedByte, &[v], false),
+                v as f32 / 255.0
+            );
+        }
+        for v in 0..=u16::MAX {
+            let b = v.to_ne_bytes();
+            assert_eq!(
+                element(PixelType::UnsignedShort, &b, false),
+                v as f32 / 65535.0
+            );
         }
     }
 }
