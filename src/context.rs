@@ -10,6 +10,7 @@ use crate::quality::Quality;
 use crate::state::arrays::ClientArrays;
 use crate::state::attrib::AttribStacks;
 use crate::state::enums::PrimitiveMode;
+use crate::state::pixel_transfer::{PixelMaps, PixelTransfer};
 use crate::state::{CurrentAttribs, FragmentState, Hints, PixelStore, RasterState, TransformState};
 
 /// The glBegin/glEnd recording in progress (its vertices are in `DrawPath::batch`).
@@ -27,6 +28,9 @@ pub struct Context {
     pub fragment: FragmentState,
     pub hints: Hints,
     pub pixel_store: PixelStore,
+    /// glPixelTransfer and glPixelZoom (GL_PIXEL_MODE_BIT), and the glPixelMap tables.
+    pub pixel_transfer: PixelTransfer,
+    pub pixel_maps: PixelMaps,
     pub lighting: LightingState,
     pub quality: Quality,
     pub framebuffer: Framebuffer,
@@ -66,6 +70,8 @@ impl Context {
             fragment: FragmentState::default(),
             hints: Default::default(),
             pixel_store: PixelStore::default(),
+            pixel_transfer: PixelTransfer::default(),
+            pixel_maps: PixelMaps::default(),
             lighting: LightingState::default(),
             quality: Quality::from_env().unwrap_or_default(),
             framebuffer: Framebuffer::default(),

@@ -204,6 +204,10 @@ pub fn quantize_depth(z: f64, max: u32) -> u32 {
 pub struct Framebuffer {
     pub color: Option<ColorBuffer>,
     pub depth: Option<DepthBuffer>,
+    /// The accumulation buffer, made by each bind of a new size when the context was
+    /// created with one (`accum_wanted`: OSMesaCreateContextExt's accum bits, GLUT_ACCUM).
+    pub accum: Option<crate::accum::AccumBuffer>,
+    pub accum_wanted: bool,
 }
 
 impl Framebuffer {

@@ -66,6 +66,7 @@ pub mod gl {
     include!(concat!(env!("OUT_DIR"), "/gl_enums.rs"));
 }
 
+pub mod accum;
 pub mod commands;
 pub mod context;
 pub mod error;

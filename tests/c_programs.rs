@@ -124,6 +124,10 @@ c_program_tests! {
     tex_copy_framebuffer => "tex_copy_framebuffer.c",
     tex_multitexture => "tex_multitexture.c",
     tex_arrays => "tex_arrays.c",
+    pixels_draw_zoom => "pixels_draw_zoom.c",
+    pixels_depth => "pixels_depth.c",
+    accum_antialias => "accum_antialias.c",
+    accum_motion_blur => "accum_motion_blur.c",
 }
 
 fn stem(file: &str) -> &str {

@@ -45,6 +45,29 @@ static void offscreen_begin(int w, int h)
     glViewport(0, 0, w, h);
 }
 
+/* offscreen_begin with the depth, stencil and accumulation bits of
+ * OSMesaCreateContextExt (offscreen_begin is offscreen_begin_ext(w, h, 24, 0, 0)). */
+static void offscreen_begin_ext(int w, int h, int depth, int stencil, int accum)
+{
+    offscreen_ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, NULL);
+    if (offscreen_ctx == NULL) {
+        fprintf(stderr, "offscreen: OSMesaCreateContextExt failed\n");
+        exit(1);
+    }
+    offscreen_buf = (unsigned char *)malloc((size_t)w * (size_t)h * 4);
+    if (offscreen_buf == NULL) {
+        fprintf(stderr, "offscreen: out of memory for a %dx%d buffer\n", w, h);
+        exit(1);
+    }
+    if (!OSMesaMakeCurrent(offscreen_ctx, offscreen_buf, GL_UNSIGNED_BYTE, w, h)) {
+        fprintf(stderr, "offscreen: OSMesaMakeCurrent failed\n");
+        exit(1);
+    }
+    offscreen_w = w;
+    offscreen_h = h;
+    glViewport(0, 0, w, h);
+}
+
 static void offscreen_write_ppm(const char *path)
 {
     unsigned char *rgb;

@@ -45,8 +45,8 @@ extern "C" {
 
 /* softgl declares only the entry points it implements, so a program calling one it lacks
  * fails at build time instead of misrendering. Not (yet) implemented from OpenGL 1.1:
- * texturing and texgen, evaluators, selection and feedback, glDrawPixels,
- * glCopyPixels and pixel maps/transfer, stencil, accumulation, logic op, glIndexMask —
+ * texturing and texgen, evaluators, selection and feedback,
+ * stencil, logic op, glIndexMask —
  * see docs/not-implemented.md. Their tokens are all defined below. */
 
 /* Only the 1.1 API is declared completely; later versions are partial, so
@@ -1272,10 +1272,21 @@ GLAPI void APIENTRY glPolygonOffset(GLfloat factor, GLfloat units);
 /* Pixel rectangles: storage, transfer and maps */
 GLAPI void APIENTRY glPixelStoref(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glPixelStorei(GLenum pname, GLint param);
+GLAPI void APIENTRY glPixelTransferf(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPixelTransferi(GLenum pname, GLint param);
+GLAPI void APIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+GLAPI void APIENTRY glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+GLAPI void APIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+GLAPI void APIENTRY glGetPixelMapfv(GLenum map, GLfloat *values);
+GLAPI void APIENTRY glGetPixelMapuiv(GLenum map, GLuint *values);
+GLAPI void APIENTRY glGetPixelMapusv(GLenum map, GLushort *values);
 
 /* Pixel rectangles: drawing, zooming, bitmaps, reading and copying */
 GLAPI void APIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
 GLAPI void APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, GLvoid *pixels);
+GLAPI void APIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid *pixels);
+GLAPI void APIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
+GLAPI void APIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 
 /* Texturing: images */
 
@@ -1305,6 +1316,7 @@ GLAPI void APIENTRY glClearIndex(GLfloat c);
 GLAPI void APIENTRY glClearDepth(GLclampd depth);
 GLAPI void APIENTRY glClearStencil(GLint s);
 GLAPI void APIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+GLAPI void APIENTRY glAccum(GLenum op, GLfloat value);
 
 /* Whole framebuffer: accumulation buffer */
 

@@ -1,6 +1,7 @@
 //! Whole-framebuffer operations: glClear (section 4.2.3), glReadPixels (4.3.2) and binding
 //! a drawable (OSMesaMakeCurrent).
 
+use crate::accum::AccumBuffer;
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::framebuffer::{ColorBuffer, DepthBuffer};
@@ -136,6 +137,9 @@ impl Context {
         let color = (mask & GL_COLOR_BUFFER_BIT != 0 && f.draw_buffer != GL_NONE)
             .then(|| to_unorm8(f.clear_color));
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && f.depth_mask).then_some(f.clear_depth);
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer();
+        }
         if rect.is_empty() || (color.is_none() && depth.is_none()) {
             return Ok(());
         }
@@ -248,7 +252,9 @@ impl Context {
                 .depth
                 .as_ref()
                 .expect("checked by the caller");
-            out[0] = d.data[d.index(x, y)] as f64 / d.max() as f64;
+            out[0] = self
+                .pixel_transfer
+                .depth(d.data[d.index(x, y)] as f64 / d.max() as f64);
             return 1;
         }
         let p = self
@@ -256,7 +262,14 @@ impl Context {
             .color
             .as_ref()
             .map_or([0, 0, 0, 255], |c| c.get(x, y));
-        let c = p.map(|v| v as f64 / 255.0);
+        let mut c = p.map(|v| v as f64 / 255.0);
+        // Section 4.3.2: the pixel transfer operations (scale, bias, maps) come before the
+        // conversion to the requested format.
+        let t = &self.pixel_transfer;
+        if !t.color_is_identity() {
+            let v = t.color(&self.pixel_maps, p.map(|v| v as f32 / 255.0));
+            c = v.map(|v| v as f64);
+        }
         let values: &[f64] = match format {
             ReadFormat::Rgba => &[c[0], c[1], c[2], c[3]],
             ReadFormat::Rgb => &[c[0], c[1], c[2]],
@@ -287,6 +300,15 @@ impl Context {
             .is_some_and(|d| d.width == w && d.height == h);
         if depth_bits > 0 && !same_size {
             self.framebuffer.depth = Some(DepthBuffer::new(depth_bits, w, h));
+        }
+        let fb = &mut self.framebuffer;
+        if fb.accum_wanted
+            && fb
+                .accum
+                .as_ref()
+                .is_none_or(|a| (a.width, a.height) != (w, h))
+        {
+            fb.accum = Some(AccumBuffer::new(w, h));
         }
         self.framebuffer.color = Some(color);
         if let Some(e) = self.explain.as_deref_mut() {

@@ -1,12 +1,14 @@
 //! GL commands as safe methods on `Context`, grouped as the spec groups them. The C boundary
 //! (`crate::ffi`) decodes arguments and calls these.
 
+pub mod accum;
 pub mod bitmap;
 pub mod enable;
 pub mod framebuffer;
 pub mod immediate;
 pub mod matrix;
 pub mod misc;
+pub mod pixels;
 pub mod query;
 pub mod rasterization;
 pub mod texture;

@@ -38,6 +38,12 @@ impl Context {
         if let Some(v) = self.get_texture(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.pixel_transfer.get(pname) {
+            return Ok(v);
+        }
+        if let Some(v) = self.pixel_maps.get(pname) {
+            return Ok(v);
+        }
         let t = &self.transform;
         let r = &self.raster;
         let f = &self.fragment;
@@ -118,8 +124,11 @@ impl Context {
             GL_DEPTH_BITS => {
                 GetValue::int(self.framebuffer.depth.as_ref().map_or(0, |d| d.bits as i64))
             }
-            GL_STENCIL_BITS | GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS
-            | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS | GL_AUX_BUFFERS => GetValue::int(0),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                let has = self.framebuffer.accum.is_some();
+                GetValue::int(if has { crate::accum::ACCUM_BITS } else { 0 })
+            }
+            GL_STENCIL_BITS | GL_INDEX_BITS | GL_AUX_BUFFERS => GetValue::int(0),
             GL_SUBPIXEL_BITS => GetValue::int(8),
             GL_RGBA_MODE => GetValue::bool(true),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => GetValue::bool(false),

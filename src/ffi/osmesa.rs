@@ -82,13 +82,17 @@ fn depth_format_bits(bits: GLint) -> u32 {
     }
 }
 
-fn create(format: GLenum, depth_bits: GLint) -> *mut OsMesaContext {
+/// A context of `format` with the depth bits Mesa would give, and an accumulation buffer
+/// (16 bits per channel) when `accum_bits` > 0.
+fn create(format: GLenum, depth_bits: GLint, accum_bits: GLint) -> *mut OsMesaContext {
     let Some(pf) = pixel_format(format) else {
         debug(&format!("OSMesaCreateContext: format {format:#x} is not supported (RGBA, BGRA, ARGB, RGB, BGR are)"));
         return std::ptr::null_mut();
     };
+    let mut ctx = Context::new();
+    ctx.framebuffer.accum_wanted = accum_bits > 0;
     let handle = Box::into_raw(Box::new(OsMesaContext {
-        ctx: Context::new(),
+        ctx,
         format: pf,
         format_enum: format,
         depth_bits: depth_format_bits(depth_bits),
@@ -105,7 +109,7 @@ pub extern "C" fn OSMesaCreateContext(
     format: GLenum,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
-    guard("OSMesaCreateContext", || create(format, 24))
+    guard("OSMesaCreateContext", || create(format, 24, 0))
 }
 
 #[no_mangle]
@@ -113,10 +117,12 @@ pub extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
     depth_bits: GLint,
     _stencil_bits: GLint,
-    _accum_bits: GLint,
+    accum_bits: GLint,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
-    guard("OSMesaCreateContextExt", || create(format, depth_bits))
+    guard("OSMesaCreateContextExt", || {
+        create(format, depth_bits, accum_bits)
+    })
 }
 
 /// Attribute list of (name, value) pairs ending with 0.
@@ -127,6 +133,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
 ) -> *mut OsMesaContext {
     guard("OSMesaCreateContextAttribs", || {
         let (mut format, mut depth, mut major, mut minor) = (OSMESA_RGBA, 24, 1, 0);
+        let mut accum = 0;
         let mut profile = OSMESA_COMPAT_PROFILE;
         if !attribs.is_null() {
             for i in (0..).step_by(2).take(256) {
@@ -143,7 +150,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                 match name as u32 {
                     OSMESA_FORMAT => format = value as u32,
                     OSMESA_DEPTH_BITS => depth = value,
-                    OSMESA_STENCIL_BITS | OSMESA_ACCUM_BITS => {}
+                    OSMESA_ACCUM_BITS => accum = value,
+                    OSMESA_STENCIL_BITS => {}
                     OSMESA_PROFILE => profile = value as u32,
                     OSMESA_CONTEXT_MAJOR_VERSION => major = value,
                     OSMESA_CONTEXT_MINOR_VERSION => minor = value,
@@ -160,7 +168,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             debug("OSMesaCreateContextAttribs: softgl offers a compatibility profile up to OpenGL 1.5");
             return std::ptr::null_mut();
         }
-        create(format, depth)
+        create(format, depth, accum)
     })
 }
 

@@ -41,11 +41,18 @@ pub fn get(g: &Glut, what: u32) -> Option<i32> {
         GLUT_WINDOW_DEPTH_SIZE => window.map_or(0, |w| w.depth_bits() as i32),
         GLUT_WINDOW_DOUBLEBUFFER => has(GLUT_DOUBLE),
         GLUT_WINDOW_RGBA => i32::from(window.is_some()),
-        GLUT_WINDOW_STENCIL_SIZE
-        | GLUT_WINDOW_ACCUM_RED_SIZE
+        GLUT_WINDOW_ACCUM_RED_SIZE
         | GLUT_WINDOW_ACCUM_GREEN_SIZE
         | GLUT_WINDOW_ACCUM_BLUE_SIZE
-        | GLUT_WINDOW_ACCUM_ALPHA_SIZE
+        | GLUT_WINDOW_ACCUM_ALPHA_SIZE => {
+            let accum = window.is_some_and(|w| w.ctx.framebuffer.accum.is_some());
+            if accum {
+                crate::accum::ACCUM_BITS as i32
+            } else {
+                0
+            }
+        }
+        GLUT_WINDOW_STENCIL_SIZE
         | GLUT_WINDOW_PARENT
         | GLUT_WINDOW_NUM_CHILDREN
         | GLUT_WINDOW_COLORMAP_SIZE

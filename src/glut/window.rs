@@ -54,6 +54,8 @@ impl Window {
         size: (i32, i32),
         mode: u32,
     ) -> Window {
+        let mut ctx = Box::new(Context::new());
+        ctx.framebuffer.accum_wanted = mode & GLUT_ACCUM != 0;
         let mut w = Window {
             id,
             title,
@@ -61,7 +63,7 @@ impl Window {
             width: size.0,
             height: size.1,
             mode,
-            ctx: Box::new(Context::new()),
+            ctx,
             callbacks: Callbacks::default(),
             redisplay: true,
             reshape: true,

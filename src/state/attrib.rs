@@ -104,6 +104,9 @@ enum Saved {
     /// The state of `misc::MiscState` that group `bit` holds (raster position, clip planes,
     /// stipples, read buffer, clear index/stencil/accum), restored field by field.
     Misc(u32, Box<crate::state::misc::MiscState>),
+    /// GL_PIXEL_MODE_BIT: glPixelTransfer's state and glPixelZoom's factors (the read
+    /// buffer is in `Misc`; the pixel maps belong to no group).
+    PixelMode(crate::state::pixel_transfer::PixelTransfer),
     /// GL_CURRENT_BIT: the current colour, secondary colour, normal, texture coordinates,
     /// index and edge flag.
     /// With the texture coordinates of units 1 … (unit 0's are in `CurrentAttribs`).
@@ -262,6 +265,9 @@ impl Context {
         }
         if on(GL_SCISSOR_BIT) {
             entry.push(Saved::Scissor(self.fragment));
+        }
+        if on(GL_PIXEL_MODE_BIT) {
+            entry.push(Saved::PixelMode(self.pixel_transfer));
         }
         let misc_bits = GL_CURRENT_BIT
             | GL_LINE_BIT
@@ -431,6 +437,7 @@ impl Context {
                 self.quality = q;
             }
             Saved::List(base) => self.lists.base = base,
+            Saved::PixelMode(t) => self.pixel_transfer = t,
             Saved::Scissor(s) => {
                 self.fragment.scissor_test = s.scissor_test;
                 self.fragment.scissor = s.scissor;
