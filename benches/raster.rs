@@ -104,6 +104,7 @@ fn framebuffer() -> Framebuffer {
     Framebuffer {
         color: Some(ColorBuffer::owned(WIDTH, HEIGHT)),
         depth: Some(DepthBuffer::new(24, WIDTH, HEIGHT)),
+        ..Default::default()
     }
 }
 

@@ -588,6 +588,7 @@ mod tests {
             let mut fb = Framebuffer {
                 color: ColorBuffer::new(storage, 3, 7, PixelFormat::Rgba, 5, y_up),
                 depth: Some(DepthBuffer::new(24, 3, 7)),
+                ..Default::default()
             };
             for mut band in fb.bands(3) {
                 // bands of 3 rows: 3, 3 and 1

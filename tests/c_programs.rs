@@ -45,6 +45,10 @@ use std::path::{Path, PathBuf};
 ///   takes one λ per 2×2 quad (llvmpipe and softpipe differ on 19% of it themselves).
 ///   softgl's λ is the spec's exact ρ: tests/texture_lod.rs checks the level of every
 ///   pixel against an f64 transcription of section 3.8.8 instead.
+/// * `pixels_draw_zoom` (default row): its 1.5× image has pixel centres exactly on group
+///   edges in every third column, which section 3.6.5 gives to the right-hand group and
+///   llvmpipe (drawing a textured quad) to the left-hand one: those 288 pixels (0.70 %)
+///   differ fully, every other pixel is within one level.
 const TOLERANCES: &[(&str, u8, f64)] = &[
     ("light_", 2, 0.99),
     ("tex_mipmap_plane", 2, 0.85),

@@ -100,11 +100,15 @@ fn every_type_converts_by_table_2_9() {
             .collect(),
     );
     // Packed: 3_3_2 = R 3 bits, G 3 bits, B 2 bits.
-    put(GL_UNSIGNED_BYTE_3_3_2, GL_RGB, vec![0b111_010_01]);
+    put(
+        GL_UNSIGNED_BYTE_3_3_2,
+        GL_RGB,
+        vec![0xe9], /* 111 010 01 */
+    );
     put(
         GL_UNSIGNED_SHORT_5_6_5,
         GL_RGB,
-        (0b11111_000000_10000u16).to_ne_bytes().to_vec(),
+        (0xf810u16).to_ne_bytes().to_vec(), /* 11111 000000 10000 */
     );
     put(
         GL_UNSIGNED_SHORT_4_4_4_4,
@@ -378,7 +382,7 @@ fn an_invalid_raster_position_draws_nothing() {
     glRasterPos3f(1.0, 1.0, 5.0); // outside the view volume
     assert_eq!(integer(GL_CURRENT_RASTER_POSITION_VALID), 0);
     draw(1, 1, GL_RGB, GL_UNSIGNED_BYTE, &[255u8, 255, 255]);
-    unsafe { glCopyPixels(0, 0, 1, 1, GL_COLOR) };
+    glCopyPixels(0, 0, 1, 1, GL_COLOR);
     assert_eq!(o.image().iter().filter(|&&b| b != 0).count(), 0);
     assert_eq!(error(), GL_NO_ERROR);
 }
@@ -390,14 +394,14 @@ fn copy_pixels_reads_after_the_draws_before_it_and_transfers() {
     glRecti(0, 0, 2, 1);
     glPixelTransferf(GL_GREEN_SCALE, 0.5);
     glRasterPos2i(4, 2);
-    unsafe { glCopyPixels(0, 0, 3, 1, GL_COLOR) };
+    glCopyPixels(0, 0, 3, 1, GL_COLOR);
     glPixelTransferf(GL_GREEN_SCALE, 1.0);
     assert_eq!(o.pixel(4, 2), [255, 64, 0, 255]);
     assert_eq!(o.pixel(5, 2), [255, 64, 0, 255]);
     assert_eq!(o.pixel(6, 2), [0, 0, 0, 0]);
     // The source's part outside the window makes no fragments; the rest lands shifted.
     glRasterPos2i(2, 3);
-    unsafe { glCopyPixels(-1, 0, 2, 1, GL_COLOR) };
+    glCopyPixels(-1, 0, 2, 1, GL_COLOR);
     assert_eq!(o.pixel(2, 3), [0, 0, 0, 0]);
     assert_eq!(o.pixel(3, 3), [255, 128, 0, 255]);
     // GL_DEPTH copies depths (colour fragments get the raster colour).
@@ -412,7 +416,7 @@ fn copy_pixels_reads_after_the_draws_before_it_and_transfers() {
     glEnd();
     glColor3f(0.0, 1.0, 1.0);
     glRasterPos2i(7, 0);
-    unsafe { glCopyPixels(0, 0, 1, 1, GL_DEPTH) };
+    glCopyPixels(0, 0, 1, 1, GL_DEPTH);
     glDisable(GL_DEPTH_TEST);
     let mut d = [0f32; 1];
     unsafe {
@@ -472,6 +476,7 @@ fn lists_keep_the_image_of_compile_time_and_push_attrib_saves_pixel_mode() {
     glPixelZoom(2.0, 1.0);
     glEndList();
     px[0] = 10;
+    std::hint::black_box(&px);
     assert_eq!(floats(GL_ZOOM_X)[0], 1.0, "compiled, not executed");
     glPushAttrib(GL_PIXEL_MODE_BIT);
     glPixelTransferf(GL_RED_SCALE, 0.5);
@@ -510,11 +515,11 @@ fn the_errors_of_sections_3_6_and_4_3() {
     // No stencil buffer: stencil indices are GL_INVALID_OPERATION.
     draw(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &px);
     assert_eq!(error(), GL_INVALID_OPERATION);
-    unsafe { glCopyPixels(0, 0, 1, 1, GL_STENCIL) };
+    glCopyPixels(0, 0, 1, 1, GL_STENCIL);
     assert_eq!(error(), GL_INVALID_OPERATION);
-    unsafe { glCopyPixels(0, 0, 1, 1, GL_RGBA) };
+    glCopyPixels(0, 0, 1, 1, GL_RGBA);
     assert_eq!(error(), GL_INVALID_ENUM);
-    unsafe { glCopyPixels(0, 0, -1, 1, GL_COLOR) };
+    glCopyPixels(0, 0, -1, 1, GL_COLOR);
     assert_eq!(error(), GL_INVALID_VALUE);
     glPixelTransferf(GL_ZOOM_X, 1.0);
     assert_eq!(error(), GL_INVALID_ENUM);
@@ -538,7 +543,50 @@ fn no_depth_buffer_means_invalid_operation_for_depth_pixels() {
     let d = [0.5f32];
     draw(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &d);
     assert_eq!(error(), GL_INVALID_OPERATION);
-    unsafe { glCopyPixels(0, 0, 1, 1, GL_DEPTH) };
+    glCopyPixels(0, 0, 1, 1, GL_DEPTH);
     assert_eq!(error(), GL_INVALID_OPERATION);
     unsafe { OSMesaDestroyContext(ctx) };
+}
+
+#[test]
+fn texturing_and_fog_use_the_raster_positions_coordinates_and_distance() {
+    let o = window(8, 2);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 8.0, 0.0, 2.0, -10.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    // Linear fog from 0 to 10 at eye distance 5: half the fragment colour, half black.
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR as i32);
+    glFogf(GL_FOG_START, 0.0);
+    glFogf(GL_FOG_END, 10.0);
+    glRasterPos3f(0.0, 0.0, -5.0);
+    draw(1, 1, GL_RGB, GL_UNSIGNED_BYTE, &[255u8, 0, 102, 0]);
+    glDisable(GL_FOG);
+    assert_eq!(o.pixel(0, 0), [128, 0, 51, 255]);
+    // A 2 × 1 texture sampled at the raster position's s = 0.75: the right texel modulates.
+    let texels = [255u8, 255, 255, 255, 128, 255, 64, 255];
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            2,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        );
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
+    glEnable(GL_TEXTURE_2D);
+    glTexCoord2f(0.75, 0.5);
+    glRasterPos2i(1, 1);
+    glTexCoord2f(0.0, 0.0);
+    draw(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &[255u8, 255, 255, 255]);
+    glDisable(GL_TEXTURE_2D);
+    assert_eq!(o.pixel(1, 1), [128, 255, 64, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
 }

@@ -6,7 +6,7 @@ use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::framebuffer::{ColorBuffer, DepthBuffer};
 use crate::gl::*;
-use crate::raster::fragment::{to_unorm8, PixelRect};
+use crate::raster::fragment::to_unorm8;
 use crate::raster::queue::RasterPrim;
 
 /// glReadPixels formats softgl returns.
@@ -114,25 +114,7 @@ impl Context {
             )));
         }
         let f = self.fragment;
-        let (w, h) = (
-            self.framebuffer.width() as i32,
-            self.framebuffer.height() as i32,
-        );
-        let mut rect = PixelRect {
-            x0: 0,
-            y0: 0,
-            x1: w,
-            y1: h,
-        };
-        if f.scissor_test {
-            let [sx, sy, sw, sh] = f.scissor;
-            rect = PixelRect {
-                x0: rect.x0.max(sx),
-                y0: rect.y0.max(sy),
-                x1: rect.x1.min(sx.saturating_add(sw)),
-                y1: rect.y1.min(sy.saturating_add(sh)),
-            };
-        }
+        let rect = self.scissored_window();
         // glDrawBuffer(GL_NONE): no colour buffer to clear.
         let color = (mask & GL_COLOR_BUFFER_BIT != 0 && f.draw_buffer != GL_NONE)
             .then(|| to_unorm8(f.clear_color));

@@ -417,6 +417,7 @@ mod tests {
         Framebuffer {
             color: Some(ColorBuffer::owned(w, h)),
             depth: Some(DepthBuffer::new(24, w, h)),
+            ..Default::default()
         }
     }
 

@@ -156,15 +156,21 @@ pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *co
     unsafe { pixel_map(map, mapsize, values, |v, _| v) }
 }
 
+/// An unsigned integer entry of a type with `max` as its largest value: an index as it is,
+/// a colour component by table 2.9 (c / max).
+fn integer_entry(v: f64, max: f64, index: bool) -> f32 {
+    if index {
+        v as f32
+    } else {
+        (v / max) as f32
+    }
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
     unsafe {
         pixel_map(map, mapsize, values, |v, index| {
-            if index {
-                v as f32
-            } else {
-                (v as f64 / u32::MAX as f64) as f32
-            }
+            integer_entry(v as f64, u32::MAX as f64, index)
         })
     }
 }
@@ -173,11 +179,7 @@ pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *c
 pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
     unsafe {
         pixel_map(map, mapsize, values, |v, index| {
-            if index {
-                v as f32
-            } else {
-                v as f32 / 65535.0
-            }
+            integer_entry(v as f64, 65535.0, index)
         })
     }
 }

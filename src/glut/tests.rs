@@ -223,3 +223,23 @@ fn resizing_reshapes_then_redraws() {
         Some((64, 48))
     );
 }
+
+/// GLUT_ACCUM gives the window an accumulation buffer of its size (16 bits reported, also
+/// after a resize); without it there is none and glAccum's bits are 0.
+#[test]
+fn glut_accum_makes_an_accumulation_buffer() {
+    let bits = |w: &Window| w.ctx.get(GL_ACCUM_RED_BITS).map(|v| v.as_ints()[0]);
+    let mut w = Window::new(1, "a".into(), (0, 0), (40, 30), GLUT_RGBA | GLUT_ACCUM);
+    assert_eq!(bits(&w), Ok(16));
+    w.resize(64, 48);
+    let acc = w
+        .ctx
+        .framebuffer
+        .accum
+        .as_ref()
+        .expect("an accumulation buffer");
+    assert_eq!((acc.width, acc.height), (64, 48));
+    let plain = Window::new(2, "b".into(), (0, 0), (40, 30), GLUT_RGBA);
+    assert_eq!(bits(&plain), Ok(0));
+    assert!(plain.ctx.framebuffer.accum.is_none());
+}

@@ -200,6 +200,7 @@ mod tests {
         let mut fb = Framebuffer {
             color: Some(ColorBuffer::owned(40, 8)),
             depth: None,
+            ..Default::default()
         };
         for band in fb.bands(3) {
             let mut ops = FragmentOps::new(band, &FragmentState::default());

@@ -736,6 +736,7 @@ mod tests {
         Framebuffer {
             color: Some(ColorBuffer::owned(w, h)),
             depth: Some(DepthBuffer::new(24, w, h)),
+            ..Default::default()
         }
     }
 
@@ -1105,6 +1106,7 @@ mod tests {
                     let mut fb = Framebuffer {
                         color: ColorBuffer::new(storage, w, h, format, w + 3, y_up),
                         depth: Some(DepthBuffer::new([16, 24, 32][case % 3], w, h)),
+                        ..Default::default()
                     };
                     if let Some(d) = fb.depth.as_mut() {
                         let max = d.max() as u64 + 1;
