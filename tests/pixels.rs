@@ -590,3 +590,56 @@ fn texturing_and_fog_use_the_raster_positions_coordinates_and_distance() {
     assert_eq!(o.pixel(1, 1), [128, 255, 64, 255]);
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn colour_indices_are_shifted_offset_and_mapped_to_rgba() {
+    let o = window(8, 4);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    let r = [0.0f32, 0.2, 0.6, 1.0];
+    let g = [1.0f32, 0.0, 0.0, 0.0];
+    let b = [0.0f32, 1.0];
+    let a = [1.0f32];
+    unsafe {
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 4, r.as_ptr());
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 4, g.as_ptr());
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 2, b.as_ptr());
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 1, a.as_ptr());
+    }
+    // Index 5 is masked to each map's size: 1 for R and G (size 4), 1 for B (size 2).
+    glRasterPos2i(0, 0);
+    draw(5, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, &[0u8, 1, 2, 3, 5]);
+    let c1 = [51, 0, 255, 255];
+    assert_eq!(o.pixel(0, 0), [0, 255, 0, 255]);
+    assert_eq!(o.pixel(1, 0), c1);
+    assert_eq!(o.pixel(2, 0), [153, 0, 0, 255]);
+    assert_eq!(o.pixel(3, 0), [255, 0, 255, 255]);
+    assert_eq!(o.pixel(4, 0), c1);
+    // Shift left by 1, offset −1: 1 → 1, 2 → 3. A float index keeps its fraction until
+    // the lookup (1.75 → 1); a right shift halves it (3 → 1.5 → 1).
+    glPixelTransferi(GL_INDEX_SHIFT, 1);
+    glPixelTransferi(GL_INDEX_OFFSET, -1);
+    glRasterPos2i(0, 1);
+    draw(2, 1, GL_COLOR_INDEX, GL_SHORT, &[1i16, 2]);
+    glPixelTransferi(GL_INDEX_SHIFT, -1);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    glRasterPos2i(2, 1);
+    draw(1, 1, GL_COLOR_INDEX, GL_UNSIGNED_INT, &[3u32]);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glRasterPos2i(3, 1);
+    draw(1, 1, GL_COLOR_INDEX, GL_FLOAT, &[1.75f32]);
+    assert_eq!(o.pixel(0, 1), c1);
+    assert_eq!(o.pixel(1, 1), [255, 0, 255, 255]);
+    assert_eq!(o.pixel(2, 1), c1);
+    assert_eq!(o.pixel(3, 1), c1);
+    assert_eq!(integer(GL_INDEX_SHIFT), 0);
+    // GL_BITMAP: each bit an index (1, 0, 1); the colour scale does not apply to mapped
+    // indices.
+    glPixelTransferf(GL_RED_SCALE, 0.0);
+    glRasterPos2i(0, 2);
+    draw(3, 1, GL_COLOR_INDEX, GL_BITMAP, &[0b1010_0000u8]);
+    glPixelTransferf(GL_RED_SCALE, 1.0);
+    assert_eq!(o.pixel(0, 2), c1);
+    assert_eq!(o.pixel(1, 2), [0, 255, 0, 255]);
+    assert_eq!(o.pixel(2, 2), c1);
+    assert_eq!(error(), GL_NO_ERROR);
+}

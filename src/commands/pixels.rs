@@ -23,9 +23,16 @@ pub enum DrawFormat {
     /// GL_DEPTH_COMPONENT of a non-packed type.
     Depth(PixelType),
     /// GL_STENCIL_INDEX.
-    Stencil,
-    /// GL_COLOR_INDEX (optional in this build).
-    ColorIndex,
+    Stencil(IndexType),
+    /// GL_COLOR_INDEX: indices mapped to RGBA by the I→R, G, B, A maps.
+    ColorIndex(IndexType),
+}
+
+/// The `type` of an index image: GL_BITMAP (one bit per index) or a non-packed type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IndexType {
+    Bitmap,
+    Element(PixelType),
 }
 
 impl DrawFormat {
@@ -36,9 +43,9 @@ impl DrawFormat {
         let index = matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX);
         if ty == GL_BITMAP && index {
             return Ok(if format == GL_STENCIL_INDEX {
-                DrawFormat::Stencil
+                DrawFormat::Stencil(IndexType::Bitmap)
             } else {
-                DrawFormat::ColorIndex
+                DrawFormat::ColorIndex(IndexType::Bitmap)
             });
         }
         let ty = PixelType::from_gl(ty)?;
@@ -51,23 +58,29 @@ impl DrawFormat {
                 }
                 match format {
                     GL_DEPTH_COMPONENT => DrawFormat::Depth(ty),
-                    GL_STENCIL_INDEX => DrawFormat::Stencil,
-                    _ => DrawFormat::ColorIndex,
+                    GL_STENCIL_INDEX => DrawFormat::Stencil(IndexType::Element(ty)),
+                    _ => DrawFormat::ColorIndex(IndexType::Element(ty)),
                 }
             }
             _ => DrawFormat::Color(PixelSource::new(PixelFormat::from_gl(format)?, ty)?),
         })
     }
 
-    /// The layout of one group, for `ImageLayout` (a depth component is one element).
+    /// The layout of one group, for `ImageLayout` (a depth component or an index is one
+    /// element); None for GL_BITMAP, laid out as glBitmap's bits.
     pub fn layout_source(self) -> Option<PixelSource> {
+        let one = |ty| PixelSource {
+            format: PixelFormat::Red,
+            ty,
+        };
         match self {
             DrawFormat::Color(s) => Some(s),
-            DrawFormat::Depth(ty) => Some(PixelSource {
-                format: PixelFormat::Red,
-                ty,
-            }),
-            DrawFormat::Stencil | DrawFormat::ColorIndex => None,
+            DrawFormat::Depth(ty)
+            | DrawFormat::Stencil(IndexType::Element(ty))
+            | DrawFormat::ColorIndex(IndexType::Element(ty)) => Some(one(ty)),
+            DrawFormat::Stencil(IndexType::Bitmap) | DrawFormat::ColorIndex(IndexType::Bitmap) => {
+                None
+            }
         }
     }
 }
@@ -79,6 +92,8 @@ pub enum Groups {
     Colors(Vec<[f32; 4]>),
     /// Depth components (not clamped).
     Depths(Vec<f64>),
+    /// Colour or stencil indices (integers; GL_FLOAT ones may have a fraction).
+    Indices(Vec<f64>),
 }
 
 /// A glDrawPixels image as the boundary unpacked it: `width` × `height` groups, bottom row
@@ -112,8 +127,9 @@ impl CopyKind {
 
 /// The stencil hook: softgl has no stencil buffer in this build, so GL_STENCIL_INDEX and
 /// GL_STENCIL are the spec's GL_INVALID_OPERATION for a missing buffer. When a stencil
-/// buffer exists, drawing stencil indices (shifted, offset, S→S-mapped by the transfer
-/// state, written under the stencil mask) goes here.
+/// buffer exists, drawing stencil indices goes here: the boundary already unpacks them
+/// (`Groups::Indices`, GL_BITMAP included); they are then shifted and offset like colour
+/// indices, S→S-mapped with GL_MAP_STENCIL, and written under the stencil mask.
 fn stencil_pixels(command: &str) -> GlResult {
     Err(GlError::invalid_operation(format!(
         "{command}: stencil indices with no stencil buffer"
@@ -145,13 +161,7 @@ impl Context {
             )));
         }
         match image.format {
-            DrawFormat::Stencil => return stencil_pixels("glDrawPixels"),
-            DrawFormat::ColorIndex => {
-                return Err(GlError::invalid_operation(
-                    "glDrawPixels: GL_COLOR_INDEX images are not drawn by softgl (RGBA \
-                     contexts only; see docs/not-implemented.md)",
-                ))
-            }
+            DrawFormat::Stencil(_) => return stencil_pixels("glDrawPixels"),
             DrawFormat::Depth(_) if self.framebuffer.depth.is_none() => {
                 return Err(GlError::invalid_operation(
                     "glDrawPixels: GL_DEPTH_COMPONENT with no depth buffer",
@@ -164,6 +174,14 @@ impl Context {
             return Ok(());
         };
         match groups {
+            Groups::Indices(ix) => {
+                let t = &self.pixel_transfer;
+                let colors: Vec<[f32; 4]> = ix
+                    .iter()
+                    .map(|&i| t.index_to_rgba(&self.pixel_maps, i))
+                    .collect();
+                self.queue_pixels(w, h, (0.0, 0.0), Groups::Colors(colors));
+            }
             Groups::Colors(c) => {
                 let t = &self.pixel_transfer;
                 let colors: Vec<[f32; 4]> =
@@ -268,7 +286,7 @@ impl Context {
             return;
         }
         let kind = match groups {
-            Groups::Colors(_) => PixelsKind::Colors {
+            Groups::Colors(_) | Groups::Indices(_) => PixelsKind::Colors {
                 z: raster.position.z.clamp(0.0, 1.0),
             },
             Groups::Depths(_) => PixelsKind::Depths {
@@ -297,6 +315,7 @@ impl Context {
         match &groups {
             Groups::Colors(c) => self.draw.queue.push_pixels(placement, c, &[], texture),
             Groups::Depths(d) => self.draw.queue.push_pixels(placement, &[], d, texture),
+            Groups::Indices(_) => debug_assert!(false, "indices are mapped to colours first"),
         }
     }
 }

@@ -8,13 +8,13 @@ use super::boundary::{c_slice, write_out};
 use super::entry::{gl_command, gl_record, gl_record_with, Inside};
 use super::types::*;
 use crate::accum::AccumOp;
+use crate::commands::misc::{sized_bitmap_layout, unpack_bits};
 use crate::commands::pixels::{CopyKind, DrawFormat, DrawImage, Groups};
 use crate::error::{try_vec, GlResult};
 use crate::state::pixel_transfer::{PixelMap, TransferParam};
-use crate::texture::pixels::{read_depth, read_group, ImageLayout};
+use crate::texture::pixels::{read_depth, read_group, read_index, ImageLayout};
 
-/// Unpacks glDrawPixels' image: None for NULL (nothing is drawn) or a format without groups
-/// to read (the command reports the error then).
+/// Unpacks glDrawPixels' image: None for NULL (nothing is drawn).
 ///
 /// # Safety
 /// `pixels` is NULL or holds the image the unpack state describes.
@@ -26,7 +26,8 @@ unsafe fn unpack_draw_image(
     pixels: *const GLvoid,
 ) -> GlResult<Option<Groups>> {
     let Some(src) = format.layout_source() else {
-        return Ok(None);
+        // SAFETY: as for the other types.
+        return Ok(unsafe { unpack_index_bits(ctx, w, h, pixels) });
     };
     let storage = ctx.pixel_store.texture_unpack();
     let layout = ImageLayout::new(w, h, 1, src, &storage);
@@ -47,7 +48,14 @@ unsafe fn unpack_draw_image(
             }
             Groups::Depths(v)
         }
-        _ => {
+        DrawFormat::Stencil(_) | DrawFormat::ColorIndex(_) => {
+            let mut v = try_vec(w * h, 0, "glDrawPixels")?;
+            for y in 0..h {
+                v.extend((0..w).map(|x| read_index(data, at(x, y), src.ty, swap)));
+            }
+            Groups::Indices(v)
+        }
+        DrawFormat::Color(_) => {
             let mut v = try_vec(w * h, 0, "glDrawPixels")?;
             for y in 0..h {
                 v.extend((0..w).map(|x| read_group(data, at(x, y), src, swap)));
@@ -55,6 +63,42 @@ unsafe fn unpack_draw_image(
             Groups::Colors(v)
         }
     }))
+}
+
+/// An index image of type GL_BITMAP: bits laid out as glBitmap's (GL_UNPACK_LSB_FIRST
+/// included), each 0 or 1 an index; None for NULL.
+///
+/// # Safety
+/// `pixels` is NULL or holds the bits the unpack state describes.
+unsafe fn unpack_index_bits(
+    ctx: &crate::context::Context,
+    w: usize,
+    h: usize,
+    pixels: *const GLvoid,
+) -> Option<Groups> {
+    let ps = &ctx.pixel_store;
+    let layout = sized_bitmap_layout(
+        ps.unpack_alignment,
+        ps.unpack_row_length,
+        ps.unpack_skip_rows,
+        ps.unpack_skip_pixels,
+        w,
+        h,
+    );
+    // SAFETY: the application's bits are laid out as its unpack state says.
+    let src = unsafe { c_slice(pixels as *const u8, layout.total) }.ok()?;
+    if pixels.is_null() {
+        return None;
+    }
+    let rows = unpack_bits(src, &layout, w, h, ps.unpack_lsb_first);
+    let stride = w.div_ceil(8);
+    let bit = |x: usize, y: usize| rows[y * stride + x / 8] >> (7 - x % 8) & 1;
+    Some(Groups::Indices(
+        (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|(x, y)| bit(x, y) as f64)
+            .collect(),
+    ))
 }
 
 #[no_mangle]

@@ -125,6 +125,33 @@ impl PixelTransfer {
         out
     }
 
+    /// Section 3.6.5 for a colour index in RGBA mode: shifted by GL_INDEX_SHIFT bits (left
+    /// when positive), GL_INDEX_OFFSET added, then its integer part, masked to each map's
+    /// size (a power of two), looked up in I→R, I→G, I→B, I→A, and clamped.
+    pub fn index_to_rgba(&self, maps: &PixelMaps, index: f64) -> [f32; 4] {
+        let v = index * 2f64.powi(self.index_shift.clamp(-64, 64)) + self.index_offset as f64;
+        let i = if v.is_nan() {
+            0
+        } else {
+            v.floor().clamp(i64::MIN as f64, i64::MAX as f64) as i64
+        };
+        let mut out = [0.0; 4];
+        for (k, map) in [
+            PixelMap::IToR,
+            PixelMap::IToG,
+            PixelMap::IToB,
+            PixelMap::IToA,
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let t = maps.table(map);
+            let c = t[(i & (t.len() as i64 - 1)) as usize];
+            out[k] = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+        }
+        out
+    }
+
     /// A depth value's scale and bias, then the clamp to [0, 1] (NaN → 0).
     pub fn depth(&self, d: f64) -> f64 {
         let v = d * self.depth_scale as f64 + self.depth_bias as f64;

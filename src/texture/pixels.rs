@@ -308,23 +308,44 @@ fn element(ty: PixelType, b: &[u8], swap: bool) -> f32 {
 /// `element` in double precision (depth components: a 32-bit unsigned depth keeps its
 /// resolution).
 fn element_f64(ty: PixelType, b: &[u8], swap: bool) -> f64 {
+    let c = raw_element(ty, b, swap);
+    let signed = |bits: i32| (2.0 * c + 1.0) / (2f64.powi(bits) - 1.0);
+    match ty {
+        PixelType::UnsignedByte => c / 255.0,
+        PixelType::Byte => signed(8),
+        PixelType::UnsignedShort => c / 65535.0,
+        PixelType::Short => signed(16),
+        PixelType::UnsignedInt => c / u32::MAX as f64,
+        PixelType::Int => signed(32),
+        _ => c,
+    }
+}
+
+/// One element of `ty` at `b` as the number it stores (swapped first when SWAP_BYTES is
+/// set): the integer of an integer type, the float of GL_FLOAT.
+fn raw_element(ty: PixelType, b: &[u8], swap: bool) -> f64 {
     let mut bytes = [0u8; 4];
     let n = ty.size();
     bytes[..n].copy_from_slice(&b[..n]);
     if swap {
         bytes[..n].reverse();
     }
-    let signed = |c: f64, bits: i32| (2.0 * c + 1.0) / (2f64.powi(bits) - 1.0);
     match ty {
-        PixelType::UnsignedByte => bytes[0] as f64 / 255.0,
-        PixelType::Byte => signed(bytes[0] as i8 as f64, 8),
-        PixelType::UnsignedShort => u16::from_ne_bytes([bytes[0], bytes[1]]) as f64 / 65535.0,
-        PixelType::Short => signed(i16::from_ne_bytes([bytes[0], bytes[1]]) as f64, 16),
-        PixelType::UnsignedInt => u32::from_ne_bytes(bytes) as f64 / u32::MAX as f64,
-        PixelType::Int => signed(i32::from_ne_bytes(bytes) as f64, 32),
+        PixelType::UnsignedByte => bytes[0] as f64,
+        PixelType::Byte => bytes[0] as i8 as f64,
+        PixelType::UnsignedShort => u16::from_ne_bytes([bytes[0], bytes[1]]) as f64,
+        PixelType::Short => i16::from_ne_bytes([bytes[0], bytes[1]]) as f64,
+        PixelType::UnsignedInt => u32::from_ne_bytes(bytes) as f64,
+        PixelType::Int => i32::from_ne_bytes(bytes) as f64,
         PixelType::Float => f32::from_ne_bytes(bytes) as f64,
         PixelType::Packed(_) => unreachable!("packed pixels are read whole"),
     }
+}
+
+/// One colour or stencil index of a non-packed type at byte `at` (section 3.6.4: integers
+/// as they are, a float as its value, which the index arithmetic treats as fixed point).
+pub fn read_index(data: &[u8], at: usize, ty: PixelType, swap: bool) -> f64 {
+    raw_element(ty, &data[at..], swap)
 }
 
 /// One depth component (GL_DEPTH_COMPONENT) of a non-packed type at byte `at`, converted by
