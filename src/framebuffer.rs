@@ -230,6 +230,10 @@ pub struct Framebuffer {
     pub color: Option<ColorBuffer>,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<StencilBuffer>,
+    /// The accumulation buffer, made by each bind of a new size when the context was
+    /// created with one (`accum_wanted`: OSMesaCreateContextExt's accum bits, GLUT_ACCUM).
+    pub accum: Option<crate::accum::AccumBuffer>,
+    pub accum_wanted: bool,
 }
 
 impl Framebuffer {
@@ -657,6 +661,7 @@ mod tests {
                 color: ColorBuffer::new(storage, 3, 7, PixelFormat::Rgba, 5, y_up),
                 depth: Some(DepthBuffer::new(24, 3, 7)),
                 stencil: Some(StencilBuffer::new(8, 3, 7)),
+                ..Default::default()
             };
             for mut band in fb.bands(3) {
                 // bands of 3 rows: 3, 3 and 1

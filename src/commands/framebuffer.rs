@@ -1,11 +1,12 @@
 //! Whole-framebuffer operations: glClear (section 4.2.3), glReadPixels (4.3.2) and binding
 //! a drawable (OSMesaMakeCurrent).
 
+use crate::accum::AccumBuffer;
 use crate::context::Context;
 use crate::error::{GlError, GlResult};
 use crate::framebuffer::{ColorBuffer, DepthBuffer};
 use crate::gl::*;
-use crate::raster::fragment::{to_unorm8, PixelRect};
+use crate::raster::fragment::to_unorm8;
 use crate::raster::queue::RasterPrim;
 
 /// glReadPixels formats softgl returns.
@@ -111,25 +112,7 @@ impl Context {
             )));
         }
         let f = self.fragment;
-        let (w, h) = (
-            self.framebuffer.width() as i32,
-            self.framebuffer.height() as i32,
-        );
-        let mut rect = PixelRect {
-            x0: 0,
-            y0: 0,
-            x1: w,
-            y1: h,
-        };
-        if f.scissor_test {
-            let [sx, sy, sw, sh] = f.scissor;
-            rect = PixelRect {
-                x0: rect.x0.max(sx),
-                y0: rect.y0.max(sy),
-                x1: rect.x1.min(sx.saturating_add(sw)),
-                y1: rect.y1.min(sy.saturating_add(sh)),
-            };
-        }
+        let rect = self.scissored_window();
         // glDrawBuffer(GL_NONE): no colour buffer to clear.
         let color = (mask & GL_COLOR_BUFFER_BIT != 0 && f.draw_buffer != GL_NONE)
             .then(|| to_unorm8(f.clear_color));
@@ -146,6 +129,9 @@ impl Context {
                 (value, (f.stencil.front.write_mask & max as u32) as u8)
             })
             .filter(|&(_, write_mask)| write_mask != 0);
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer();
+        }
         if rect.is_empty() || (color.is_none() && depth.is_none() && stencil.is_none()) {
             return Ok(());
         }
@@ -310,7 +296,9 @@ impl Context {
                 .depth
                 .as_ref()
                 .expect("checked by the caller");
-            out[0] = d.data[d.index(x, y)] as f64 / d.max() as f64;
+            out[0] = self
+                .pixel_transfer
+                .depth(d.data[d.index(x, y)] as f64 / d.max() as f64);
             return 1;
         }
         let p = self
@@ -318,7 +306,14 @@ impl Context {
             .color
             .as_ref()
             .map_or([0, 0, 0, 255], |c| c.get(x, y));
-        let c = p.map(|v| v as f64 / 255.0);
+        let mut c = p.map(|v| v as f64 / 255.0);
+        // Section 4.3.2: the pixel transfer operations (scale, bias, maps) come before the
+        // conversion to the requested format.
+        let t = &self.pixel_transfer;
+        if !t.color_is_identity() {
+            let v = t.color(&self.pixel_maps, p.map(|v| v as f32 / 255.0));
+            c = v.map(|v| v as f64);
+        }
         let values: &[f64] = match format {
             ReadFormat::Rgba => &[c[0], c[1], c[2], c[3]],
             ReadFormat::Rgb => &[c[0], c[1], c[2]],
@@ -349,6 +344,15 @@ impl Context {
             .is_some_and(|d| d.width == w && d.height == h);
         if depth_bits > 0 && !same_size {
             self.framebuffer.depth = Some(DepthBuffer::new(depth_bits, w, h));
+        }
+        let fb = &mut self.framebuffer;
+        if fb.accum_wanted
+            && fb
+                .accum
+                .as_ref()
+                .is_none_or(|a| (a.width, a.height) != (w, h))
+        {
+            fb.accum = Some(AccumBuffer::new(w, h));
         }
         self.framebuffer.color = Some(color);
         if let Some(e) = self.explain.as_deref_mut() {

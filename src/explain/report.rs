@@ -588,7 +588,10 @@ fn explain_primitive(
             row(o, "  colour", &v4(c).to_array());
             Some(v4(c))
         }
-        RasterPrim::Clear { .. } | RasterPrim::ClearStencil { .. } | RasterPrim::Bitmap(_) => None,
+        RasterPrim::Clear { .. }
+        | RasterPrim::ClearStencil { .. }
+        | RasterPrim::Bitmap(_)
+        | RasterPrim::Pixels(_) => None,
     };
     line!(o);
     fragment_block(

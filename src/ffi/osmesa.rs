@@ -84,13 +84,17 @@ fn depth_format_bits(bits: GLint) -> u32 {
     }
 }
 
-fn create(format: GLenum, depth_bits: GLint) -> *mut OsMesaContext {
+/// A context of `format` with the depth bits Mesa would give, and an accumulation buffer
+/// (16 bits per channel) when `accum_bits` > 0.
+fn create(format: GLenum, depth_bits: GLint, accum_bits: GLint) -> *mut OsMesaContext {
     let Some(pf) = pixel_format(format) else {
         debug(&format!("OSMesaCreateContext: format {format:#x} is not supported (RGBA, BGRA, ARGB, RGB, BGR are)"));
         return std::ptr::null_mut();
     };
+    let mut ctx = Context::new();
+    ctx.framebuffer.accum_wanted = accum_bits > 0;
     let handle = Box::into_raw(Box::new(OsMesaContext {
-        ctx: Context::new(),
+        ctx,
         format: pf,
         format_enum: format,
         depth_bits: depth_format_bits(depth_bits),
@@ -108,7 +112,7 @@ pub extern "C" fn OSMesaCreateContext(
     format: GLenum,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
-    guard("OSMesaCreateContext", || create(format, 24))
+    guard("OSMesaCreateContext", || create(format, 24, 0))
 }
 
 #[no_mangle]
@@ -116,11 +120,11 @@ pub extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
     depth_bits: GLint,
     stencil_bits: GLint,
-    _accum_bits: GLint,
+    accum_bits: GLint,
     _sharelist: *mut OsMesaContext,
 ) -> *mut OsMesaContext {
     guard("OSMesaCreateContextExt", || {
-        with_stencil(create(format, depth_bits), stencil_bits)
+        with_stencil(create(format, depth_bits, accum_bits), stencil_bits)
     })
 }
 
@@ -147,6 +151,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     guard("OSMesaCreateContextAttribs", || {
         let (mut format, mut depth, mut major, mut minor) = (OSMESA_RGBA, 24, 1, 0);
         let mut stencil = 0;
+        let mut accum = 0;
         let mut profile = OSMESA_COMPAT_PROFILE;
         if !attribs.is_null() {
             for i in (0..).step_by(2).take(256) {
@@ -164,7 +169,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                     OSMESA_FORMAT => format = value as u32,
                     OSMESA_DEPTH_BITS => depth = value,
                     OSMESA_STENCIL_BITS => stencil = value,
-                    OSMESA_ACCUM_BITS => {}
+                    OSMESA_ACCUM_BITS => accum = value,
                     OSMESA_PROFILE => profile = value as u32,
                     OSMESA_CONTEXT_MAJOR_VERSION => major = value,
                     OSMESA_CONTEXT_MINOR_VERSION => minor = value,
@@ -181,7 +186,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             debug("OSMesaCreateContextAttribs: softgl offers a compatibility profile up to OpenGL 1.5");
             return std::ptr::null_mut();
         }
-        with_stencil(create(format, depth), stencil)
+        with_stencil(create(format, depth, accum), stencil)
     })
 }
 

@@ -7,6 +7,7 @@ pub mod fragment;
 pub mod line;
 pub mod logic_op;
 pub mod phong;
+pub mod pixels;
 pub mod point;
 pub mod queue;
 pub mod triangle;
