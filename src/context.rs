@@ -43,7 +43,7 @@ pub struct Context {
     /// Client-side vertex arrays (glVertexPointer, glEnableClientState, …).
     pub arrays: ClientArrays,
     /// Display lists and the one being compiled.
-    pub lists: DisplayLists,
+    pub lists: DisplayLists<Context>,
     /// glPushAttrib / glPushClientAttrib stacks.
     pub attrib: AttribStacks,
     /// Texture units, texture objects, environments and coordinate generation.

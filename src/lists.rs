@@ -9,7 +9,6 @@
 use std::collections::BTreeMap;
 use std::rc::Rc;
 
-use crate::context::Context;
 use crate::error::{try_vec, ErrorKind, GlError, GlResult};
 use crate::gl::*;
 use crate::state::enums::gl_enum;
@@ -75,42 +74,61 @@ impl NameType {
     }
 }
 
-/// What a command does, given the context it runs on.
-pub type Run = Rc<dyn Fn(&mut Context) -> GlResult>;
+/// What a command does, given the context `C` it runs on (generic so that this module, which
+/// the context holds, does not depend on the context's type: `crate::context::Context`).
+pub type Run<C> = Rc<dyn Fn(&mut C) -> GlResult>;
 
 /// One command of a list: its name (errors at replay are reported under it) and its action.
-#[derive(Clone)]
-pub struct ListCommand {
+pub struct ListCommand<C> {
     pub name: &'static str,
-    pub run: Run,
+    pub run: Run<C>,
+}
+
+impl<C> Clone for ListCommand<C> {
+    fn clone(&self) -> Self {
+        ListCommand {
+            name: self.name,
+            run: Rc::clone(&self.run),
+        }
+    }
 }
 
 /// The list between glNewList and glEndList.
-struct Compiling {
-    name: u32,
-    mode: ListMode,
-    commands: Vec<ListCommand>,
+pub(crate) struct Compiling<C> {
+    pub(crate) name: u32,
+    pub(crate) mode: ListMode,
+    pub(crate) commands: Vec<ListCommand<C>>,
 }
 
 /// All display lists of a context, and the compilation/replay in progress.
-#[derive(Default)]
-pub struct DisplayLists {
-    lists: BTreeMap<u32, Rc<[ListCommand]>>,
-    compiling: Option<Compiling>,
+pub struct DisplayLists<C> {
+    pub(crate) lists: BTreeMap<u32, Rc<[ListCommand<C>]>>,
+    pub(crate) compiling: Option<Compiling<C>>,
     /// GL_LIST_BASE: added to every name glCallLists is given.
     pub base: u32,
     /// How many glCallList are running, one inside the other.
-    depth: usize,
+    pub(crate) depth: usize,
 }
 
-impl DisplayLists {
+impl<C> Default for DisplayLists<C> {
+    fn default() -> Self {
+        DisplayLists {
+            lists: BTreeMap::new(),
+            compiling: None,
+            base: 0,
+            depth: 0,
+        }
+    }
+}
+
+impl<C> DisplayLists<C> {
     /// While a list is being compiled: its mode.
     pub fn compile_mode(&self) -> Option<ListMode> {
         self.compiling.as_ref().map(|c| c.mode)
     }
 
     /// Appends a command to the list being compiled (nothing if none is).
-    pub fn append(&mut self, cmd: ListCommand) {
+    pub fn append(&mut self, cmd: ListCommand<C>) {
         if let Some(c) = &mut self.compiling {
             c.commands.push(cmd);
         }
@@ -151,7 +169,7 @@ impl DisplayLists {
         if start + u64::from(range) - 1 > u64::from(u32::MAX) {
             return Ok(0);
         }
-        let empty: Rc<[ListCommand]> = Rc::from(Vec::new());
+        let empty: Rc<[ListCommand<C>]> = Rc::from(Vec::new());
         let first = start as u32;
         for name in first..=first + (range - 1) {
             self.lists.insert(name, empty.clone());
@@ -191,73 +209,13 @@ impl DisplayLists {
     }
 }
 
-impl Context {
-    /// glNewList. Commands go into the new list until glEndList; the list of that name (if
-    /// any) stays as it was until then.
-    pub fn new_list(&mut self, name: u32, mode: ListMode) -> GlResult {
-        if name == 0 {
-            return Err(GlError::invalid_value(
-                "glNewList: list 0 is not a valid name",
-            ));
-        }
-        if let Some(c) = &self.lists.compiling {
-            return Err(GlError::invalid_operation(format!(
-                "glNewList({name}) while list {} is being compiled",
-                c.name
-            )));
-        }
-        self.lists.compiling = Some(Compiling {
-            name,
-            mode,
-            commands: Vec::new(),
-        });
-        Ok(())
-    }
-
-    /// glEndList: the compiled list replaces any list of its name.
-    pub fn end_list(&mut self) -> GlResult {
-        let Some(c) = self.lists.compiling.take() else {
-            return Err(GlError::invalid_operation("glEndList without glNewList"));
-        };
-        self.lists.lists.insert(c.name, c.commands.into());
-        Ok(())
-    }
-
-    /// glCallList: runs the list's commands; an unknown name, or a call nested deeper than
-    /// GL_MAX_LIST_NESTING, does nothing.
-    pub fn call_list(&mut self, name: u32) {
-        if self.lists.depth >= MAX_LIST_NESTING {
-            return;
-        }
-        let Some(list) = self.lists.lists.get(&name).cloned() else {
-            return;
-        };
-        self.lists.depth += 1;
-        for cmd in list.iter() {
-            if let Err(e) = (cmd.run)(self) {
-                self.record_error(cmd.name, &e);
-            }
-        }
-        self.lists.depth -= 1;
-    }
-
-    /// glCallLists: each offset plus the list base at the time of the call (wrapping, as
-    /// unsigned arithmetic does).
-    pub fn call_lists(&mut self, offsets: &[u32]) {
-        for &off in offsets {
-            let name = self.lists.base.wrapping_add(off);
-            self.call_list(name);
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn gen_finds_gaps_and_delete_frees_them() {
-        let mut l = DisplayLists::default();
+        let mut l: DisplayLists<()> = DisplayLists::default();
         assert_eq!(l.gen(3).unwrap(), 1);
         assert_eq!(l.gen(2).unwrap(), 4);
         l.delete(2, 1).unwrap();
@@ -281,35 +239,5 @@ mod tests {
             1u32.wrapping_add(NameType::Byte.decode(&[0xff]).unwrap()[0]),
             0
         );
-    }
-
-    #[test]
-    fn compile_replay_and_nesting() {
-        let mut ctx = Context::new();
-        ctx.new_list(5, ListMode::Compile).unwrap();
-        assert!(ctx.new_list(6, ListMode::Compile).is_err());
-        let count: Run = Rc::new(|ctx: &mut Context| {
-            ctx.current.index += 1.0;
-            Ok(())
-        });
-        let recurse: Run = Rc::new(|ctx: &mut Context| {
-            ctx.call_list(5);
-            Ok(())
-        });
-        ctx.lists.append(ListCommand {
-            name: "count",
-            run: count,
-        });
-        ctx.lists.append(ListCommand {
-            name: "recurse",
-            run: recurse,
-        });
-        assert_eq!(ctx.get(GL_LIST_INDEX).unwrap(), GetValue::int(5));
-        ctx.end_list().unwrap();
-        assert!(ctx.end_list().is_err());
-        ctx.current.index = 0.0;
-        ctx.call_list(5);
-        assert_eq!(ctx.current.index, MAX_LIST_NESTING as f32);
-        assert_eq!(ctx.lists.depth, 0);
     }
 }

@@ -7,6 +7,7 @@ pub mod enable;
 pub mod explain;
 pub mod framebuffer;
 pub mod immediate;
+pub mod lists;
 pub mod matrix;
 pub mod misc;
 pub mod pixels;

@@ -113,7 +113,7 @@ where
             return;
         };
         let f = build(ctx);
-        let run: Run = Rc::new(move |ctx: &mut Context| {
+        let run: Run<Context> = Rc::new(move |ctx: &mut Context| {
             check_inside(ctx, inside)?;
             f(ctx)
         });
