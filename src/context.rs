@@ -46,6 +46,8 @@ pub struct Context {
     pub texture: crate::texture::TextureState,
     /// Raster position, user clip planes, stipples, other buffers' clear values, read buffer.
     pub misc: crate::state::misc::MiscState,
+    /// Evaluator maps, their enables, grids and GL_AUTO_NORMAL (section 5.1).
+    pub eval: crate::eval::Evaluators,
     /// `SOFTGL_EXPLAIN` (`softgl run --explain`): what wrote the pixel it names. None otherwise.
     pub explain: Option<Box<crate::explain::Explainer>>,
 }
@@ -77,6 +79,7 @@ impl Context {
             attrib: AttribStacks::default(),
             texture: Default::default(),
             misc: Default::default(),
+            eval: Default::default(),
             explain: crate::explain::Explainer::from_env(),
         }
     }

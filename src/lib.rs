@@ -69,6 +69,7 @@ pub mod gl {
 pub mod commands;
 pub mod context;
 pub mod error;
+pub mod eval;
 pub mod explain;
 #[allow(unsafe_code)]
 pub mod ffi;

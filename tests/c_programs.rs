@@ -118,6 +118,7 @@ c_program_tests! {
     fog_modes => "fog_modes.c",
     tex_checker => "tex_checker.c",
     tex_mipmap_plane => "tex_mipmap_plane.c",
+    eval_bezier => "eval_bezier.c",
     tex_objects_env => "tex_objects_env.c",
     tex_texgen => "tex_texgen.c",
     tex_lit_quadrics => "tex_lit_quadrics.c",

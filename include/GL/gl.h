@@ -1312,6 +1312,29 @@ GLAPI void APIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLflo
 GLAPI void APIENTRY glReadBuffer(GLenum mode);
 
 /* Evaluators */
+GLAPI void APIENTRY glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points);
+GLAPI void APIENTRY glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points);
+GLAPI void APIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points);
+GLAPI void APIENTRY glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2, GLint vstride, GLint vorder, const GLdouble *points);
+GLAPI void APIENTRY glGetMapfv(GLenum target, GLenum query, GLfloat *v);
+GLAPI void APIENTRY glGetMapdv(GLenum target, GLenum query, GLdouble *v);
+GLAPI void APIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v);
+GLAPI void APIENTRY glEvalCoord1f(GLfloat u);
+GLAPI void APIENTRY glEvalCoord1d(GLdouble u);
+GLAPI void APIENTRY glEvalCoord1fv(const GLfloat *u);
+GLAPI void APIENTRY glEvalCoord1dv(const GLdouble *u);
+GLAPI void APIENTRY glEvalCoord2f(GLfloat u, GLfloat v);
+GLAPI void APIENTRY glEvalCoord2d(GLdouble u, GLdouble v);
+GLAPI void APIENTRY glEvalCoord2fv(const GLfloat *u);
+GLAPI void APIENTRY glEvalCoord2dv(const GLdouble *u);
+GLAPI void APIENTRY glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
+GLAPI void APIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
+GLAPI void APIENTRY glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+GLAPI void APIENTRY glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+GLAPI void APIENTRY glEvalPoint1(GLint i);
+GLAPI void APIENTRY glEvalPoint2(GLint i, GLint j);
+GLAPI void APIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2);
+GLAPI void APIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
 
 /* Selection and feedback */
 

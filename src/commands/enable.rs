@@ -33,6 +33,9 @@ impl Context {
             Capability::ClipPlane(i) => self.misc.clip_enabled[i] = on,
             Capability::Texture(t) => self.texture.active_unit_mut().enabled[t.index()] = on,
             Capability::TexGen(i) => self.texture.active_unit_mut().gen[i].enabled = on,
+            Capability::Map1(k) => self.eval.settings.set_enabled(k, 1, on),
+            Capability::Map2(k) => self.eval.settings.set_enabled(k, 2, on),
+            Capability::AutoNormal => self.eval.settings.auto_normal = on,
         }
     }
 
@@ -62,6 +65,9 @@ impl Context {
             Capability::ClipPlane(i) => self.misc.clip_enabled[i],
             Capability::Texture(t) => self.texture.active_unit().enabled[t.index()],
             Capability::TexGen(i) => self.texture.active_unit().gen[i].enabled,
+            Capability::Map1(k) => self.eval.settings.enabled(k, 1),
+            Capability::Map2(k) => self.eval.settings.enabled(k, 2),
+            Capability::AutoNormal => self.eval.settings.auto_normal,
         }
     }
 }

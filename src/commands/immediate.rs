@@ -14,6 +14,12 @@ use crate::pipeline::transform::DrawTransform;
 use crate::state::enums::PrimitiveMode;
 use crate::vertex::batch::TexCoords;
 
+/// A colour as glColor stores it: clamped to [0, 1]; NaN components (undefined in GL)
+/// become 0 rather than poisoning the pipeline.
+pub fn clamp_color(color: Vec4) -> Vec4 {
+    Vec4::select(color.is_nan_mask(), Vec4::ZERO, color).clamp(Vec4::ZERO, Vec4::ONE)
+}
+
 impl Context {
     pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
         if self.in_begin_end() {
@@ -51,8 +57,7 @@ impl Context {
     /// glColor: the current colour, clamped to [0, 1] (section 2.13 clamps it when it is
     /// used; storing it clamped is indistinguishable and what GL_CURRENT_COLOR reports).
     pub fn set_color(&mut self, color: Vec4) {
-        // NaN components (undefined in GL) become 0 rather than poisoning the pipeline.
-        let c = Vec4::select(color.is_nan_mask(), Vec4::ZERO, color).clamp(Vec4::ZERO, Vec4::ONE);
+        let c = clamp_color(color);
         self.current.color = c;
         self.lighting.on_current_color(c);
     }

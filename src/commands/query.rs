@@ -32,6 +32,9 @@ impl Context {
         if let Some(v) = self.attrib.get(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.eval.get(pname) {
+            return Ok(v);
+        }
         if let Some(v) = self.get_misc(pname) {
             return Ok(v);
         }

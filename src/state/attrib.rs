@@ -5,6 +5,7 @@
 
 use crate::context::Context;
 use crate::error::{ErrorKind, GlError, GlResult};
+use crate::eval::{EvalSettings, MapKind};
 use crate::gl::*;
 use crate::lighting::LightingState;
 use crate::quality::Quality;
@@ -21,7 +22,7 @@ pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, in the order `capability_slot` numbers them.
-const CAPABILITIES: [Capability; 28 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
+const CAPABILITIES: [Capability; 47 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
     Capability::CullFace,
     Capability::DepthTest,
     Capability::Blend,
@@ -64,6 +65,25 @@ const CAPABILITIES: [Capability; 28 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
     Capability::TexGen(1),
     Capability::TexGen(2),
     Capability::TexGen(3),
+    Capability::Map1(MapKind::Color4),
+    Capability::Map1(MapKind::Index),
+    Capability::Map1(MapKind::Normal),
+    Capability::Map1(MapKind::TexCoord1),
+    Capability::Map1(MapKind::TexCoord2),
+    Capability::Map1(MapKind::TexCoord3),
+    Capability::Map1(MapKind::TexCoord4),
+    Capability::Map1(MapKind::Vertex3),
+    Capability::Map1(MapKind::Vertex4),
+    Capability::Map2(MapKind::Color4),
+    Capability::Map2(MapKind::Index),
+    Capability::Map2(MapKind::Normal),
+    Capability::Map2(MapKind::TexCoord1),
+    Capability::Map2(MapKind::TexCoord2),
+    Capability::Map2(MapKind::TexCoord3),
+    Capability::Map2(MapKind::TexCoord4),
+    Capability::Map2(MapKind::Vertex3),
+    Capability::Map2(MapKind::Vertex4),
+    Capability::AutoNormal,
 ];
 
 /// The index of `c` in `CAPABILITIES`. No wildcard arm on purpose: a new capability does
@@ -94,6 +114,9 @@ fn capability_slot(c: Capability) -> usize {
         Capability::ClipPlane(i) => 20 + MAX_LIGHTS + i,
         Capability::Texture(t) => 20 + MAX_LIGHTS + MAX_CLIP_PLANES + t.index(),
         Capability::TexGen(i) => 24 + MAX_LIGHTS + MAX_CLIP_PLANES + i,
+        Capability::Map1(k) => 28 + MAX_LIGHTS + MAX_CLIP_PLANES + k.index(),
+        Capability::Map2(k) => 37 + MAX_LIGHTS + MAX_CLIP_PLANES + k.index(),
+        Capability::AutoNormal => 46 + MAX_LIGHTS + MAX_CLIP_PLANES,
     }
 }
 
@@ -138,6 +161,8 @@ enum Saved {
     /// GL_ENABLE_BIT's texture part: every unit's target and texgen enables (the slots of
     /// `Enable` hold only the active unit's).
     TextureEnables(Box<[TextureUnit; MAX_TEXTURE_UNITS]>),
+    /// GL_EVAL_BIT: the map enables, GL_AUTO_NORMAL and the grids (not the maps).
+    Eval(EvalSettings),
     /// GL_TEXTURE_BIT: the active unit, and per unit its enables, bindings, environment
     /// and texgen state; the parameters of the bound objects (section 6.1.14).
     Texture(Box<TextureSaved>),
@@ -262,6 +287,9 @@ impl Context {
         }
         if on(GL_SCISSOR_BIT) {
             entry.push(Saved::Scissor(self.fragment));
+        }
+        if on(GL_EVAL_BIT) {
+            entry.push(Saved::Eval(self.eval.settings));
         }
         let misc_bits = GL_CURRENT_BIT
             | GL_LINE_BIT
@@ -431,6 +459,7 @@ impl Context {
                 self.quality = q;
             }
             Saved::List(base) => self.lists.base = base,
+            Saved::Eval(settings) => self.eval.settings = settings,
             Saved::Scissor(s) => {
                 self.fragment.scissor_test = s.scissor_test;
                 self.fragment.scissor = s.scissor;

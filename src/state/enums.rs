@@ -194,6 +194,10 @@ pub enum Capability {
     Texture(crate::texture::object::Target),
     /// GL_TEXTURE_GEN_S … Q of the active texture unit.
     TexGen(usize),
+    /// GL_MAP1_* and GL_MAP2_* (section 5.1).
+    Map1(crate::eval::MapKind),
+    Map2(crate::eval::MapKind),
+    AutoNormal,
 }
 
 /// softgl has the eight lights GL requires at least (GL_MAX_LIGHTS).
@@ -238,7 +242,12 @@ impl Capability {
             GL_TEXTURE_GEN_T => Capability::TexGen(1),
             GL_TEXTURE_GEN_R => Capability::TexGen(2),
             GL_TEXTURE_GEN_Q => Capability::TexGen(3),
-            _ => return Err(GlError::bad_enum("capability", value)),
+            GL_AUTO_NORMAL => Capability::AutoNormal,
+            v => match crate::eval::MapKind::from_gl(v) {
+                Ok((kind, 1)) => Capability::Map1(kind),
+                Ok((kind, _)) => Capability::Map2(kind),
+                Err(_) => return Err(GlError::bad_enum("capability", value)),
+            },
         })
     }
 }
