@@ -119,6 +119,7 @@ c_program_tests! {
     tex_checker => "tex_checker.c",
     tex_mipmap_plane => "tex_mipmap_plane.c",
     eval_bezier => "eval_bezier.c",
+    glu_tess => "glu_tess.c",
     tex_objects_env => "tex_objects_env.c",
     tex_texgen => "tex_texgen.c",
     tex_lit_quadrics => "tex_lit_quadrics.c",

@@ -5,7 +5,9 @@
  * viewing matrices, projection to and from window coordinates, and the
  * quadrics (spheres, cylinders, disks).  The quadrics emit the same GL
  * calls, vertex for vertex, as Mesa's GLU 9, so pictures match Mesa's.
- * Tessellators, NURBS and mipmap building are not provided.
+ * the polygon tessellator (softgl's own triangulator; its triangles differ from
+ * Mesa's, the covered region does not), and mipmap building.  NURBS are not
+ * provided.
  *
  * Token values are those of Mesa's glu.h.  Layout conventions (tools parse
  * this file): every token is one line "#define GLU_NAME <literal>", every
@@ -57,6 +59,58 @@ extern "C" {
 #define GLU_OUTSIDE 100020
 #define GLU_INSIDE 100021
 
+/* ---- Tessellator ------------------------------------------------------- */
+/* gluTessCallback */
+#define GLU_TESS_BEGIN 100100
+#define GLU_BEGIN 100100
+#define GLU_TESS_VERTEX 100101
+#define GLU_VERTEX 100101
+#define GLU_TESS_END 100102
+#define GLU_END 100102
+#define GLU_TESS_ERROR 100103
+#define GLU_TESS_EDGE_FLAG 100104
+#define GLU_EDGE_FLAG 100104
+#define GLU_TESS_COMBINE 100105
+#define GLU_TESS_BEGIN_DATA 100106
+#define GLU_TESS_VERTEX_DATA 100107
+#define GLU_TESS_END_DATA 100108
+#define GLU_TESS_ERROR_DATA 100109
+#define GLU_TESS_EDGE_FLAG_DATA 100110
+#define GLU_TESS_COMBINE_DATA 100111
+/* gluNextContour (GLU 1.0) */
+#define GLU_CW 100120
+#define GLU_CCW 100121
+#define GLU_INTERIOR 100122
+#define GLU_EXTERIOR 100123
+#define GLU_UNKNOWN 100124
+/* gluTessProperty */
+#define GLU_TESS_WINDING_RULE 100140
+#define GLU_TESS_BOUNDARY_ONLY 100141
+#define GLU_TESS_TOLERANCE 100142
+/* GLU_TESS_WINDING_RULE values */
+#define GLU_TESS_WINDING_ODD 100130
+#define GLU_TESS_WINDING_NONZERO 100131
+#define GLU_TESS_WINDING_POSITIVE 100132
+#define GLU_TESS_WINDING_NEGATIVE 100133
+#define GLU_TESS_WINDING_ABS_GEQ_TWO 100134
+/* Errors reported to GLU_TESS_ERROR */
+#define GLU_TESS_ERROR1 100151
+#define GLU_TESS_ERROR2 100152
+#define GLU_TESS_ERROR3 100153
+#define GLU_TESS_ERROR4 100154
+#define GLU_TESS_ERROR5 100155
+#define GLU_TESS_ERROR6 100156
+#define GLU_TESS_ERROR7 100157
+#define GLU_TESS_ERROR8 100158
+#define GLU_TESS_MISSING_BEGIN_POLYGON 100151
+#define GLU_TESS_MISSING_BEGIN_CONTOUR 100152
+#define GLU_TESS_MISSING_END_POLYGON 100153
+#define GLU_TESS_MISSING_END_CONTOUR 100154
+#define GLU_TESS_COORD_TOO_LARGE 100155
+#define GLU_TESS_NEED_COMBINE_CALLBACK 100156
+/* Coordinates beyond this are clamped (GLU_TESS_COORD_TOO_LARGE). */
+#define GLU_TESS_MAX_COORD 1.0e150
+
 /* ---- Types ------------------------------------------------------------- */
 #ifndef GLAPIENTRYP
 #define GLAPIENTRYP GLAPIENTRY *
@@ -66,7 +120,12 @@ extern "C" {
 typedef struct GLUquadric GLUquadric;
 typedef GLUquadric GLUquadricObj;
 
-/* The generic callback type of gluQuadricCallback. */
+/* A polygon tessellator: its contours, properties and callbacks. */
+typedef struct GLUtesselator GLUtesselator;
+typedef GLUtesselator GLUtesselatorObj;
+typedef GLUtesselator GLUtriangulatorObj;
+
+/* The generic callback type of gluQuadricCallback and gluTessCallback. */
 typedef void (GLAPIENTRYP _GLUfuncptr)(void);
 
 /* ---- Matrices ---------------------------------------------------------- */
@@ -141,6 +200,35 @@ GLAPI void APIENTRY gluDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GL
 
 /* Part of a disk: angles in degrees, clockwise from +y. */
 GLAPI void APIENTRY gluPartialDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start, GLdouble sweep);
+
+/* ---- Tessellator ------------------------------------------------------- */
+
+/* A new tessellator: GLU_TESS_WINDING_ODD, not boundary-only, tolerance 0, no
+ * callbacks, the normal computed from the contours. */
+GLAPI GLUtesselator *APIENTRY gluNewTess(void);
+GLAPI void APIENTRY gluDeleteTess(GLUtesselator *tess);
+
+/* A polygon of one or more contours; data is passed to the _DATA callbacks. */
+GLAPI void APIENTRY gluTessBeginPolygon(GLUtesselator *tess, GLvoid *data);
+GLAPI void APIENTRY gluTessBeginContour(GLUtesselator *tess);
+/* location is copied; data is what the vertex callbacks receive for it. */
+GLAPI void APIENTRY gluTessVertex(GLUtesselator *tess, GLdouble *location, GLvoid *data);
+GLAPI void APIENTRY gluTessEndContour(GLUtesselator *tess);
+/* Tessellates and calls the callbacks. */
+GLAPI void APIENTRY gluTessEndPolygon(GLUtesselator *tess);
+
+/* which is one of GLU_TESS_BEGIN ... GLU_TESS_COMBINE_DATA; NULL removes it. */
+GLAPI void APIENTRY gluTessCallback(GLUtesselator *tess, GLenum which, _GLUfuncptr CallBackFunc);
+GLAPI void APIENTRY gluTessProperty(GLUtesselator *tess, GLenum which, GLdouble data);
+GLAPI void APIENTRY gluGetTessProperty(GLUtesselator *tess, GLenum which, GLdouble *data);
+/* The polygon's normal; (0, 0, 0) (the default) computes it from the contours. */
+GLAPI void APIENTRY gluTessNormal(GLUtesselator *tess, GLdouble valueX, GLdouble valueY, GLdouble valueZ);
+
+/* The GLU 1.0 interface: one polygon between gluBeginPolygon and gluEndPolygon,
+ * gluNextContour starting each further contour (type is ignored). */
+GLAPI void APIENTRY gluBeginPolygon(GLUtesselator *tess);
+GLAPI void APIENTRY gluNextContour(GLUtesselator *tess, GLenum type);
+GLAPI void APIENTRY gluEndPolygon(GLUtesselator *tess);
 
 #ifdef __cplusplus
 }

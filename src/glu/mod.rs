@@ -17,6 +17,7 @@
 //! disk       gluDisk, gluPartialDisk
 //! strings    gluErrorString, gluGetString
 //! mipmap     gluScaleImage, gluBuild1DMipmaps, gluBuild2DMipmaps (box filters)
+//! tess       the polygon tessellator (gluNewTess … gluTessEndPolygon)
 //! ```
 
 pub mod cylinder;
@@ -28,6 +29,7 @@ pub mod project;
 pub mod quadric;
 pub mod sphere;
 pub mod strings;
+pub mod tess;
 
 pub use emit::{Command, Emit};
 pub use quadric::{DrawStyle, Normals, Orientation, Quadric, QuadricError};

@@ -16,6 +16,16 @@ pub fn error_string(code: u32) -> Option<&'static [u8]> {
         0x0506 => b"invalid framebuffer operation\0",
         0x8031 => b"table too large\0",
         GLU_INCOMPATIBLE_GL_VERSION => b"incompatible gl version\0",
+        GLU_TESS_MISSING_BEGIN_POLYGON => {
+            b"gluTessBeginPolygon() must precede gluTessEndPolygon()\0"
+        }
+        GLU_TESS_MISSING_BEGIN_CONTOUR => {
+            b"gluTessBeginContour() must precede gluTessEndContour()\0"
+        }
+        GLU_TESS_MISSING_END_POLYGON => b"gluTessEndPolygon() must follow gluTessBeginPolygon()\0",
+        GLU_TESS_MISSING_END_CONTOUR => b"gluTessEndContour() must follow gluTessBeginContour()\0",
+        GLU_TESS_COORD_TOO_LARGE => b"a tessellator coordinate is too large\0",
+        GLU_TESS_NEED_COMBINE_CALLBACK => b"the tessellator needs a combine callback\0",
         _ => return None,
     })
 }
