@@ -70,6 +70,7 @@ pub mod accum;
 pub mod commands;
 pub mod context;
 pub mod error;
+pub mod eval;
 pub mod explain;
 #[allow(unsafe_code)]
 pub mod ffi;

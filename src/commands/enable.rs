@@ -36,6 +36,9 @@ impl Context {
             Capability::StencilTest => self.fragment.stencil.test = on,
             Capability::ColorLogicOp => self.fragment.color_logic_op = on,
             Capability::IndexLogicOp => self.fragment.index_logic_op = on,
+            Capability::Map1(k) => self.eval.settings.set_enabled(k, 1, on),
+            Capability::Map2(k) => self.eval.settings.set_enabled(k, 2, on),
+            Capability::AutoNormal => self.eval.settings.auto_normal = on,
         }
     }
 
@@ -68,6 +71,9 @@ impl Context {
             Capability::StencilTest => self.fragment.stencil.test,
             Capability::ColorLogicOp => self.fragment.color_logic_op,
             Capability::IndexLogicOp => self.fragment.index_logic_op,
+            Capability::Map1(k) => self.eval.settings.enabled(k, 1),
+            Capability::Map2(k) => self.eval.settings.enabled(k, 2),
+            Capability::AutoNormal => self.eval.settings.auto_normal,
         }
     }
 }

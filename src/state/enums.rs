@@ -235,6 +235,10 @@ pub enum Capability {
     /// RGBA mode.
     ColorLogicOp,
     IndexLogicOp,
+    /// GL_MAP1_* and GL_MAP2_* (section 5.1).
+    Map1(crate::eval::MapKind),
+    Map2(crate::eval::MapKind),
+    AutoNormal,
 }
 
 /// softgl has the eight lights GL requires at least (GL_MAX_LIGHTS).
@@ -282,7 +286,12 @@ impl Capability {
             GL_STENCIL_TEST => Capability::StencilTest,
             GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
             GL_INDEX_LOGIC_OP => Capability::IndexLogicOp,
-            _ => return Err(GlError::bad_enum("capability", value)),
+            GL_AUTO_NORMAL => Capability::AutoNormal,
+            v => match crate::eval::MapKind::from_gl(v) {
+                Ok((kind, 1)) => Capability::Map1(kind),
+                Ok((kind, _)) => Capability::Map2(kind),
+                Err(_) => return Err(GlError::bad_enum("capability", value)),
+            },
         })
     }
 }
