@@ -48,6 +48,8 @@ pub struct Context {
     pub misc: crate::state::misc::MiscState,
     /// `SOFTGL_EXPLAIN` (`softgl run --explain`): what wrote the pixel it names. None otherwise.
     pub explain: Option<Box<crate::explain::Explainer>>,
+    /// glRenderMode, selection and feedback.
+    pub render: crate::render_mode::RenderModeState,
 }
 
 impl Default for Context {
@@ -78,6 +80,7 @@ impl Context {
             texture: Default::default(),
             misc: Default::default(),
             explain: crate::explain::Explainer::from_env(),
+            render: Default::default(),
         }
     }
 

@@ -21,6 +21,8 @@
 //! framebuffer colour (the caller's memory for OSMesa) and depth buffers
 //! output     PNG / PPM pictures of the colour buffer
 //! explain    `softgl run --explain X,Y`: a DrawObserver noting which primitive wrote a pixel
+//! render_mode GL_SELECT and GL_FEEDBACK: draws run at once through the same transform,
+//!            lighting, assembly and clipping, into hit records or the feedback buffer
 //! quality    the speed/accuracy modes every stage reads (ground floor)
 //! ```
 //!
@@ -81,6 +83,7 @@ pub mod output;
 pub mod pipeline;
 pub mod quality;
 pub mod raster;
+pub mod render_mode;
 pub mod state;
 pub mod texture;
 pub mod tools;

@@ -1314,6 +1314,14 @@ GLAPI void APIENTRY glReadBuffer(GLenum mode);
 /* Evaluators */
 
 /* Selection and feedback */
+GLAPI GLint APIENTRY glRenderMode(GLenum mode);
+GLAPI void APIENTRY glSelectBuffer(GLsizei size, GLuint *buffer);
+GLAPI void APIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *buffer);
+GLAPI void APIENTRY glInitNames(void);
+GLAPI void APIENTRY glLoadName(GLuint name);
+GLAPI void APIENTRY glPushName(GLuint name);
+GLAPI void APIENTRY glPopName(void);
+GLAPI void APIENTRY glPassThrough(GLfloat token);
 
 /* Display lists */
 GLAPI void APIENTRY glNewList(GLuint list, GLenum mode);

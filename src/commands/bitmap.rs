@@ -33,8 +33,10 @@ impl Context {
             return Ok(());
         }
         let p = raster.position;
+        // Outside GL_RENDER: a feedback token or nothing, and the move.
+        let drawn = !self.render_mode_bitmap();
         let needed = (b.width as usize).div_ceil(8) * b.height as usize;
-        if let Some(rows) = rows.filter(|r| needed > 0 && r.len() >= needed) {
+        if let Some(rows) = rows.filter(|r| drawn && needed > 0 && r.len() >= needed) {
             let fog = self.fragment.fog;
             let color = if fog.enabled {
                 fog.apply(raster.color, raster.distance as f32)

@@ -112,6 +112,10 @@ impl Context {
                 "glClear: {mask:#x} has bits that name no buffer"
             )));
         }
+        // Outside GL_RENDER nothing reaches the framebuffer (Mesa clears nothing either).
+        if self.render.mode != crate::render_mode::RenderMode::Render {
+            return Ok(());
+        }
         let f = self.fragment;
         let (w, h) = (
             self.framebuffer.width() as i32,

@@ -19,7 +19,7 @@ impl Context {
         if self.in_begin_end() {
             return Err(GlError::invalid_operation("glBegin inside glBegin/glEnd"));
         }
-        self.draw.begin(self.texture.any_enabled());
+        self.draw.begin(self.records_tex_coords());
         self.immediate = Some(Immediate { mode });
         Ok(())
     }
@@ -76,6 +76,10 @@ impl Context {
     /// Draws the recorded batch as `mode`: the path glEnd, glDrawArrays and every other draw
     /// take, so all give the same pixels.
     pub fn draw_batch(&mut self, mode: PrimitiveMode) {
+        if self.render.mode != crate::render_mode::RenderMode::Render {
+            self.render_mode_draw(mode);
+            return;
+        }
         let snapshot = self.draw_snapshot();
         let height = self.framebuffer.height();
         let flush = match self.explain.as_deref_mut() {

@@ -163,6 +163,7 @@ impl Context {
         r.distance = eye.xyz().length();
         r.index = self.current.index;
         r.tex_coords = tex;
+        self.render_mode_raster_pos();
     }
 
     /// The colour of a vertex at `object` with the current attributes: lit (front face,
@@ -202,6 +203,7 @@ impl Context {
         r.distance = 0.0;
         r.index = self.current.index;
         r.tex_coords = self.current.tex_coord;
+        self.render_mode_raster_pos();
     }
 
     /// glClipPlane: the plane is stored in eye coordinates, p · M⁻¹ for the modelview M of

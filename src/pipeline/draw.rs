@@ -177,15 +177,14 @@ pub trait DrawObserver {
 }
 
 impl Draw {
-    /// Transforms, lights and assembles the draw, appending its primitives to `queue`.
-    pub fn run(
+    /// Transforms and lights the draw's vertices (each lit segment with its own lighting
+    /// state) and computes their texture coordinates, into `shaded`.
+    pub fn shade(
         &self,
-        scratch: &mut Scratch,
-        queue: &mut RasterQueue,
-        mut observer: Option<&mut dyn DrawObserver>,
+        shaded: &mut ShadedVertices,
+        mut observer: Option<&mut (dyn DrawObserver + '_)>,
     ) {
         let s = &*self.snapshot;
-        let shaded = &mut scratch.shaded;
         shaded.clear();
         let n = self.batch.len();
         let mut from = 0;
@@ -206,6 +205,18 @@ impl Draw {
                 from = to;
             }
         }
+    }
+
+    /// Transforms, lights and assembles the draw, appending its primitives to `queue`.
+    pub fn run(
+        &self,
+        scratch: &mut Scratch,
+        queue: &mut RasterQueue,
+        mut observer: Option<&mut dyn DrawObserver>,
+    ) {
+        let s = &*self.snapshot;
+        let shaded = &mut scratch.shaded;
+        self.shade(shaded, observer.as_deref_mut());
         let inputs = RasterInputs {
             raster: &s.raster,
             fragment: &s.fragment,

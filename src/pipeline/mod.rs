@@ -180,12 +180,7 @@ pub fn rasterize(
                 }),
         );
     let r = inputs.raster;
-    let split =
-        if r.polygon_mode_front == PolygonMode::Fill && r.polygon_mode_back == PolygonMode::Fill {
-            QuadSplit::FanFromFirst
-        } else {
-            QuadSplit::PairOnLast
-        };
+    let split = quad_split(r);
     // Filled smooth triangles refer to the draw's window vertices, kept once in the queue
     // (only where the draw can have such triangles: the copy is wasted otherwise).
     let polygonal = !matches!(
@@ -492,15 +487,9 @@ impl PrimitiveRasterizer<'_, '_> {
     }
 
     /// Whether a polygon of the given window-space winding is front-facing, and culled.
+    #[inline]
     fn facing(&self, area: f64) -> (bool, bool) {
-        let front = (area >= 0.0) == (self.raster.front_face == FrontFace::Ccw);
-        let culled = self.raster.cull_enabled
-            && match self.raster.cull_face {
-                Face::Front => front,
-                Face::Back => !front,
-                Face::FrontAndBack => true,
-            };
-        (front, culled)
+        facing(self.raster, area)
     }
 
     fn triangle(&mut self, v: [u32; 3], provoking: u32, edges: [bool; 3]) {
@@ -835,7 +824,6 @@ struct ClippedPolygon {
     flags: [bool; MAX_CLIPPED],
 }
 
-/// Twice the signed area of a window-space polygon (> 0: counter-clockwise).
 /// `fast`: gives a triangle one 1/w — which makes the rasterizer interpolate its colours
 /// linearly — where that keeps every colour within `AFFINE_MAX_ERROR` (half a level).
 fn nearly_affine(v: &mut [WinVertex; 3]) {
@@ -866,7 +854,32 @@ fn nearly_affine_weights(v: [&WinVertex; 3]) -> bool {
     spread * dc <= AFFINE_MAX_ERROR
 }
 
-fn polygon_area(v: &[WinVertex]) -> f64 {
+/// How the draws of raster state `r` cut quads into triangles (see `QuadSplit`).
+#[inline]
+pub fn quad_split(r: &RasterState) -> QuadSplit {
+    if r.polygon_mode_front == PolygonMode::Fill && r.polygon_mode_back == PolygonMode::Fill {
+        QuadSplit::FanFromFirst
+    } else {
+        QuadSplit::PairOnLast
+    }
+}
+
+/// Whether a polygon of window-space winding `area` is front-facing (section 2.14.1), and
+/// whether it is culled (section 3.5.1).
+#[inline]
+pub fn facing(r: &RasterState, area: f64) -> (bool, bool) {
+    let front = (area >= 0.0) == (r.front_face == FrontFace::Ccw);
+    let culled = r.cull_enabled
+        && match r.cull_face {
+            Face::Front => front,
+            Face::Back => !front,
+            Face::FrontAndBack => true,
+        };
+    (front, culled)
+}
+
+/// Twice the signed area of a window-space polygon (> 0: counter-clockwise).
+pub fn polygon_area(v: &[WinVertex]) -> f64 {
     let n = v.len();
     (0..n)
         .map(|i| {

@@ -226,12 +226,8 @@ fn intersect<V: Clippable>(inside: &V, d_in: f32, outside: &V, d_out: f32) -> V 
 
 /// Liang–Barsky clipping of segment a→b (view volume and `user` planes); None when nothing
 /// is inside.
-pub fn clip_line(
-    a: ClipVertex,
-    b: ClipVertex,
-    user: &UserPlanes,
-) -> Option<(ClipVertex, ClipVertex)> {
-    let (code_a, code_b) = (outcode(a.pos, user), outcode(b.pos, user));
+pub fn clip_line<V: Clippable>(a: V, b: V, user: &UserPlanes) -> Option<(V, V)> {
+    let (code_a, code_b) = (outcode(a.pos(), user), outcode(b.pos(), user));
     let mask = code_a | code_b;
     if mask == 0 {
         return Some((a, b));
@@ -245,8 +241,8 @@ pub fn clip_line(
             continue;
         }
         let (da, db) = (
-            plane_distance(a.pos, plane, user),
-            plane_distance(b.pos, plane, user),
+            plane_distance(a.pos(), plane, user),
+            plane_distance(b.pos(), plane, user),
         );
         if !(da >= 0.0) && !(db >= 0.0) {
             return None;

@@ -225,7 +225,7 @@ impl Context {
             return;
         };
         let c = self.current;
-        let textured = self.texture.any_enabled();
+        let textured = self.records_tex_coords();
         let current_tex = self.current_tex_coords();
         self.draw.begin(textured);
         for (i, &p) in position.iter().enumerate() {
