@@ -61,7 +61,7 @@ fn tolerance(name: &str) -> (u8, f64) {
 }
 
 /// Programs in `c_tests/` that print instead of drawing (used by their own tests).
-const NOT_IMAGES: &[&str] = &["which_renderer.c"];
+const NOT_IMAGES: &[&str] = &["which_renderer.c", "select_pick.c"];
 
 /// GLUT programs (`glut_*`) are built and compared by `softgl run` in tests/glut_programs.rs.
 const GLUT_PREFIX: &str = "glut_";
@@ -122,6 +122,7 @@ c_program_tests! {
     tex_texgen => "tex_texgen.c",
     tex_lit_quadrics => "tex_lit_quadrics.c",
     tex_copy_framebuffer => "tex_copy_framebuffer.c",
+    point_params => "point_params.c",
     tex_multitexture => "tex_multitexture.c",
     tex_arrays => "tex_arrays.c",
 }
@@ -484,4 +485,43 @@ fn mesa_binary_runs_against_softgl() {
         describe(&m)
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---------------------------------------------------------------------------------------
+// Programs that print: their output compared with the same program built against Mesa
+
+/// Builds `file` against Mesa and against the implementation under test, runs both and
+/// returns their standard outputs (Mesa's first).
+fn printed_by_both(file: &str) -> (String, String) {
+    let h = c_harness::harness();
+    if let Err(e) = c_harness::require_mesa() {
+        panic!("{e}");
+    }
+    let dir = work_dir(h, stem(file));
+    let source = h.c_tests().join(file);
+    let run = |against: Against, exe: PathBuf| {
+        if let Err(e) = c_harness::compile(h, &source, &exe, against) {
+            panic!("{file} against {against:?}: {e}");
+        }
+        c_harness::run(&exe, &[], None)
+            .unwrap_or_else(|e| panic!("{e}"))
+            .stdout
+    };
+    let mesa = run(Against::Mesa, dir.join("mesa"));
+    let ours = run(h.under_test(), dir.join("under-test"));
+    (mesa, ours)
+}
+
+/// `select_pick.c`: picking with gluPickMatrix and GL_SELECT (hit records with names and
+/// depths for overlapping, nested, culled and near-clipped objects, a line and a point, and
+/// overflow) prints exactly what the Mesa build prints.
+#[test]
+fn select_pick_prints_what_mesa_prints() {
+    let (mesa, ours) = printed_by_both("select_pick.c");
+    println!("select_pick on Mesa:\n{mesa}");
+    assert!(
+        mesa.lines().filter(|l| l.starts_with("  names")).count() >= 10,
+        "the Mesa build reports too few hits to test anything:\n{mesa}"
+    );
+    assert_eq!(ours, mesa, "select_pick differs from its Mesa build");
 }

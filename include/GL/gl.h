@@ -1546,6 +1546,15 @@ GLAPI void APIENTRY glWindowPos3s(GLshort x, GLshort y, GLshort z);
 GLAPI void APIENTRY glWindowPos2sv(const GLshort *v);
 GLAPI void APIENTRY glWindowPos3sv(const GLshort *v);
 
+/* 1.4: point parameters (and the ARB_point_parameters / EXT_point_parameters names) */
+GLAPI void APIENTRY glPointParameterf(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfv(GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glPointParameteri(GLenum pname, GLint param);
+GLAPI void APIENTRY glPointParameteriv(GLenum pname, const GLint *params);
+GLAPI void APIENTRY glPointParameterfARB(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glPointParameterfEXT(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params);
 
 /* ====================================================================
  * ARB / EXT / SGIS names of the texturing tokens (the values of the core names)
@@ -1673,6 +1682,24 @@ GLAPI void APIENTRY glWindowPos3sv(const GLshort *v);
 #define GL_TEXTURE_MAX_LOD_SGIS 0x813B
 #define GL_TEXTURE_BASE_LEVEL_SGIS 0x813C
 #define GL_TEXTURE_MAX_LEVEL_SGIS 0x813D
+
+/* ARB / EXT names of the point parameter and occlusion query tokens */
+#define GL_ARB_point_parameters 1
+#define GL_EXT_point_parameters 1
+#define GL_ARB_occlusion_query 1
+#define GL_POINT_SIZE_MIN_ARB 0x8126
+#define GL_POINT_SIZE_MAX_ARB 0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE_ARB 0x8128
+#define GL_POINT_DISTANCE_ATTENUATION_ARB 0x8129
+#define GL_POINT_SIZE_MIN_EXT 0x8126
+#define GL_POINT_SIZE_MAX_EXT 0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE_EXT 0x8128
+#define GL_DISTANCE_ATTENUATION_EXT 0x8129
+#define GL_QUERY_COUNTER_BITS_ARB 0x8864
+#define GL_CURRENT_QUERY_ARB 0x8865
+#define GL_QUERY_RESULT_ARB 0x8866
+#define GL_QUERY_RESULT_AVAILABLE_ARB 0x8867
+#define GL_SAMPLES_PASSED_ARB 0x8914
 
 #ifdef __cplusplus
 }

@@ -38,6 +38,9 @@ impl Context {
         if let Some(v) = self.get_texture(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.raster.point_params.get(pname) {
+            return Ok(v);
+        }
         if let Some(v) = self.get_render_mode(pname) {
             return Ok(v);
         }

@@ -27,6 +27,11 @@ impl Context {
         Ok(())
     }
 
+    /// glPointParameter{f,i}[v] (`scalar`: the non-vector forms).
+    pub fn point_parameter(&mut self, pname: u32, v: &[f32], scalar: bool) -> GlResult {
+        self.raster.point_params.set(pname, v, scalar)
+    }
+
     pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) {
         if face.includes_front() {
             self.raster.polygon_mode_front = mode;

@@ -76,7 +76,8 @@ impl DrawSnapshot {
             _ => DrawTransform::new(t),
         }
         .with_quality(s.quality)
-        .with_fog(s.fragment.fog.enabled);
+        .with_fog(s.fragment.fog.enabled)
+        .with_points(s.raster.point_size, s.raster.point_params);
         DrawSnapshot {
             transform,
             lighting,

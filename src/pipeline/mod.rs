@@ -414,7 +414,12 @@ impl PrimitiveRasterizer<'_, '_> {
             x: w.x,
             y: w.y,
             z: w.z,
-            size: self.raster.point_size,
+            size: self
+                .sh
+                .point_size
+                .get(i as usize)
+                .copied()
+                .unwrap_or(self.raster.point_size),
             color,
         };
         self.push(prim, src, true, [0; 3]);

@@ -3,13 +3,14 @@
 
 use std::ops::Range;
 
-use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4};
+use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 
 use crate::lighting::eval::shade_with;
 use crate::lighting::kernel::Accuracy;
 use crate::lighting::reference::shade_reference;
 use crate::lighting::LitState;
 use crate::quality::Quality;
+use crate::state::point_params::PointParams;
 use crate::state::TransformState;
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
@@ -27,6 +28,9 @@ pub struct DrawTransform {
     pub quality: Quality,
     /// GL_FOG: each vertex needs its fog coordinate, the eye distance |z_e|.
     pub fog: bool,
+    /// Point parameters other than the identity: each vertex gets its derived point size
+    /// from the point size and its eye distance.
+    pub points: Option<(f32, PointParams)>,
     /// Maps object normals to eye normals (already including the rescale factor).
     pub normal: DMat3,
     /// The same in f32, for normals of ordinary size (see `eye_normal`).
@@ -55,6 +59,7 @@ impl DrawTransform {
             mvp64: mvp,
             quality: Quality::Exact,
             fog: false,
+            points: None,
             normal: rescaled,
             normal32: rescaled.as_mat3(),
             normalize: t.normalize,
@@ -64,6 +69,12 @@ impl DrawTransform {
     /// The transform of a draw that fog (GL_FOG) applies to, or not.
     pub fn with_fog(mut self, on: bool) -> Self {
         self.fog = on;
+        self
+    }
+
+    /// The transform of a draw with point size `size` and point parameters `p`.
+    pub fn with_points(mut self, size: f32, p: PointParams) -> Self {
+        self.points = (!p.is_identity()).then_some((size, p));
         self
     }
 
@@ -173,6 +184,14 @@ pub fn transform_and_shade(
                 .iter()
                 .map(|&p| row_z.dot(p.as_dvec4()).abs() as f32),
         );
+    }
+    if let Some((size, params)) = t.points {
+        // Section 3.3: d is the distance from the eye to the vertex in eye coordinates.
+        out.point_size.extend(positions.iter().map(|&p| {
+            let e = t.modelview64 * p.as_dvec4();
+            let xyz = if e.w != 0.0 { e.xyz() / e.w } else { e.xyz() };
+            params.derived_size(size, xyz.length() as f32)
+        }));
     }
     if lighting.enabled {
         // The eye-space arrays are moved out while `shade` appends colours to `out`.

@@ -303,6 +303,7 @@ impl Context {
             Saved::Point(s) => {
                 let r = &mut self.raster;
                 r.point_size = s.point_size;
+                r.point_params = s.point_params;
                 r.point_smooth = s.point_smooth;
             }
             Saved::Line(s) => {

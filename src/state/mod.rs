@@ -9,6 +9,7 @@ pub mod get;
 pub mod matrix;
 pub mod misc;
 pub mod normalized;
+pub mod point_params;
 pub mod raster_pos;
 
 use glam::{DMat4, Vec3, Vec4};
@@ -163,6 +164,8 @@ pub struct RasterState {
     /// Taken from `MiscState` when a draw is recorded (`MiscState::active_line_stipple`).
     pub line_stipple: Option<LineStipple>,
     pub point_size: f32,
+    /// glPointParameter (1.4): distance attenuation and the derived size's range.
+    pub point_params: point_params::PointParams,
     pub point_smooth: bool,
     pub line_smooth: bool,
     pub polygon_smooth: bool,
@@ -185,6 +188,7 @@ impl Default for RasterState {
             line_width: 1.0,
             line_stipple: None,
             point_size: 1.0,
+            point_params: Default::default(),
             point_smooth: false,
             line_smooth: false,
             polygon_smooth: false,

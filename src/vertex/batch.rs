@@ -72,6 +72,8 @@ pub struct ShadedVertices {
     /// Texture coordinates after generation and the texture matrices: empty unless a unit
     /// textures.
     pub tex: Vec<TexCoords>,
+    /// The derived point size (point parameters, 1.4): empty unless they attenuate or clamp.
+    pub point_size: Vec<f32>,
 }
 
 impl ShadedVertices {
@@ -95,5 +97,6 @@ impl ShadedVertices {
         self.back_secondary.clear();
         self.fog.clear();
         self.tex.clear();
+        self.point_size.clear();
     }
 }
