@@ -25,7 +25,7 @@ options() {
 }
 for src in c_tests/*.c c_tests/*.cpp examples/*.c; do
   name=$(basename "${src%.*}")
-  case "$name" in which_renderer|select_pick) continue ;; esac
+  case "$name" in which_renderer|select_pick|occlusion_query) continue ;; esac
   opts=$(options "$src")
   # OSMesa programs (not GLUT ones) write the PPM their first argument names.
   case "$name" in glut_*|lecture_scene) args="" ;; *) args='-- "$dir/out.ppm"' ;; esac

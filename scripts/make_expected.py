@@ -31,7 +31,7 @@ C_TESTS = os.path.join(ROOT, "c_tests")
 EXPECTED = os.path.join(C_TESTS, "expected")
 
 # Programs in c_tests/ that print instead of writing an image.
-NOT_IMAGES = {"which_renderer", "select_pick"}
+NOT_IMAGES = {"which_renderer", "select_pick", "occlusion_query"}
 
 INSTALL_HINT = "apt-get install libosmesa6-dev   (Mesa's OSMesa headers and library)"
 

@@ -50,6 +50,8 @@ pub struct Context {
     pub explain: Option<Box<crate::explain::Explainer>>,
     /// glRenderMode, selection and feedback.
     pub render: crate::render_mode::RenderModeState,
+    /// Occlusion query objects and the active query.
+    pub queries: crate::occlusion::Queries,
 }
 
 impl Default for Context {
@@ -81,6 +83,7 @@ impl Context {
             misc: Default::default(),
             explain: crate::explain::Explainer::from_env(),
             render: Default::default(),
+            queries: Default::default(),
         }
     }
 
@@ -105,6 +108,10 @@ impl Context {
         match self.explain.as_deref_mut() {
             None => self.draw.queue.flush(&mut self.framebuffer),
             Some(e) => e.flush(&mut self.draw.queue, &mut self.framebuffer),
+        }
+        if self.queries.is_active() {
+            let n = self.draw.queue.take_samples_passed();
+            self.queries.counted(n);
         }
     }
 

@@ -79,6 +79,7 @@ pub mod glu;
 pub mod glut;
 pub mod lighting;
 pub mod lists;
+pub mod occlusion;
 pub mod output;
 pub mod pipeline;
 pub mod quality;

@@ -61,7 +61,7 @@ fn tolerance(name: &str) -> (u8, f64) {
 }
 
 /// Programs in `c_tests/` that print instead of drawing (used by their own tests).
-const NOT_IMAGES: &[&str] = &["which_renderer.c", "select_pick.c"];
+const NOT_IMAGES: &[&str] = &["which_renderer.c", "select_pick.c", "occlusion_query.c"];
 
 /// GLUT programs (`glut_*`) are built and compared by `softgl run` in tests/glut_programs.rs.
 const GLUT_PREFIX: &str = "glut_";
@@ -524,4 +524,18 @@ fn select_pick_prints_what_mesa_prints() {
         "the Mesa build reports too few hits to test anything:\n{mesa}"
     );
     assert_eq!(ours, mesa, "select_pick differs from its Mesa build");
+}
+
+/// `occlusion_query.c`: GL_SAMPLES_PASSED counts of hidden, visible and half-hidden boxes
+/// and triangles (colour and depth writes off), the query state and errors, through the
+/// core and the ARB names, print exactly what the Mesa build prints.
+#[test]
+fn occlusion_query_prints_what_mesa_prints() {
+    let (mesa, ours) = printed_by_both("occlusion_query.c");
+    println!("occlusion_query on Mesa:\n{mesa}");
+    assert!(
+        mesa.contains("query 1: 400 samples passed"),
+        "the Mesa build does not count the visible box:\n{mesa}"
+    );
+    assert_eq!(ours, mesa, "occlusion_query differs from its Mesa build");
 }

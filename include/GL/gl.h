@@ -1555,6 +1555,23 @@ GLAPI void APIENTRY glPointParameterfARB(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params);
 GLAPI void APIENTRY glPointParameterfEXT(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+/* 1.5: occlusion queries (and the ARB_occlusion_query names) */
+GLAPI void APIENTRY glGenQueries(GLsizei n, GLuint *ids);
+GLAPI void APIENTRY glDeleteQueries(GLsizei n, const GLuint *ids);
+GLAPI GLboolean APIENTRY glIsQuery(GLuint id);
+GLAPI void APIENTRY glBeginQuery(GLenum target, GLuint id);
+GLAPI void APIENTRY glEndQuery(GLenum target);
+GLAPI void APIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+GLAPI void APIENTRY glGenQueriesARB(GLsizei n, GLuint *ids);
+GLAPI void APIENTRY glDeleteQueriesARB(GLsizei n, const GLuint *ids);
+GLAPI GLboolean APIENTRY glIsQueryARB(GLuint id);
+GLAPI void APIENTRY glBeginQueryARB(GLenum target, GLuint id);
+GLAPI void APIENTRY glEndQueryARB(GLenum target);
+GLAPI void APIENTRY glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
 
 /* ====================================================================
  * ARB / EXT / SGIS names of the texturing tokens (the values of the core names)

@@ -26,7 +26,7 @@ pub extern "C" fn glGetError() -> GLenum {
 pub const VENDOR: &[u8] = b"softgl\0";
 pub const RENDERER: &[u8] = b"softgl (software fixed-function T&L and rasterizer)\0";
 pub const VERSION: &[u8] = concat!("1.1 softgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
-pub const EXTENSIONS: &[u8] = b"GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_bgra\0";
+pub const EXTENSIONS: &[u8] = b"GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_bgra GL_ARB_point_parameters GL_EXT_point_parameters GL_ARB_occlusion_query\0";
 
 #[no_mangle]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {

@@ -749,7 +749,7 @@ pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mu
 ///
 /// # Safety
 /// `names` is NULL or holds `n` values.
-unsafe fn name_list<T: Copy>(n: GLsizei, names: *const T) -> GlResult<Vec<T>> {
+pub(super) unsafe fn name_list<T: Copy>(n: GLsizei, names: *const T) -> GlResult<Vec<T>> {
     if n < 0 {
         return Err(GlError::invalid_value("n is negative"));
     }

@@ -109,6 +109,9 @@ pub struct FragmentOps<'a, P = NoProbe> {
     fast: Option<FastSpans>,
     /// GL_POLYGON_STIPPLE: the rasterizers of filled polygons drop the fragments it masks.
     polygon_stipple: Option<PolygonStipple>,
+    /// An occlusion query is active: `samples` counts the fragments past the depth test.
+    counting: bool,
+    pub samples: u64,
 }
 
 /// The common per-fragment state — no alpha test, blending, fog or probe; every channel of a
@@ -307,6 +310,8 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             probe,
             fast: None,
             polygon_stipple: None,
+            counting: false,
+            samples: 0,
         };
         ops.set_state(s);
         ops
@@ -340,7 +345,9 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             s.color_mask
         };
         self.polygon_stipple = s.polygon_stipple;
+        self.counting = s.count_samples;
         let plain = !P::ACTIVE
+            && !self.counting
             && self.polygon_stipple.is_none()
             && self.alpha.is_none()
             && self.blend.is_none()
@@ -485,6 +492,9 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             if write {
                 depth.set(at.depth, incoming);
             }
+        }
+        if self.counting {
+            self.samples += 1;
         }
         let Some(cb) = self.color.as_mut() else {
             return;

@@ -285,6 +285,9 @@ pub struct RasterQueue {
     textures: Vec<Arc<TextureSnapshot>>,
     /// The rows of the queued bitmaps (`BitmapPlacement::bits` indexes it).
     bitmap_rows: Vec<u8>,
+    /// Fragments of occlusion-counted draws that passed the depth test, summed over the
+    /// bands by the flushes since `take_samples_passed`.
+    samples_passed: std::sync::atomic::AtomicU64,
 }
 
 impl RasterQueue {
@@ -420,6 +423,11 @@ impl RasterQueue {
         self.push(RasterPrim::Bitmap(b));
     }
 
+    /// The samples counted for occlusion queries since the last call (`FragmentState::count_samples`).
+    pub fn take_samples_passed(&mut self) -> u64 {
+        std::mem::take(self.samples_passed.get_mut())
+    }
+
     /// The rows of a queued bitmap.
     pub fn bitmap_rows(&self, b: &BitmapPlacement) -> &[u8] {
         &self.bitmap_rows[b.bits as usize..b.bits as usize + b.len()]
@@ -534,6 +542,7 @@ impl RasterQueue {
             lightings: &self.lightings[..],
             textures: &self.textures[..],
             bitmap_rows: &self.bitmap_rows[..],
+            samples_passed: &self.samples_passed,
         };
         // Band i goes to thread i mod threads, which bins the queue for its own bands.
         let mut per_thread: Vec<Vec<(Band<'_>, &mut Vec<u32>)>> =
@@ -640,6 +649,7 @@ struct SideTables<'a> {
     lightings: &'a [PixelLighting],
     textures: &'a [Arc<TextureSnapshot>],
     bitmap_rows: &'a [u8],
+    samples_passed: &'a std::sync::atomic::AtomicU64,
 }
 
 /// A run of the queue as a flush reads it: items `first..` in queue order.
@@ -795,6 +805,10 @@ fn draw_band<P: FragmentProbe>(
                 mask,
             } => ops.clear(rect, color, depth, mask),
         }
+    }
+    if ops.samples > 0 {
+        let counted = &tables.samples_passed;
+        counted.fetch_add(ops.samples, std::sync::atomic::Ordering::Relaxed);
     }
     ops.probe
 }

@@ -228,6 +228,8 @@ pub struct FragmentState {
     /// GL_POLYGON_STIPPLE's pattern while it is enabled (taken from `MiscState` when a draw
     /// is recorded); applies to filled polygons only.
     pub polygon_stipple: Option<PolygonStipple>,
+    /// An occlusion query (1.5) is active: fragments that pass the depth test are counted.
+    pub count_samples: bool,
 }
 
 /// A 32 × 32 polygon stipple: row `y mod 32` (bottom first), bit 31 − (x mod 32) for column
@@ -269,6 +271,7 @@ impl Default for FragmentState {
             draw_buffer: crate::gl::GL_FRONT,
             fog: fog::Fog::default(),
             polygon_stipple: None,
+            count_samples: false,
         }
     }
 }
