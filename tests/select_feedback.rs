@@ -361,3 +361,33 @@ fn feedback_overflow_and_errors() {
     assert_eq!(glRenderMode(GL_RENDER), -1);
     assert_near(&buf, &[POINT, 1.0, 2.0, 0.5]);
 }
+
+/// A filled quad is reported as two triangles, cut (0, 1, 3), (1, 2, 3) as Mesa's feedback
+/// cuts it; a back face is culled only when GL_CULL_FACE is on.
+#[test]
+fn feedback_cuts_quads_as_mesa_does() {
+    let _o = ortho_scene();
+    let mut buf = [-1.0f32; 64];
+    unsafe { glFeedbackBuffer(64, GL_2D, buf.as_mut_ptr()) };
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_QUADS);
+    glVertex2f(10.0, 10.0);
+    glVertex2f(30.0, 10.0);
+    glVertex2f(30.0, 30.0);
+    glVertex2f(10.0, 30.0);
+    glEnd();
+    glEnable(GL_CULL_FACE);
+    glBegin(GL_TRIANGLES); // clockwise
+    glVertex2f(10.0, 10.0);
+    glVertex2f(10.0, 30.0);
+    glVertex2f(30.0, 10.0);
+    glEnd();
+    let n = glRenderMode(GL_RENDER);
+    #[rustfmt::skip]
+    let want = [
+        POLYGON, 3.0, 10.0, 10.0, 30.0, 10.0, 10.0, 30.0,
+        POLYGON, 3.0, 30.0, 10.0, 30.0, 30.0, 10.0, 30.0,
+    ];
+    assert_eq!(n, want.len() as i32);
+    assert_near(&buf[..want.len()], &want);
+}

@@ -180,7 +180,12 @@ pub fn rasterize(
                 }),
         );
     let r = inputs.raster;
-    let split = quad_split(r);
+    let split =
+        if r.polygon_mode_front == PolygonMode::Fill && r.polygon_mode_back == PolygonMode::Fill {
+            QuadSplit::FanFromFirst
+        } else {
+            QuadSplit::PairOnLast
+        };
     // Filled smooth triangles refer to the draw's window vertices, kept once in the queue
     // (only where the draw can have such triangles: the copy is wasted otherwise).
     let polygonal = !matches!(
@@ -857,16 +862,6 @@ fn nearly_affine_weights(v: [&WinVertex; 3]) -> bool {
     };
     let dc = change(|x| x.color).max(change(|x| x.secondary));
     spread * dc <= AFFINE_MAX_ERROR
-}
-
-/// How the draws of raster state `r` cut quads into triangles (see `QuadSplit`).
-#[inline]
-pub fn quad_split(r: &RasterState) -> QuadSplit {
-    if r.polygon_mode_front == PolygonMode::Fill && r.polygon_mode_back == PolygonMode::Fill {
-        QuadSplit::FanFromFirst
-    } else {
-        QuadSplit::PairOnLast
-    }
 }
 
 /// Whether a polygon of window-space winding `area` is front-facing (section 2.14.1), and

@@ -9,12 +9,12 @@ use glam::{Mat4, Vec4};
 use super::feedback::{Feedback, FeedbackVertex};
 use super::select::Selection;
 use crate::gl::*;
-use crate::pipeline::{facing, polygon_area, quad_split};
+use crate::pipeline::{facing, polygon_area};
 use crate::raster::clip::{clip_line, clip_polygon, outcode, Clippable, UserPlanes, MAX_CLIPPED};
 use crate::raster::{ClipVertex, ViewportTransform};
 use crate::state::enums::{PolygonMode, PrimitiveMode, ShadeModel};
 use crate::state::{RasterState, Viewport};
-use crate::vertex::assemble::{assemble, Primitive};
+use crate::vertex::assemble::{assemble, Primitive, QuadSplit};
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
 /// Where the primitives of a draw in GL_SELECT or GL_FEEDBACK go.
@@ -146,7 +146,8 @@ pub fn walk<S: ModeSink>(
         reset: true,
         polygon: None,
     };
-    assemble(mode, n, &batch.edge, quad_split(inputs.raster), |p| {
+    // Quads are cut as Mesa's feedback and selection cut them, whatever the polygon mode.
+    assemble(mode, n, &batch.edge, QuadSplit::PairOnLast, |p| {
         w.primitive(p)
     });
 }
