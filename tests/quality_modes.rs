@@ -19,7 +19,8 @@ fn programs() -> Vec<String> {
         .filter(|f| {
             (f.ends_with(".c") || f.ends_with(".cpp"))
                 && !f.starts_with("glut_")
-                && f != "which_renderer.c"
+                // The programs that print instead of drawing.
+                && !["which_renderer.c", "select_pick.c", "occlusion_query.c"].contains(&f.as_str())
         })
         .collect();
     v.sort();
