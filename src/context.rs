@@ -54,6 +54,10 @@ pub struct Context {
     pub eval: crate::eval::Evaluators,
     /// `SOFTGL_EXPLAIN` (`softgl run --explain`): what wrote the pixel it names. None otherwise.
     pub explain: Option<Box<crate::explain::Explainer>>,
+    /// glRenderMode, selection and feedback.
+    pub render: crate::render_mode::RenderModeState,
+    /// Occlusion query objects and the active query.
+    pub queries: crate::occlusion::Queries,
 }
 
 impl Default for Context {
@@ -87,6 +91,8 @@ impl Context {
             misc: Default::default(),
             eval: Default::default(),
             explain: crate::explain::Explainer::from_env(),
+            render: Default::default(),
+            queries: Default::default(),
         }
     }
 
@@ -111,6 +117,10 @@ impl Context {
         match self.explain.as_deref_mut() {
             None => self.draw.queue.flush(&mut self.framebuffer),
             Some(e) => e.flush(&mut self.draw.queue, &mut self.framebuffer),
+        }
+        if self.queries.is_active() {
+            let n = self.draw.queue.take_samples_passed();
+            self.queries.counted(n);
         }
     }
 

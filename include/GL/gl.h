@@ -1362,6 +1362,14 @@ GLAPI void APIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2);
 GLAPI void APIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
 
 /* Selection and feedback */
+GLAPI GLint APIENTRY glRenderMode(GLenum mode);
+GLAPI void APIENTRY glSelectBuffer(GLsizei size, GLuint *buffer);
+GLAPI void APIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *buffer);
+GLAPI void APIENTRY glInitNames(void);
+GLAPI void APIENTRY glLoadName(GLuint name);
+GLAPI void APIENTRY glPushName(GLuint name);
+GLAPI void APIENTRY glPopName(void);
+GLAPI void APIENTRY glPassThrough(GLfloat token);
 
 /* Display lists */
 GLAPI void APIENTRY glNewList(GLuint list, GLenum mode);
@@ -1591,6 +1599,32 @@ GLAPI void APIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, G
 GLAPI void APIENTRY glStencilOpSeparate(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass);
 GLAPI void APIENTRY glStencilMaskSeparate(GLenum face, GLuint mask);
 
+/* 1.4: point parameters (and the ARB_point_parameters / EXT_point_parameters names) */
+GLAPI void APIENTRY glPointParameterf(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfv(GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glPointParameteri(GLenum pname, GLint param);
+GLAPI void APIENTRY glPointParameteriv(GLenum pname, const GLint *params);
+GLAPI void APIENTRY glPointParameterfARB(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glPointParameterfEXT(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+/* 1.5: occlusion queries (and the ARB_occlusion_query names) */
+GLAPI void APIENTRY glGenQueries(GLsizei n, GLuint *ids);
+GLAPI void APIENTRY glDeleteQueries(GLsizei n, const GLuint *ids);
+GLAPI GLboolean APIENTRY glIsQuery(GLuint id);
+GLAPI void APIENTRY glBeginQuery(GLenum target, GLuint id);
+GLAPI void APIENTRY glEndQuery(GLenum target);
+GLAPI void APIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+GLAPI void APIENTRY glGenQueriesARB(GLsizei n, GLuint *ids);
+GLAPI void APIENTRY glDeleteQueriesARB(GLsizei n, const GLuint *ids);
+GLAPI GLboolean APIENTRY glIsQueryARB(GLuint id);
+GLAPI void APIENTRY glBeginQueryARB(GLenum target, GLuint id);
+GLAPI void APIENTRY glEndQueryARB(GLenum target);
+GLAPI void APIENTRY glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
 
 /* ====================================================================
  * ARB / EXT / SGIS names of the texturing tokens (the values of the core names)
@@ -1718,6 +1752,24 @@ GLAPI void APIENTRY glStencilMaskSeparate(GLenum face, GLuint mask);
 #define GL_TEXTURE_MAX_LOD_SGIS 0x813B
 #define GL_TEXTURE_BASE_LEVEL_SGIS 0x813C
 #define GL_TEXTURE_MAX_LEVEL_SGIS 0x813D
+
+/* ARB / EXT names of the point parameter and occlusion query tokens */
+#define GL_ARB_point_parameters 1
+#define GL_EXT_point_parameters 1
+#define GL_ARB_occlusion_query 1
+#define GL_POINT_SIZE_MIN_ARB 0x8126
+#define GL_POINT_SIZE_MAX_ARB 0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE_ARB 0x8128
+#define GL_POINT_DISTANCE_ATTENUATION_ARB 0x8129
+#define GL_POINT_SIZE_MIN_EXT 0x8126
+#define GL_POINT_SIZE_MAX_EXT 0x8127
+#define GL_POINT_FADE_THRESHOLD_SIZE_EXT 0x8128
+#define GL_DISTANCE_ATTENUATION_EXT 0x8129
+#define GL_QUERY_COUNTER_BITS_ARB 0x8864
+#define GL_CURRENT_QUERY_ARB 0x8865
+#define GL_QUERY_RESULT_ARB 0x8866
+#define GL_QUERY_RESULT_AVAILABLE_ARB 0x8867
+#define GL_SAMPLES_PASSED_ARB 0x8914
 
 #ifdef __cplusplus
 }

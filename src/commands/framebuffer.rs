@@ -111,6 +111,10 @@ impl Context {
                 "glClear: {mask:#x} has bits that name no buffer"
             )));
         }
+        // Outside GL_RENDER nothing reaches the framebuffer (Mesa clears nothing either).
+        if self.render.mode != crate::render_mode::RenderMode::Render {
+            return Ok(());
+        }
         let f = self.fragment;
         let rect = self.scissored_window();
         // glDrawBuffer(GL_NONE): no colour buffer to clear.

@@ -50,6 +50,12 @@ impl Context {
         if let Some(v) = self.pixel_maps.get(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.raster.point_params.get(pname) {
+            return Ok(v);
+        }
+        if let Some(v) = self.get_render_mode(pname) {
+            return Ok(v);
+        }
         let t = &self.transform;
         let r = &self.raster;
         let f = &self.fragment;

@@ -119,6 +119,9 @@ pub struct FragmentOps<'a, P = NoProbe> {
     fast: Option<FastSpans>,
     /// GL_POLYGON_STIPPLE: the rasterizers of filled polygons drop the fragments it masks.
     polygon_stipple: Option<PolygonStipple>,
+    /// An occlusion query is active: `samples` counts the fragments past the depth test.
+    counting: bool,
+    pub samples: u64,
 }
 
 /// The common per-fragment state — no alpha test, blending, fog or probe; every channel of a
@@ -320,6 +323,8 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             probe,
             fast: None,
             polygon_stipple: None,
+            counting: false,
+            samples: 0,
         };
         ops.set_state(s);
         ops
@@ -359,7 +364,9 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             s.color_mask
         };
         self.polygon_stipple = s.polygon_stipple;
+        self.counting = s.count_samples;
         let plain = !P::ACTIVE
+            && !self.counting
             && self.polygon_stipple.is_none()
             && self.alpha.is_none()
             && self.stencil.is_none()
@@ -534,6 +541,9 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             if write {
                 depth.set(at.pixel, incoming);
             }
+        }
+        if self.counting {
+            self.samples += 1;
         }
         let Some(cb) = self.color.as_mut() else {
             return;

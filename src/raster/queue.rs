@@ -300,6 +300,9 @@ pub struct RasterQueue {
     /// its kind names).
     pixel_colors: Vec<[f32; 4]>,
     pixel_depths: Vec<f64>,
+    /// Fragments of occlusion-counted draws that passed the depth test, summed over the
+    /// bands by the flushes since `take_samples_passed`.
+    samples_passed: std::sync::atomic::AtomicU64,
 }
 
 impl RasterQueue {
@@ -480,6 +483,11 @@ impl RasterQueue {
         self.push(RasterPrim::Pixels(p));
     }
 
+    /// The samples counted for occlusion queries since the last call (`FragmentState::count_samples`).
+    pub fn take_samples_passed(&mut self) -> u64 {
+        std::mem::take(self.samples_passed.get_mut())
+    }
+
     /// The rows of a queued bitmap.
     pub fn bitmap_rows(&self, b: &BitmapPlacement) -> &[u8] {
         &self.bitmap_rows[b.bits as usize..b.bits as usize + b.len()]
@@ -596,6 +604,7 @@ impl RasterQueue {
             bitmap_rows: &self.bitmap_rows[..],
             pixel_colors: &self.pixel_colors[..],
             pixel_depths: &self.pixel_depths[..],
+            samples_passed: &self.samples_passed,
         };
         // Band i goes to thread i mod threads, which bins the queue for its own bands.
         let mut per_thread: Vec<Vec<(Band<'_>, &mut Vec<u32>)>> =
@@ -706,6 +715,7 @@ struct SideTables<'a> {
     bitmap_rows: &'a [u8],
     pixel_colors: &'a [[f32; 4]],
     pixel_depths: &'a [f64],
+    samples_passed: &'a std::sync::atomic::AtomicU64,
 }
 
 /// A run of the queue as a flush reads it: items `first..` in queue order.
@@ -871,6 +881,10 @@ fn draw_band<P: FragmentProbe>(
             } => ops.clear(rect, color, depth, mask),
             &RasterPrim::ClearStencil { rect, value, mask } => ops.clear_stencil(rect, value, mask),
         }
+    }
+    if ops.samples > 0 {
+        let counted = &tables.samples_passed;
+        counted.fetch_add(ops.samples, std::sync::atomic::Ordering::Relaxed);
     }
     ops.probe
 }

@@ -10,6 +10,7 @@ pub mod matrix;
 pub mod misc;
 pub mod normalized;
 pub mod pixel_transfer;
+pub mod point_params;
 pub mod raster_pos;
 pub mod stencil;
 
@@ -165,6 +166,8 @@ pub struct RasterState {
     /// Taken from `MiscState` when a draw is recorded (`MiscState::active_line_stipple`).
     pub line_stipple: Option<LineStipple>,
     pub point_size: f32,
+    /// glPointParameter (1.4): distance attenuation and the derived size's range.
+    pub point_params: point_params::PointParams,
     pub point_smooth: bool,
     pub line_smooth: bool,
     pub polygon_smooth: bool,
@@ -187,6 +190,7 @@ impl Default for RasterState {
             line_width: 1.0,
             line_stipple: None,
             point_size: 1.0,
+            point_params: Default::default(),
             point_smooth: false,
             line_smooth: false,
             polygon_smooth: false,
@@ -233,6 +237,8 @@ pub struct FragmentState {
     pub logic_op: LogicOp,
     /// GL_INDEX_LOGIC_OP: a capability of colour-index mode, stored only.
     pub index_logic_op: bool,
+    /// An occlusion query (1.5) is active: fragments that pass the depth test are counted.
+    pub count_samples: bool,
 }
 
 /// A 32 × 32 polygon stipple: row `y mod 32` (bottom first), bit 31 − (x mod 32) for column
@@ -278,6 +284,7 @@ impl Default for FragmentState {
             color_logic_op: false,
             logic_op: LogicOp::Copy,
             index_logic_op: false,
+            count_samples: false,
         }
     }
 }
