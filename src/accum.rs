@@ -36,12 +36,7 @@ impl AccumOp {
     }
 }
 
-pub struct AccumBuffer {
-    pub width: usize,
-    pub height: usize,
-    /// Row by row from the bottom.
-    data: Vec<Vec4>,
-}
+pub use crate::framebuffer::AccumBuffer;
 
 impl AccumBuffer {
     /// A buffer of zeros (the spec leaves its first contents undefined).

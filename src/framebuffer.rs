@@ -232,7 +232,7 @@ pub struct Framebuffer {
     pub stencil: Option<StencilBuffer>,
     /// The accumulation buffer, made by each bind of a new size when the context was
     /// created with one (`accum_wanted`: OSMesaCreateContextExt's accum bits, GLUT_ACCUM).
-    pub accum: Option<crate::accum::AccumBuffer>,
+    pub accum: Option<AccumBuffer>,
     pub accum_wanted: bool,
 }
 
@@ -257,6 +257,15 @@ impl Framebuffer {
         }
         out
     }
+}
+
+/// The accumulation buffer's storage (section 4.2.4): f32 RGBA per pixel, row by row from
+/// the bottom. Its operations (glAccum) are `crate::accum`'s.
+#[derive(Clone, Debug)]
+pub struct AccumBuffer {
+    pub width: usize,
+    pub height: usize,
+    pub(crate) data: Vec<glam::Vec4>,
 }
 
 /// A horizontal band of window rows `[y0, y1)` of the framebuffer, mutably borrowed: what

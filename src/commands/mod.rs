@@ -2,6 +2,7 @@
 //! (`crate::ffi`) decodes arguments and calls these.
 
 pub mod accum;
+pub mod attrib;
 pub mod bitmap;
 pub mod enable;
 pub mod explain;
@@ -10,6 +11,7 @@ pub mod immediate;
 pub mod lists;
 pub mod matrix;
 pub mod misc;
+pub mod occlusion;
 pub mod pixels;
 pub mod query;
 pub mod rasterization;
