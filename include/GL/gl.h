@@ -1209,6 +1209,15 @@ GLAPI void APIENTRY glLoadIdentity(void);
 GLAPI void APIENTRY glLoadMatrixd(const GLdouble *m);
 GLAPI void APIENTRY glLoadMatrixf(const GLfloat *m);
 GLAPI void APIENTRY glMultMatrixd(const GLdouble *m);
+/* 1.3 (and ARB_transpose_matrix): matrices given row by row */
+GLAPI void APIENTRY glLoadTransposeMatrixf(const GLfloat *m);
+GLAPI void APIENTRY glLoadTransposeMatrixd(const GLdouble *m);
+GLAPI void APIENTRY glMultTransposeMatrixf(const GLfloat *m);
+GLAPI void APIENTRY glMultTransposeMatrixd(const GLdouble *m);
+GLAPI void APIENTRY glLoadTransposeMatrixfARB(const GLfloat *m);
+GLAPI void APIENTRY glLoadTransposeMatrixdARB(const GLdouble *m);
+GLAPI void APIENTRY glMultTransposeMatrixfARB(const GLfloat *m);
+GLAPI void APIENTRY glMultTransposeMatrixdARB(const GLdouble *m);
 GLAPI void APIENTRY glMultMatrixf(const GLfloat *m);
 GLAPI void APIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z);
 GLAPI void APIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);

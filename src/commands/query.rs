@@ -78,6 +78,13 @@ impl Context {
             GL_MODELVIEW_MATRIX => matrix(t.stack(MatrixMode::ModelView).top()),
             GL_PROJECTION_MATRIX => matrix(t.stack(MatrixMode::Projection).top()),
             GL_TEXTURE_MATRIX => matrix(t.stack(MatrixMode::Texture).top()),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => {
+                matrix(&t.stack(MatrixMode::ModelView).top().transpose())
+            }
+            GL_TRANSPOSE_PROJECTION_MATRIX => {
+                matrix(&t.stack(MatrixMode::Projection).top().transpose())
+            }
+            GL_TRANSPOSE_TEXTURE_MATRIX => matrix(&t.stack(MatrixMode::Texture).top().transpose()),
             GL_MODELVIEW_STACK_DEPTH => GetValue::int(t.modelview.depth() as i64),
             GL_PROJECTION_STACK_DEPTH => GetValue::int(t.projection.depth() as i64),
             GL_TEXTURE_STACK_DEPTH => GetValue::int(t.stack(MatrixMode::Texture).depth() as i64),

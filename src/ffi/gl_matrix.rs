@@ -76,6 +76,28 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     matrix_command("glMultMatrixd", unsafe { matrix_arg(m) }, true);
 }
 
+/// glLoadTransposeMatrix / glMultTransposeMatrix (1.3, and the ARB names): the matrix given
+/// row by row.
+macro_rules! transpose_fns {
+    ($name:ident, $t:ty, $multiply:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(m: *const $t) {
+            let m = unsafe { matrix_arg(m) }.map(|m| m.transpose());
+            matrix_command(stringify!($name), m, $multiply);
+        }
+    };
+}
+
+// One invocation a line: build.rs lists the names of `*_fns!(` lines for OSMesaGetProcAddress.
+transpose_fns!(glLoadTransposeMatrixf, GLfloat, false);
+transpose_fns!(glLoadTransposeMatrixd, GLdouble, false);
+transpose_fns!(glMultTransposeMatrixf, GLfloat, true);
+transpose_fns!(glMultTransposeMatrixd, GLdouble, true);
+transpose_fns!(glLoadTransposeMatrixfARB, GLfloat, false);
+transpose_fns!(glLoadTransposeMatrixdARB, GLdouble, false);
+transpose_fns!(glMultTransposeMatrixfARB, GLfloat, true);
+transpose_fns!(glMultTransposeMatrixdARB, GLdouble, true);
+
 #[no_mangle]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
     gl_record("glTranslate", Inside::Forbidden, move |ctx| {
