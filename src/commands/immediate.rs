@@ -10,7 +10,6 @@ use glam::{Vec3, Vec4};
 use crate::context::{Context, Immediate};
 use crate::error::{GlError, GlResult};
 use crate::pipeline::draw::{DrawSnapshot, SnapshotInputs};
-use crate::pipeline::transform::DrawTransform;
 use crate::state::enums::PrimitiveMode;
 use crate::vertex::batch::TexCoords;
 
@@ -122,13 +121,5 @@ impl Context {
             texture: &self.texture,
         };
         self.draw.snapshot(&inputs)
-    }
-
-    /// The transform of a draw now: the matrices, the quality mode, whether fog needs eye
-    /// distances.
-    pub fn draw_transform(&self) -> DrawTransform {
-        DrawTransform::new(&self.transform)
-            .with_quality(self.quality)
-            .with_fog(self.fragment.fog.enabled)
     }
 }

@@ -153,8 +153,8 @@ impl Context {
             v.near + (ndc.z + 1.0) * (v.far - v.near) / 2.0,
             clip.w,
         );
-        let color = self.raster_color(object);
         let tex = (*t.textures[0].top() * self.current.tex_coord.as_dvec4()).as_vec4();
+        let color = self.raster_color(object);
         let r = &mut self.misc.raster_pos;
         r.position = position;
         r.valid = true;
@@ -168,10 +168,13 @@ impl Context {
 
     /// The colour of a vertex at `object` with the current attributes: lit (front face,
     /// primary colour) when lighting is on, the current colour otherwise.
-    fn raster_color(&self, object: DVec4) -> Vec4 {
+    fn raster_color(&mut self, object: DVec4) -> Vec4 {
         if !self.lighting.enabled {
             return self.current.color;
         }
+        // The draw path's snapshot: its transform, and its lighting with the set-up built
+        // once per state change (shared with the draws around the call).
+        let snapshot = self.draw_snapshot();
         let mut batch = VertexBatch::default();
         batch.push(
             object.as_vec4(),
@@ -180,9 +183,13 @@ impl Context {
             true,
         );
         let mut out = ShadedVertices::default();
-        let t = self.draw_transform();
-        let lit = crate::lighting::LitState::new(self.lighting.clone());
-        transform_and_shade(&t, &lit, &batch, 0..1, &mut out);
+        transform_and_shade(
+            &snapshot.transform,
+            &snapshot.lighting,
+            &batch,
+            0..1,
+            &mut out,
+        );
         out.front.first().copied().unwrap_or(self.current.color)
     }
 

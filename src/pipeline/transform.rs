@@ -55,25 +55,22 @@ impl DrawTransform {
                 && p.rescale_normal == t.rescale_normal
                 && DMat3::from_mat4(p.modelview64) == DMat3::from_mat4(mv)
         });
-        if let Some(p) = same_normals {
-            return DrawTransform {
-                modelview: mv.as_mat4(),
-                mvp: mvp.as_mat4(),
-                modelview64: mv,
-                mvp64: mvp,
-                ..p.clone()
-            };
-        }
-        let normal = normal_matrix(&mv);
-        let mut rescaled = normal;
-        if t.rescale_normal && !t.normalize {
-            // Section 2.11.3: f = 1 / |third row of the inverse's upper 3×3| — the third
-            // column of its transpose, which is what `normal` holds.
-            let len = robust_length(normal.z_axis);
-            if len > 0.0 && len.is_finite() {
-                rescaled = normal * (1.0 / len);
+        let rescaled = match same_normals {
+            Some(p) => p.normal,
+            None => {
+                let normal = normal_matrix(&mv);
+                let mut rescaled = normal;
+                if t.rescale_normal && !t.normalize {
+                    // Section 2.11.3: f = 1 / |third row of the inverse's upper 3×3| — the
+                    // third column of its transpose, which is what `normal` holds.
+                    let len = robust_length(normal.z_axis);
+                    if len > 0.0 && len.is_finite() {
+                        rescaled = normal * (1.0 / len);
+                    }
+                }
+                rescaled
             }
-        }
+        };
         DrawTransform {
             modelview: mv.as_mat4(),
             mvp: mvp.as_mat4(),
