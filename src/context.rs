@@ -1,6 +1,7 @@
 //! `Context`: all GL state of one OSMesa context (the per-thread "current" pointer is the C
 //! boundary's: `ffi::boundary`).
 
+use crate::attrib::AttribStacks;
 use crate::error::{debug_enabled, ErrorKind, GlError};
 use crate::framebuffer::Framebuffer;
 use crate::lighting::LightingState;
@@ -8,7 +9,6 @@ use crate::lists::DisplayLists;
 use crate::pipeline::path::DrawPath;
 use crate::quality::Quality;
 use crate::state::arrays::ClientArrays;
-use crate::state::attrib::AttribStacks;
 use crate::state::enums::PrimitiveMode;
 use crate::state::pixel_transfer::{PixelMaps, PixelTransfer};
 use crate::state::{CurrentAttribs, FragmentState, Hints, PixelStore, RasterState, TransformState};

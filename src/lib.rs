@@ -14,7 +14,7 @@
 //! pipeline   one draw path: a Draw (batch + Arc<DrawSnapshot> of the state, built once
 //!            per state change) runs through Draw::run — transform (eye/clip positions,
 //!            normals) → lighting → assembly → clipping → raster queue; deferred on worker
-//!            threads (pipeline::deferred, pipeline::threads) or at once for an observer
+//!            threads (pipeline::deferred, over `workers`) or at once for an observer
 //! lighting   the lighting equation of section 2.14: a specialized lane kernel, the general
 //!            path, per-fragment lighting for `pixel`, and the f64 oracle (`reference`)
 //! raster     clipping, viewport, triangles/lines/points, per-fragment operations
@@ -23,8 +23,14 @@
 //! explain    `softgl run --explain X,Y`: a DrawObserver noting which primitive wrote a pixel
 //! render_mode GL_SELECT and GL_FEEDBACK: draws run at once through the same transform,
 //!            lighting, assembly and clipping, into hit records or the feedback buffer
-//! quality    the speed/accuracy modes every stage reads (ground floor)
+//! quality    the speed/accuracy modes every stage reads (ground floor, with `workers`:
+//!            the thread count and worker pool; `gl_enum`: the GLenum ⇄ Rust enum macro)
 //! ```
+//!
+//! Layered by imports (no cycles, no import running back up), from the ground: framebuffer,
+//! quality, workers, gl_enum → error, glu → texture, occlusion → state → lighting, eval,
+//! lists → attrib (what glPushAttrib saves), vertex → raster → pipeline, accum → explain,
+//! render_mode → context → commands, output → glut → ffi, tools.
 //!
 //! On top of GL, as C libraries too (libGLU.so.1, libglut.so.3 are the same library):
 //!
@@ -69,6 +75,7 @@ pub mod gl {
 }
 
 pub mod accum;
+pub mod attrib;
 pub mod commands;
 pub mod context;
 pub mod error;
@@ -77,6 +84,7 @@ pub mod explain;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod framebuffer;
+pub mod gl_enum;
 pub mod glu;
 pub mod glut;
 pub mod lighting;
@@ -91,3 +99,4 @@ pub mod state;
 pub mod texture;
 pub mod tools;
 pub mod vertex;
+pub mod workers;

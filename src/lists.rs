@@ -11,7 +11,7 @@ use std::rc::Rc;
 
 use crate::error::{try_vec, ErrorKind, GlError, GlResult};
 use crate::gl::*;
-use crate::state::enums::gl_enum;
+use crate::gl_enum::gl_enum;
 use crate::state::get::GetValue;
 
 /// How deeply glCallList may nest (GL_MAX_LIST_NESTING; the spec's minimum). The spec only

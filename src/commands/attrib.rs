@@ -3,10 +3,10 @@
 //! for client state. Which state belongs to which group follows the "attribute" column of
 //! the spec's state tables (6.5–6.28); groups softgl has no state for save nothing.
 
+use crate::attrib::*;
 use crate::context::Context;
 use crate::error::{ErrorKind, GlError, GlResult};
 use crate::gl::*;
-use crate::state::attrib::*;
 use crate::texture::target::Target;
 
 fn overflow(command: &str) -> GlError {

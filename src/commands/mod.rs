@@ -2,9 +2,11 @@
 //! (`crate::ffi`) decodes arguments and calls these.
 
 pub mod accum;
+pub mod arrays;
 pub mod attrib;
 pub mod bitmap;
 pub mod enable;
+pub mod eval;
 pub mod explain;
 pub mod framebuffer;
 pub mod immediate;
@@ -15,5 +17,6 @@ pub mod occlusion;
 pub mod pixels;
 pub mod query;
 pub mod rasterization;
+pub mod render_mode;
 pub mod stencil;
 pub mod texture;

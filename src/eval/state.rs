@@ -3,87 +3,23 @@
 
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
+use crate::state::enums::MapKind;
 use crate::state::get::GetValue;
 
 /// GL_MAX_EVAL_ORDER: the spec's minimum is 8; 30 as in Mesa.
 pub const MAX_EVAL_ORDER: usize = 30;
 
-/// What a map generates. The discriminant is the offset of its enum from GL_MAP1_COLOR_4
-/// (and from GL_MAP2_COLOR_4): the two families are laid out alike.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MapKind {
-    Color4 = 0,
-    Index = 1,
-    Normal = 2,
-    TexCoord1 = 3,
-    TexCoord2 = 4,
-    TexCoord3 = 5,
-    TexCoord4 = 6,
-    Vertex3 = 7,
-    Vertex4 = 8,
-}
-
-impl MapKind {
-    pub const ALL: [MapKind; 9] = [
-        MapKind::Color4,
-        MapKind::Index,
-        MapKind::Normal,
-        MapKind::TexCoord1,
-        MapKind::TexCoord2,
-        MapKind::TexCoord3,
-        MapKind::TexCoord4,
-        MapKind::Vertex3,
-        MapKind::Vertex4,
-    ];
-
-    /// The map of `target` and its dimension (1 or 2).
-    pub fn from_gl(target: u32) -> GlResult<(MapKind, usize)> {
-        let kind = |base: u32| Self::ALL.get(target.wrapping_sub(base) as usize).copied();
-        if let Some(k) = kind(GL_MAP1_COLOR_4) {
-            return Ok((k, 1));
-        }
-        if let Some(k) = kind(GL_MAP2_COLOR_4) {
-            return Ok((k, 2));
-        }
-        Err(GlError::bad_enum("evaluator map target", target))
-    }
-
-    /// Its GL_MAP1_* (dimension 1) or GL_MAP2_* enum.
-    pub fn to_gl(self, dimension: usize) -> u32 {
-        let base = if dimension == 1 {
-            GL_MAP1_COLOR_4
-        } else {
-            GL_MAP2_COLOR_4
-        };
-        base + self as u32
-    }
-
-    pub fn index(self) -> usize {
-        self as usize
-    }
-
-    /// k, the number of values per control point (table 5.1).
-    pub fn components(self) -> usize {
-        match self {
-            MapKind::Index | MapKind::TexCoord1 => 1,
-            MapKind::TexCoord2 => 2,
-            MapKind::Normal | MapKind::Vertex3 | MapKind::TexCoord3 => 3,
-            MapKind::Color4 | MapKind::Vertex4 | MapKind::TexCoord4 => 4,
-        }
-    }
-
-    /// The single control point of the initial order-1 map (table 6.24: the current
-    /// values' initial values).
-    fn initial_point(self) -> &'static [f64] {
-        match self {
-            MapKind::Color4 => &[1.0, 1.0, 1.0, 1.0],
-            MapKind::Index => &[1.0],
-            MapKind::Normal => &[0.0, 0.0, 1.0],
-            MapKind::TexCoord1 => &[0.0],
-            MapKind::TexCoord2 => &[0.0, 0.0],
-            MapKind::TexCoord3 | MapKind::Vertex3 => &[0.0, 0.0, 0.0],
-            MapKind::TexCoord4 | MapKind::Vertex4 => &[0.0, 0.0, 0.0, 1.0],
-        }
+/// The single control point of the initial order-1 map (table 6.24: the current
+/// values' initial values).
+fn initial_point(kind: MapKind) -> &'static [f64] {
+    match kind {
+        MapKind::Color4 => &[1.0, 1.0, 1.0, 1.0],
+        MapKind::Index => &[1.0],
+        MapKind::Normal => &[0.0, 0.0, 1.0],
+        MapKind::TexCoord1 => &[0.0],
+        MapKind::TexCoord2 => &[0.0, 0.0],
+        MapKind::TexCoord3 | MapKind::Vertex3 => &[0.0, 0.0, 0.0],
+        MapKind::TexCoord4 | MapKind::Vertex4 => &[0.0, 0.0, 0.0, 1.0],
     }
 }
 
@@ -104,7 +40,7 @@ impl Map {
             kind,
             orders: [1, 1],
             domains: [[0.0, 1.0]; 2],
-            points: kind.initial_point().to_vec(),
+            points: initial_point(kind).to_vec(),
         }
     }
 

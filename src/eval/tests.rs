@@ -5,11 +5,12 @@
 use glam::{Vec3, Vec4};
 
 use super::bernstein::{curve, surface, Point};
-use super::commands::{MapLayout, MeshMode};
-use super::state::{Grid, MapKind};
+use super::state::Grid;
+use crate::commands::eval::{MapLayout, MeshMode};
 use crate::context::Context;
 use crate::error::ErrorKind;
 use crate::gl::*;
+use crate::state::enums::MapKind;
 use crate::state::enums::{Capability, PrimitiveMode};
 
 /// A small deterministic generator (xorshift64*), so failures reproduce.

@@ -5,7 +5,7 @@
 use super::boundary::{c_slice, write_out};
 use super::entry::{gl_command, gl_record, gl_record_with, Inside};
 use super::types::*;
-use crate::eval::commands::{MapLayout, MeshMode};
+use crate::commands::eval::{MapLayout, MeshMode};
 use crate::eval::state::Grid;
 use crate::state::get::GetValue;
 

@@ -5,7 +5,7 @@ use glam::{Vec3, Vec4};
 
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
-use crate::state::enums::gl_enum;
+use crate::gl_enum::gl_enum;
 
 gl_enum!(
     /// glLight / glGetLight parameter names.

@@ -15,7 +15,7 @@ use crate::raster::queue::RasterQueue;
 use crate::vertex::batch::VertexBatch;
 
 use super::draw::{Draw, Scratch};
-use super::threads::{configured_threads, Pending, Workers};
+use crate::workers::{configured_threads, Pending, Workers};
 
 /// Recorded vertices at which they are handed to a worker thread (below, a program's draws
 /// are processed on its own thread: a small scene gains nothing from a worker).

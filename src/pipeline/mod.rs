@@ -6,7 +6,6 @@ pub mod deferred;
 pub mod draw;
 pub mod path;
 pub mod texcoords;
-pub mod threads;
 pub mod transform;
 
 use std::sync::Arc;

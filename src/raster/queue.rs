@@ -19,9 +19,9 @@ use super::triangle::{rasterize_triangle, DepthOffset, TriangleShading};
 use super::WinVertex;
 use crate::framebuffer::{Band, Framebuffer};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
-use crate::pipeline::threads::configured_threads;
 use crate::state::{FragmentState, LineStipple};
 use crate::texture::TextureSnapshot;
+use crate::workers::configured_threads;
 
 /// Rows per band: small enough to balance two threads on any scene, large enough that a
 /// triangle rarely straddles bands (each band a primitive touches repeats its setup).

@@ -2,9 +2,9 @@
 //! While the render mode is GL_SELECT or GL_FEEDBACK every draw runs at once through the
 //! draw path's transform, lighting, assembly and clipping (`walk`), and the window-space
 //! primitives go to the selection's hit flag or the feedback buffer instead of the raster
-//! queue; nothing is rasterized. GL_RENDER's path is untouched.
+//! queue; nothing is rasterized. GL_RENDER's path is untouched. The commands (glRenderMode,
+//! the name stack, glFeedbackBuffer …) are `commands::render_mode`.
 
-pub mod commands;
 pub mod feedback;
 pub mod select;
 pub mod walk;

@@ -4,7 +4,7 @@
 
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
-use crate::state::enums::gl_enum;
+use crate::gl_enum::gl_enum;
 use crate::state::get::GetValue;
 
 gl_enum!(

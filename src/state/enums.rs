@@ -4,27 +4,7 @@
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
 
-/// Declares a Rust enum with a 1:1 mapping to GL enum values, `from_gl` (decoding with
-/// GL_INVALID_ENUM for anything else) and `to_gl` (for queries).
-macro_rules! gl_enum {
-    ($(#[$m:meta])* $name:ident, $what:literal { $($variant:ident = $value:ident),+ $(,)? }) => {
-        $(#[$m])*
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-        pub enum $name { $($variant),+ }
-        impl $name {
-            pub fn from_gl(value: u32) -> GlResult<Self> {
-                match value {
-                    $($value => Ok($name::$variant),)+
-                    _ => Err(GlError::bad_enum($what, value)),
-                }
-            }
-            pub fn to_gl(self) -> u32 {
-                match self { $($name::$variant => $value,)+ }
-            }
-        }
-    };
-}
-pub(crate) use gl_enum;
+use crate::gl_enum::gl_enum;
 
 gl_enum!(
     /// The ten glBegin modes.
@@ -236,8 +216,8 @@ pub enum Capability {
     ColorLogicOp,
     IndexLogicOp,
     /// GL_MAP1_* and GL_MAP2_* (section 5.1).
-    Map1(crate::eval::MapKind),
-    Map2(crate::eval::MapKind),
+    Map1(MapKind),
+    Map2(MapKind),
     AutoNormal,
 }
 
@@ -287,7 +267,7 @@ impl Capability {
             GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
             GL_INDEX_LOGIC_OP => Capability::IndexLogicOp,
             GL_AUTO_NORMAL => Capability::AutoNormal,
-            v => match crate::eval::MapKind::from_gl(v) {
+            v => match MapKind::from_gl(v) {
                 Ok((kind, 1)) => Capability::Map1(kind),
                 Ok((kind, _)) => Capability::Map2(kind),
                 Err(_) => return Err(GlError::bad_enum("capability", value)),
@@ -314,6 +294,71 @@ pub fn light_index(value: u32) -> GlResult<usize> {
         Ok((value - GL_LIGHT0) as usize)
     } else {
         Err(GlError::bad_enum("light (GL_LIGHT0 … GL_LIGHT7)", value))
+    }
+}
+
+/// What a map generates. The discriminant is the offset of its enum from GL_MAP1_COLOR_4
+/// (and from GL_MAP2_COLOR_4): the two families are laid out alike.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MapKind {
+    Color4 = 0,
+    Index = 1,
+    Normal = 2,
+    TexCoord1 = 3,
+    TexCoord2 = 4,
+    TexCoord3 = 5,
+    TexCoord4 = 6,
+    Vertex3 = 7,
+    Vertex4 = 8,
+}
+
+impl MapKind {
+    pub const ALL: [MapKind; 9] = [
+        MapKind::Color4,
+        MapKind::Index,
+        MapKind::Normal,
+        MapKind::TexCoord1,
+        MapKind::TexCoord2,
+        MapKind::TexCoord3,
+        MapKind::TexCoord4,
+        MapKind::Vertex3,
+        MapKind::Vertex4,
+    ];
+
+    /// The map of `target` and its dimension (1 or 2).
+    pub fn from_gl(target: u32) -> GlResult<(MapKind, usize)> {
+        let kind = |base: u32| Self::ALL.get(target.wrapping_sub(base) as usize).copied();
+        if let Some(k) = kind(GL_MAP1_COLOR_4) {
+            return Ok((k, 1));
+        }
+        if let Some(k) = kind(GL_MAP2_COLOR_4) {
+            return Ok((k, 2));
+        }
+        Err(GlError::bad_enum("evaluator map target", target))
+    }
+
+    /// Its GL_MAP1_* (dimension 1) or GL_MAP2_* enum.
+    pub fn to_gl(self, dimension: usize) -> u32 {
+        let base = if dimension == 1 {
+            GL_MAP1_COLOR_4
+        } else {
+            GL_MAP2_COLOR_4
+        };
+        base + self as u32
+    }
+
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// k, the number of values per control point (table 5.1).
+    pub fn components(self) -> usize {
+        match self {
+            MapKind::Index | MapKind::TexCoord1 => 1,
+            MapKind::TexCoord2 => 2,
+            MapKind::Normal | MapKind::Vertex3 | MapKind::TexCoord3 => 3,
+            MapKind::Color4 | MapKind::Vertex4 | MapKind::TexCoord4 => 4,
+        }
     }
 }
 

@@ -6,7 +6,7 @@ use glam::Vec4;
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
 
-crate::state::enums::gl_enum!(
+crate::gl_enum::gl_enum!(
     /// GL_FOG_MODE: how the fog factor falls off with distance.
     FogMode, "fog mode" {
         Linear = GL_LINEAR,

@@ -2,7 +2,6 @@
 //! change it live on `Context`, the decoding of GLenums in `enums`.
 
 pub mod arrays;
-pub mod attrib;
 pub mod enums;
 pub mod fog;
 pub mod get;

@@ -4,7 +4,7 @@
 use super::format::BaseFormat;
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
-use crate::state::enums::gl_enum;
+use crate::gl_enum::gl_enum;
 
 gl_enum!(EnvMode, "texture environment mode" {
     Modulate = GL_MODULATE,

@@ -2,7 +2,7 @@
 
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
-use crate::state::enums::gl_enum;
+use crate::gl_enum::gl_enum;
 
 gl_enum!(
     /// GL_TEXTURE_MIN_FILTER values.

@@ -5,7 +5,7 @@ use glam::{DMat4, DVec4, Vec3, Vec4};
 
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
-use crate::state::enums::gl_enum;
+use crate::gl_enum::gl_enum;
 
 gl_enum!(TexGenMode, "texture generation mode" {
     ObjectLinear = GL_OBJECT_LINEAR,

@@ -2,14 +2,14 @@
 //! glFeedbackBuffer, the name stack, glPassThrough, and the draws, raster positions and
 //! bitmaps of GL_SELECT / GL_FEEDBACK.
 
-use super::feedback::{FeedbackType, FeedbackVertex};
-use super::select::MAX_NAME_STACK_DEPTH;
-use super::walk::{walk, WalkInputs};
-use super::{ClientBuffer, RenderMode};
 use crate::context::Context;
 use crate::error::{ErrorKind, GlError, GlResult};
 use crate::gl::*;
 use crate::pipeline::draw::Draw;
+use crate::render_mode::feedback::{FeedbackType, FeedbackVertex};
+use crate::render_mode::select::MAX_NAME_STACK_DEPTH;
+use crate::render_mode::walk::{walk, WalkInputs};
+use crate::render_mode::{ClientBuffer, RenderMode};
 use crate::state::enums::PrimitiveMode;
 use crate::state::get::GetValue;
 
@@ -170,7 +170,7 @@ impl Context {
         Ok(())
     }
 
-    fn selecting(&mut self) -> Option<&mut super::select::Selection> {
+    fn selecting(&mut self) -> Option<&mut crate::render_mode::select::Selection> {
         (self.render.mode == RenderMode::Select).then_some(&mut self.render.select)
     }
 

@@ -8,12 +8,14 @@
 
 use glam::{Vec3, Vec4};
 
-use super::bernstein::Point;
-use super::state::{Grid, Map, MapKind, MAX_EVAL_ORDER};
 use crate::context::Context;
 use crate::error::{try_vec, GlError, GlResult};
+use crate::eval::bernstein::Point;
+use crate::eval::state::{Grid, Map, MAX_EVAL_ORDER};
 use crate::gl::*;
-use crate::state::enums::{gl_enum, PolygonMode, PrimitiveMode};
+use crate::gl_enum::gl_enum;
+use crate::state::enums::MapKind;
+use crate::state::enums::{PolygonMode, PrimitiveMode};
 use crate::state::get::GetValue;
 
 gl_enum!(
