@@ -49,17 +49,8 @@ pub unsafe extern "C" fn glMap1f(
 ) {
     let domains = [[u1 as f64, u2 as f64], [0.0, 1.0]];
     // SAFETY: the caller's contract.
-    unsafe {
-        map(
-            "glMap1f",
-            target,
-            1,
-            domains,
-            [stride, 0],
-            [order, 1],
-            points,
-        )
-    }
+    let (strides, orders) = ([stride, 0], [order, 1]);
+    unsafe { map("glMap1f", target, 1, domains, strides, orders, points) }
 }
 
 #[no_mangle]
@@ -73,17 +64,8 @@ pub unsafe extern "C" fn glMap1d(
 ) {
     let domains = [[u1, u2], [0.0, 1.0]];
     // SAFETY: the caller's contract.
-    unsafe {
-        map(
-            "glMap1d",
-            target,
-            1,
-            domains,
-            [stride, 0],
-            [order, 1],
-            points,
-        )
-    }
+    let (strides, orders) = ([stride, 0], [order, 1]);
+    unsafe { map("glMap1d", target, 1, domains, strides, orders, points) }
 }
 
 #[no_mangle]

@@ -58,18 +58,16 @@ unsafe fn read_image(
     Ok(Some(Arc::new(rgba)))
 }
 
+/// A client image as the C API passes it: its format, type and pixels.
+type ClientImage = (GLenum, GLenum, *const GLvoid);
+
 #[allow(clippy::too_many_arguments)]
 unsafe fn tex_image(
     name: &'static str,
     dims: usize,
-    target: GLenum,
-    level: GLint,
-    internal_format: GLint,
+    (target, level, internal_format, border): (GLenum, GLint, GLint, GLint),
     sizes: [GLsizei; 3],
-    border: GLint,
-    format: GLenum,
-    ty: GLenum,
-    pixels: *const GLvoid,
+    (format, ty, pixels): ClientImage,
 ) {
     let spec = check_image_spec(dims, target, level, internal_format, sizes, border);
     let src = pixel_source(format, ty);
@@ -112,21 +110,9 @@ pub unsafe extern "C" fn glTexImage1D(
     ty: GLenum,
     pixels: *const GLvoid,
 ) {
-    let sizes = [width, 1, 1];
-    unsafe {
-        tex_image(
-            "glTexImage1D",
-            1,
-            target,
-            level,
-            internalformat,
-            sizes,
-            border,
-            format,
-            ty,
-            pixels,
-        )
-    }
+    let (s, img) = ([width, 1, 1], (format, ty, pixels));
+    let spec = (target, level, internalformat, border);
+    unsafe { tex_image("glTexImage1D", 1, spec, s, img) }
 }
 
 #[no_mangle]
@@ -141,21 +127,9 @@ pub unsafe extern "C" fn glTexImage2D(
     ty: GLenum,
     pixels: *const GLvoid,
 ) {
-    let sizes = [width, height, 1];
-    unsafe {
-        tex_image(
-            "glTexImage2D",
-            2,
-            target,
-            level,
-            internalformat,
-            sizes,
-            border,
-            format,
-            ty,
-            pixels,
-        )
-    }
+    let (s, img) = ([width, height, 1], (format, ty, pixels));
+    let spec = (target, level, internalformat, border);
+    unsafe { tex_image("glTexImage2D", 2, spec, s, img) }
 }
 
 #[no_mangle]
@@ -171,21 +145,9 @@ pub unsafe extern "C" fn glTexImage3D(
     ty: GLenum,
     pixels: *const GLvoid,
 ) {
-    let sizes = [width, height, depth];
-    unsafe {
-        tex_image(
-            "glTexImage3D",
-            3,
-            target,
-            level,
-            internalformat,
-            sizes,
-            border,
-            format,
-            ty,
-            pixels,
-        )
-    }
+    let (s, img) = ([width, height, depth], (format, ty, pixels));
+    let spec = (target, level, internalformat, border);
+    unsafe { tex_image("glTexImage3D", 3, spec, s, img) }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -196,9 +158,7 @@ unsafe fn tex_sub_image(
     level: GLint,
     offset: [GLint; 3],
     size: [GLsizei; 3],
-    format: GLenum,
-    ty: GLenum,
-    pixels: *const GLvoid,
+    (format, ty, pixels): ClientImage,
 ) {
     let region = check_region(dims, target, level, offset, size);
     let src = pixel_source(format, ty);
@@ -238,9 +198,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
             level,
             o,
             s,
-            format,
-            ty,
-            pixels,
+            (format, ty, pixels),
         )
     }
 }
@@ -266,9 +224,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
             level,
             o,
             s,
-            format,
-            ty,
-            pixels,
+            (format, ty, pixels),
         )
     }
 }
@@ -296,9 +252,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
             level,
             o,
             s,
-            format,
-            ty,
-            pixels,
+            (format, ty, pixels),
         )
     }
 }
@@ -386,15 +340,8 @@ pub extern "C" fn glCopyTexSubImage1D(
     y: GLint,
     width: GLsizei,
 ) {
-    copy_sub(
-        "glCopyTexSubImage1D",
-        1,
-        target,
-        level,
-        [xoffset, 0, 0],
-        [x, y],
-        [width, 1],
-    );
+    let (o, s) = ([xoffset, 0, 0], [width, 1]);
+    copy_sub("glCopyTexSubImage1D", 1, target, level, o, [x, y], s);
 }
 
 #[no_mangle]
@@ -408,15 +355,8 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    copy_sub(
-        "glCopyTexSubImage2D",
-        2,
-        target,
-        level,
-        [xoffset, yoffset, 0],
-        [x, y],
-        [width, height],
-    );
+    let (o, s) = ([xoffset, yoffset, 0], [width, height]);
+    copy_sub("glCopyTexSubImage2D", 2, target, level, o, [x, y], s);
 }
 
 #[no_mangle]
@@ -431,15 +371,8 @@ pub extern "C" fn glCopyTexSubImage3D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    copy_sub(
-        "glCopyTexSubImage3D",
-        3,
-        target,
-        level,
-        [xoffset, yoffset, zoffset],
-        [x, y],
-        [width, height],
-    );
+    let (o, s) = ([xoffset, yoffset, zoffset], [width, height]);
+    copy_sub("glCopyTexSubImage3D", 3, target, level, o, [x, y], s);
 }
 
 #[no_mangle]
@@ -538,29 +471,32 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
 }
 
 /// Runs a texture query and writes its values as glGet*iv / *fv / *dv do.
-fn query(
+/// Runs a texture query and writes its value out as the C type `T` (`out` converts it).
+///
+/// # Safety
+/// `params` is NULL or has room for as many values as the query has.
+unsafe fn query_out<T: Copy>(
     name: &'static str,
-    f: impl FnOnce(&mut Context) -> GlResult<GetValue>,
-) -> Option<GetValue> {
-    gl_query(name, Inside::Forbidden, |ctx| f(ctx).map(Some))
+    params: *mut T,
+    out: fn(&GetValue) -> Vec<T>,
+    get: impl FnOnce(&mut Context) -> GlResult<GetValue>,
+) {
+    if let Some(v) = gl_query(name, Inside::Forbidden, |ctx| get(ctx).map(Some)) {
+        // SAFETY: as the caller promises.
+        unsafe { write_out(params, &out(&v)) };
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
-    if let Some(v) = query("glGetTexParameterfv", |ctx| {
-        ctx.get_tex_parameter(target, pname)
-    }) {
-        unsafe { write_out(params, &v.as_floats()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_parameter(target, pname);
+    unsafe { query_out("glGetTexParameterfv", params, GetValue::as_floats, get) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
-    if let Some(v) = query("glGetTexParameteriv", |ctx| {
-        ctx.get_tex_parameter(target, pname)
-    }) {
-        unsafe { write_out(params, &v.as_ints()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_parameter(target, pname);
+    unsafe { query_out("glGetTexParameteriv", params, GetValue::as_ints, get) }
 }
 
 #[no_mangle]
@@ -570,11 +506,8 @@ pub unsafe extern "C" fn glGetTexLevelParameterfv(
     pname: GLenum,
     params: *mut GLfloat,
 ) {
-    if let Some(v) = query("glGetTexLevelParameterfv", |ctx| {
-        ctx.get_tex_level_parameter(target, level, pname)
-    }) {
-        unsafe { write_out(params, &v.as_floats()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_level_parameter(target, level, pname);
+    unsafe { query_out("glGetTexLevelParameterfv", params, GetValue::as_floats, get) }
 }
 
 #[no_mangle]
@@ -584,11 +517,8 @@ pub unsafe extern "C" fn glGetTexLevelParameteriv(
     pname: GLenum,
     params: *mut GLint,
 ) {
-    if let Some(v) = query("glGetTexLevelParameteriv", |ctx| {
-        ctx.get_tex_level_parameter(target, level, pname)
-    }) {
-        unsafe { write_out(params, &v.as_ints()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_level_parameter(target, level, pname);
+    unsafe { query_out("glGetTexLevelParameteriv", params, GetValue::as_ints, get) }
 }
 
 fn tex_env(name: &'static str, p: GlResult<EnvParam>) {
@@ -611,48 +541,53 @@ pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
     );
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+/// glTexEnv*v: GL_TEXTURE_ENV_COLOR takes four values (`color` maps them to floats), every
+/// other parameter one.
+///
+/// # Safety
+/// `params` is NULL or holds the values `pname` takes.
+unsafe fn tex_env_vector<T: Copy + Into<f64>>(
+    name: &'static str,
+    (target, pname): (GLenum, GLenum),
+    params: *const T,
+    color: fn([T; 4]) -> [f32; 4],
+) {
     let p = if target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_COLOR {
         // SAFETY: GL_TEXTURE_ENV_COLOR takes four values.
-        unsafe { read_array::<GLfloat, 4>(params) }
-            .map(EnvParam::Color)
+        unsafe { read_array::<T, 4>(params) }
+            .map(|c| EnvParam::Color(color(c)))
             .ok_or_else(|| null_pointer("params"))
     } else {
-        unsafe { read_array::<GLfloat, 1>(params) }
+        // SAFETY: the other parameters take one.
+        unsafe { read_array::<T, 1>(params) }
             .ok_or_else(|| null_pointer("params"))
-            .and_then(|[v]| EnvParam::scalar(target, pname, v as f64, MAX_TEXTURE_UNITS))
+            .and_then(|[v]| EnvParam::scalar(target, pname, v.into(), MAX_TEXTURE_UNITS))
     };
-    tex_env("glTexEnvfv", p);
+    tex_env(name, p);
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    unsafe { tex_env_vector("glTexEnvfv", (target, pname), params, |c| c) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
-    let p = if target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_COLOR {
-        // SAFETY: four values, mapped as integer colours are.
-        unsafe { read_array::<GLint, 4>(params) }
-            .map(|c| EnvParam::Color(c.map(ColorComponent::to_unit)))
-            .ok_or_else(|| null_pointer("params"))
-    } else {
-        unsafe { read_array::<GLint, 1>(params) }
-            .ok_or_else(|| null_pointer("params"))
-            .and_then(|[v]| EnvParam::scalar(target, pname, v as f64, MAX_TEXTURE_UNITS))
-    };
-    tex_env("glTexEnviv", p);
+    // Integer colours map as glColor's do (table 2.9).
+    let color = |c: [GLint; 4]| c.map(ColorComponent::to_unit);
+    unsafe { tex_env_vector("glTexEnviv", (target, pname), params, color) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
-    if let Some(v) = query("glGetTexEnvfv", |ctx| ctx.get_tex_env(target, pname)) {
-        unsafe { write_out(params, &v.as_floats()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_env(target, pname);
+    unsafe { query_out("glGetTexEnvfv", params, GetValue::as_floats, get) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
-    if let Some(v) = query("glGetTexEnviv", |ctx| ctx.get_tex_env(target, pname)) {
-        unsafe { write_out(params, &v.as_ints()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_env(target, pname);
+    unsafe { query_out("glGetTexEnviv", params, GetValue::as_ints, get) }
 }
 
 fn tex_gen_mode(name: &'static str, coord: GLenum, pname: GLenum, v: f64) {
@@ -726,23 +661,20 @@ pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
-    if let Some(v) = query("glGetTexGeniv", |ctx| ctx.get_tex_gen(coord, pname)) {
-        unsafe { write_out(params, &v.as_ints()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_gen(coord, pname);
+    unsafe { query_out("glGetTexGeniv", params, GetValue::as_ints, get) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
-    if let Some(v) = query("glGetTexGenfv", |ctx| ctx.get_tex_gen(coord, pname)) {
-        unsafe { write_out(params, &v.as_floats()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_gen(coord, pname);
+    unsafe { query_out("glGetTexGenfv", params, GetValue::as_floats, get) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
-    if let Some(v) = query("glGetTexGendv", |ctx| ctx.get_tex_gen(coord, pname)) {
-        unsafe { write_out(params, &v.as_doubles()) };
-    }
+    let get = |ctx: &mut Context| ctx.get_tex_gen(coord, pname);
+    unsafe { query_out("glGetTexGendv", params, GetValue::as_doubles, get) }
 }
 
 /// `n` names from a C array (None for n < 0 or NULL with n > 0).

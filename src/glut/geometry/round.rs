@@ -9,6 +9,39 @@ use super::circle::circle_table;
 use super::Mesh;
 use crate::gl::*;
 
+/// A triangle strip through `pairs` and back to the first pair: a closed band.
+fn closed_strip(pairs: Vec<[u32; 2]>) -> Vec<u32> {
+    let first = pairs[0];
+    pairs.into_iter().chain([first]).flatten().collect()
+}
+
+/// The base cap and the side of a cone or cylinder whose vertices are laid out as: the cap's
+/// centre (0), the cap's ring (1 ..= ns), then `nt + 1` side rings of `ns` vertices. Wire: the
+/// spokes from the first side ring to the last, then loops around the first `loops` side rings;
+/// solid: the cap as a closed strip from the centre and a closed strip per stack.
+fn cap_and_side(m: &mut Mesh, ns: u32, nt: u32, wire: bool, loops: u32) {
+    if wire {
+        let spokes = (0..ns).flat_map(|i| [1 + i + ns, 1 + i + (nt + 1) * ns]);
+        m.draw(GL_LINES, spokes);
+        for i in 0..loops {
+            let offset = 1 + (i + 1) * ns;
+            m.draw(GL_LINE_LOOP, (0..ns).map(|j| offset + j));
+        }
+        return;
+    }
+    m.draw(
+        GL_TRIANGLE_STRIP,
+        closed_strip((0..ns).map(|j| [0, j + 1]).collect()),
+    );
+    for i in 0..nt {
+        let offset = 1 + (i + 1) * ns;
+        m.draw(
+            GL_TRIANGLE_STRIP,
+            closed_strip((0..ns).map(|j| [offset + j, offset + j + ns]).collect()),
+        );
+    }
+}
+
 /// glutSolidSphere / glutWireSphere: vertices from the north pole (0, 0, r), stack by stack,
 /// to the south pole; the unit normal is the position over r.
 pub fn sphere(radius: f32, slices: i32, stacks: i32, wire: bool) -> Mesh {
@@ -40,25 +73,21 @@ pub fn sphere(radius: f32, slices: i32, stacks: i32, wire: bool) -> Mesh {
             m.draw(GL_LINE_LOOP, (0..ns).map(|j| 1 + i * ns + j));
         }
     } else {
-        let closed = |pairs: Vec<[u32; 2]>| -> Vec<u32> {
-            let first = pairs[0];
-            pairs.into_iter().chain([first]).flatten().collect()
-        };
         m.draw(
             GL_TRIANGLE_STRIP,
-            closed((0..ns).map(|j| [j + 1, 0]).collect()),
+            closed_strip((0..ns).map(|j| [j + 1, 0]).collect()),
         );
         for i in 0..nt - 2 {
             let offset = 1 + i * ns;
             m.draw(
                 GL_TRIANGLE_STRIP,
-                closed((0..ns).map(|j| [offset + j + ns, offset + j]).collect()),
+                closed_strip((0..ns).map(|j| [offset + j + ns, offset + j]).collect()),
             );
         }
         let offset = 1 + (nt - 2) * ns;
         m.draw(
             GL_TRIANGLE_STRIP,
-            closed((0..ns).map(|j| [last, offset + j]).collect()),
+            closed_strip((0..ns).map(|j| [last, offset + j]).collect()),
         );
     }
     m
@@ -94,30 +123,7 @@ pub fn cone(base: f32, height: f32, slices: i32, stacks: i32, wire: bool) -> Mes
         r -= r_step;
     }
     let (ns, nt) = (ns as u32, nt as u32);
-    if wire {
-        let spokes = (0..ns).flat_map(|i| [1 + i + ns, 1 + i + (nt + 1) * ns]);
-        m.draw(GL_LINES, spokes);
-        for i in 0..nt {
-            let offset = 1 + (i + 1) * ns;
-            m.draw(GL_LINE_LOOP, (0..ns).map(|j| offset + j));
-        }
-    } else {
-        let strip = |pairs: Vec<[u32; 2]>| -> Vec<u32> {
-            let first = pairs[0];
-            pairs.into_iter().chain([first]).flatten().collect()
-        };
-        m.draw(
-            GL_TRIANGLE_STRIP,
-            strip((0..ns).map(|j| [0, j + 1]).collect()),
-        );
-        for i in 0..nt {
-            let offset = 1 + (i + 1) * ns;
-            m.draw(
-                GL_TRIANGLE_STRIP,
-                strip((0..ns).map(|j| [offset + j, offset + j + ns]).collect()),
-            );
-        }
-    }
+    cap_and_side(&mut m, ns, nt, wire, nt);
     m
 }
 
@@ -148,33 +154,12 @@ pub fn cylinder(radius: f32, height: f32, slices: i32, stacks: i32, wire: bool) 
     }
     let last = m.push([0.0, 0.0, height], [0.0, 0.0, 1.0]);
     let (ns, nt) = (ns as u32, nt as u32);
-    if wire {
-        let spokes = (0..ns).flat_map(|i| [1 + i + ns, 1 + i + (nt + 1) * ns]);
-        m.draw(GL_LINES, spokes);
-        for i in 0..=nt {
-            let offset = 1 + (i + 1) * ns;
-            m.draw(GL_LINE_LOOP, (0..ns).map(|j| offset + j));
-        }
-    } else {
-        let strip = |pairs: Vec<[u32; 2]>| -> Vec<u32> {
-            let first = pairs[0];
-            pairs.into_iter().chain([first]).flatten().collect()
-        };
-        m.draw(
-            GL_TRIANGLE_STRIP,
-            strip((0..ns).map(|j| [0, j + 1]).collect()),
-        );
-        for i in 0..nt {
-            let offset = 1 + (i + 1) * ns;
-            m.draw(
-                GL_TRIANGLE_STRIP,
-                strip((0..ns).map(|j| [offset + j, offset + j + ns]).collect()),
-            );
-        }
+    cap_and_side(&mut m, ns, nt, wire, nt + 1);
+    if !wire {
         let offset = 1 + (nt + 2) * ns;
         m.draw(
             GL_TRIANGLE_STRIP,
-            strip((0..ns).map(|j| [offset + j, last]).collect()),
+            closed_strip((0..ns).map(|j| [offset + j, last]).collect()),
         );
     }
     m
