@@ -58,6 +58,8 @@ pub struct Context {
     pub render: crate::render_mode::RenderModeState,
     /// Occlusion query objects and the active query.
     pub queries: crate::occlusion::Queries,
+    /// Buffer objects (1.5); their bindings are client state, in `arrays`.
+    pub buffers: crate::buffers::Buffers,
 }
 
 impl Default for Context {
@@ -93,6 +95,7 @@ impl Context {
             explain: crate::explain::Explainer::from_env(),
             render: Default::default(),
             queries: Default::default(),
+            buffers: Default::default(),
         }
     }
 

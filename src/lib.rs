@@ -76,6 +76,7 @@ pub mod gl {
 
 pub mod accum;
 pub mod attrib;
+pub mod buffers;
 pub mod commands;
 pub mod context;
 pub mod error;

@@ -5,6 +5,7 @@ pub mod accum;
 pub mod arrays;
 pub mod attrib;
 pub mod bitmap;
+pub mod buffers;
 pub mod enable;
 pub mod eval;
 pub mod explain;

@@ -5,8 +5,11 @@
 //! Reading the application's arrays is unsafe by nature and happens only here: for each
 //! enabled array a draw uses, a byte slice of exactly the elements it references (from the
 //! lowest to the highest index; `fetch::element_span` computes the bytes, checked), which
-//! the safe fetch (src/vertex/fetch.rs) decodes. The arrays are read when the command is
-//! issued, also while a display list is being compiled (section 5.4).
+//! the safe fetch (src/vertex/fetch.rs) decodes. An array sourced from a buffer object (1.5)
+//! gives the same slice of the buffer's store (`buffer_source::buffer_elements`, safe), and
+//! glDrawElements' indices come from the GL_ELEMENT_ARRAY_BUFFER when one is bound. The
+//! arrays are read when the command is issued, also while a display list is being compiled
+//! (section 5.4).
 //!
 //! softgl's choices where the spec leaves room (docs/arrays.md):
 //! * an enabled array whose pointer is NULL (or a small offset from NULL, below 4096) makes
@@ -23,10 +26,10 @@ use super::types::*;
 use crate::context::Context;
 use crate::error::{try_vec, GlError, GlResult};
 use crate::state::arrays::{
-    ArrayState, ClientArray, ClientArrays, DataType, IndexType, InterleavedFormat,
-    FIRST_USABLE_ADDRESS,
+    ArrayState, ClientArray, DataType, IndexType, InterleavedFormat, FIRST_USABLE_ADDRESS,
 };
 use crate::state::enums::PrimitiveMode;
+use crate::vertex::buffer_source::buffer_elements;
 use crate::vertex::fetch::{
     element_span, fetch, fetch_element, ArraySources, ArrayView, FetchedVertices,
 };
@@ -173,18 +176,28 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
 /// count too large for the machine is GL_OUT_OF_MEMORY rather than an abort.
 const FETCHED_BYTES: usize = 128;
 
-/// Elements `first..=last` of `a`, if it is enabled.
+/// Elements `first..=last` of `a`, if it is enabled: from its buffer object if it has one,
+/// otherwise from the application's memory.
 ///
 /// # Safety
 /// The application must have made those elements readable (it did, by enabling the array
 /// and issuing a draw that references them); NULL and overflow are refused before reading.
-unsafe fn view<'a>(a: &ArrayState, first: usize, last: usize) -> GlResult<Option<ArrayView<'a>>> {
+unsafe fn view<'a>(
+    a: &ArrayState,
+    ctx: &'a Context,
+    first: usize,
+    last: usize,
+) -> GlResult<Option<ArrayView<'a>>> {
     if !a.enabled {
         return Ok(None);
     }
-    let (addr, len) = element_span(a, first, last)?;
-    // SAFETY: see above; `element_span` checked that the range is non-NULL and fits.
-    let bytes = unsafe { c_slice(addr as *const u8, len) }.map_err(|e| e.gl("an array"))?;
+    let bytes = if a.buffer != 0 {
+        buffer_elements(a, &ctx.buffers, first, last)?
+    } else {
+        let (addr, len) = element_span(a, first, last)?;
+        // SAFETY: see above; `element_span` checked that the range is non-NULL and fits.
+        unsafe { c_slice(addr as *const u8, len) }.map_err(|e| e.gl("an array"))?
+    };
     Ok(Some(ArrayView::new(bytes, first, a)))
 }
 
@@ -193,22 +206,23 @@ unsafe fn view<'a>(a: &ArrayState, first: usize, last: usize) -> GlResult<Option
 ///
 /// # Safety
 /// As for `view`.
-unsafe fn sources<'a>(
-    arrays: &ClientArrays,
+unsafe fn sources(
+    ctx: &Context,
     first: usize,
     last: usize,
     all: bool,
-) -> GlResult<ArraySources<'a>> {
+) -> GlResult<ArraySources<'_>> {
+    let arrays = &ctx.arrays;
     // SAFETY: forwarded from the caller.
     unsafe {
         Ok(ArraySources {
-            position: view(&arrays.vertex, first, last)?,
-            normal: view(&arrays.normal, first, last)?,
-            color: view(&arrays.color, first, last)?,
-            edge: view(&arrays.edge_flag, first, last)?,
-            tex_coord: view(&arrays.tex_coord, first, last)?,
+            position: view(&arrays.vertex, ctx, first, last)?,
+            normal: view(&arrays.normal, ctx, first, last)?,
+            color: view(&arrays.color, ctx, first, last)?,
+            edge: view(&arrays.edge_flag, ctx, first, last)?,
+            tex_coord: view(&arrays.tex_coord, ctx, first, last)?,
             index: if all {
-                view(&arrays.index, first, last)?
+                view(&arrays.index, ctx, first, last)?
             } else {
                 None
             },
@@ -217,12 +231,12 @@ unsafe fn sources<'a>(
 }
 
 /// Fetches the elements `indices` (any order, repeats allowed) of the enabled arrays.
-fn fetch_indices(arrays: &ClientArrays, indices: &[usize]) -> GlResult<FetchedVertices> {
+fn fetch_indices(ctx: &Context, indices: &[usize]) -> GlResult<FetchedVertices> {
     let (Some(&min), Some(&max)) = (indices.iter().min(), indices.iter().max()) else {
         return Ok(FetchedVertices::default());
     };
     // SAFETY: the application promised elements min..=max by passing these indices.
-    let src = unsafe { sources(arrays, min, max, false) }?;
+    let src = unsafe { sources(ctx, min, max, false) }?;
     Ok(fetch(&src, indices))
 }
 
@@ -232,37 +246,42 @@ fn count_arg(command: &str, count: GLsizei) -> GlResult<usize> {
 }
 
 /// glDrawArrays' elements `first .. first + count`.
-fn fetch_arrays(arrays: &ClientArrays, first: GLint, count: GLsizei) -> GlResult<FetchedVertices> {
+fn fetch_arrays(ctx: &Context, first: GLint, count: GLsizei) -> GlResult<FetchedVertices> {
     let count = count_arg("glDrawArrays", count)?;
     let first = usize::try_from(first)
         .map_err(|_| GlError::invalid_value(format!("glDrawArrays: negative first {first}")))?;
     let end = first
         .checked_add(count)
         .ok_or_else(|| GlError::invalid_value("glDrawArrays: first + count overflows"))?;
-    if count > 0 && !arrays.vertex.enabled {
+    if count > 0 && !ctx.arrays.vertex.enabled {
         // No vertex array, no vertices: nothing is fetched (or allocated), but the enabled
         // arrays are checked as a draw checks them.
         // SAFETY: only the spans are checked; nothing is read.
-        unsafe { sources(arrays, first, end - 1, false) }?;
+        unsafe { sources(ctx, first, end - 1, false) }?;
         return Ok(FetchedVertices::default());
     }
     let mut indices = try_vec(count, FETCHED_BYTES, "glDrawArrays")?;
     indices.extend(first..end);
-    fetch_indices(arrays, &indices)
+    fetch_indices(ctx, &indices)
 }
 
-/// Reads `count` indices of type `ty` from the application's `indices`.
+/// Reads `count` indices of type `ty` from the application's `indices`, or from offset
+/// `indices` of the bound GL_ELEMENT_ARRAY_BUFFER when there is one.
 ///
 /// # Safety
-/// `indices` must be NULL or point to `count` indices of type `ty`.
+/// Without an element buffer, `indices` must be NULL or point to `count` indices of `ty`.
 unsafe fn read_indices(
     command: &str,
+    ctx: &Context,
     count: usize,
     ty: IndexType,
     indices: *const GLvoid,
 ) -> GlResult<Vec<usize>> {
     if count == 0 {
         return Ok(Vec::new());
+    }
+    if ctx.arrays.element_buffer != 0 {
+        return buffer_indices(command, ctx, count, ty, indices as usize);
     }
     if (indices as usize) < FIRST_USABLE_ADDRESS {
         return Err(GlError::invalid_operation(format!(
@@ -275,6 +294,31 @@ unsafe fn read_indices(
     // SAFETY: the caller's contract: `count` indices of `ty` at `indices`.
     let bytes = unsafe { c_slice(indices as *const u8, len) }
         .map_err(|e| e.gl(&format!("{command}'s indices")))?;
+    decode_indices(command, bytes, count, ty)
+}
+
+/// `count` indices of `ty` at `offset` in the bound element buffer: GL_INVALID_OPERATION if
+/// they do not lie inside it (or it is mapped), as for arrays sourced from buffers.
+fn buffer_indices(
+    command: &str,
+    ctx: &Context,
+    count: usize,
+    ty: IndexType,
+    offset: usize,
+) -> GlResult<Vec<usize>> {
+    let len = count.checked_mul(ty.size()).ok_or_else(|| {
+        GlError::invalid_operation(format!("{command}: {count} indices exceed the buffer"))
+    })?;
+    let bytes = ctx.buffers.source(ctx.arrays.element_buffer, offset, len)?;
+    decode_indices(command, bytes, count, ty)
+}
+
+fn decode_indices(
+    command: &str,
+    bytes: &[u8],
+    count: usize,
+    ty: IndexType,
+) -> GlResult<Vec<usize>> {
     let mut out = try_vec(count, FETCHED_BYTES, command)?;
     ty.decode_into(bytes, &mut out);
     Ok(out)
@@ -286,15 +330,15 @@ unsafe fn read_indices(
 /// As for `read_indices`.
 unsafe fn fetch_elements(
     command: &str,
-    arrays: &ClientArrays,
+    ctx: &Context,
     count: GLsizei,
     ty: IndexType,
     indices: *const GLvoid,
 ) -> GlResult<FetchedVertices> {
     let count = count_arg(command, count)?;
     // SAFETY: forwarded from the caller.
-    let indices = unsafe { read_indices(command, count, ty, indices) }?;
-    fetch_indices(arrays, &indices)
+    let indices = unsafe { read_indices(command, ctx, count, ty, indices) }?;
+    fetch_indices(ctx, &indices)
 }
 
 /// The command a draw records: its fetched primitives drawn in order, or the error found
@@ -316,7 +360,7 @@ fn draws(
 pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     let mode = PrimitiveMode::from_gl(mode);
     gl_record_with("glDrawArrays", Inside::Forbidden, move |ctx| {
-        draws(mode.and_then(|m| Ok(vec![(m, fetch_arrays(&ctx.arrays, first, count)?)])))
+        draws(mode.and_then(|m| Ok(vec![(m, fetch_arrays(ctx, first, count)?)])))
     });
 }
 
@@ -332,7 +376,7 @@ pub unsafe extern "C" fn glDrawElements(
     gl_record_with("glDrawElements", Inside::Forbidden, move |ctx| {
         draws(mode.and_then(|m| {
             // SAFETY: the application passes `count` indices of `ty`.
-            let v = unsafe { fetch_elements("glDrawElements", &ctx.arrays, count, ty?, indices) }?;
+            let v = unsafe { fetch_elements("glDrawElements", ctx, count, ty?, indices) }?;
             Ok(vec![(m, v)])
         }))
     });
@@ -360,7 +404,7 @@ pub unsafe extern "C" fn glDrawRangeElements(
             }
             let command = "glDrawRangeElements";
             // SAFETY: the application passes `count` indices of `ty`.
-            let v = unsafe { fetch_elements(command, &ctx.arrays, count, ty?, indices) }?;
+            let v = unsafe { fetch_elements(command, ctx, count, ty?, indices) }?;
             Ok(vec![(m, v)])
         }))
     });
@@ -403,7 +447,7 @@ pub unsafe extern "C" fn glMultiDrawArrays(
             firsts
                 .iter()
                 .zip(&counts)
-                .map(|(&f, &c)| Ok((m, fetch_arrays(&ctx.arrays, f, c)?)))
+                .map(|(&f, &c)| Ok((m, fetch_arrays(ctx, f, c)?)))
                 .collect()
         });
         draws(fetched)
@@ -440,7 +484,7 @@ pub unsafe extern "C" fn glMultiDrawElements(
                 .zip(&lists)
                 .map(|(&c, &list)| {
                     // SAFETY: each pointer holds its count of indices.
-                    let v = unsafe { fetch_elements(command, &ctx.arrays, c, ty, list) }?;
+                    let v = unsafe { fetch_elements(command, ctx, c, ty, list) }?;
                     Ok((m, v))
                 })
                 .collect()
@@ -459,7 +503,7 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
             .map_err(|_| GlError::invalid_value(format!("glArrayElement: negative index {i}")))
             .and_then(|i| {
                 // SAFETY: the application promised element i by naming it.
-                let src = unsafe { sources(&ctx.arrays, i, i, true) }?;
+                let src = unsafe { sources(ctx, i, i, true) }?;
                 Ok(fetch_element(&src, i))
             });
         move |ctx: &mut Context| {

@@ -16,6 +16,9 @@ pub type GLclampf = f32;
 pub type GLdouble = f64;
 pub type GLclampd = f64;
 pub type GLvoid = libc::c_void;
+/// Byte offsets and sizes of buffer objects (ptrdiff_t).
+pub type GLintptr = isize;
+pub type GLsizeiptr = isize;
 
 pub const GL_TRUE: GLboolean = 1;
 pub const GL_FALSE: GLboolean = 0;

@@ -1,6 +1,8 @@
 //! Client-side vertex arrays (section 2.8): per array whether it is enabled, how its elements
-//! are laid out and where they are. The address is kept as a plain number: the core never
-//! reads the application's memory (src/ffi/gl_arrays.rs does, for exactly what a draw needs).
+//! are laid out and where they are — an address in the application's memory, or an offset
+//! into the buffer object that was bound to GL_ARRAY_BUFFER at its gl*Pointer call (1.5).
+//! The address is kept as a plain number: the core never reads the application's memory
+//! (src/ffi/gl_arrays.rs does, for exactly what a draw needs).
 
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
@@ -42,6 +44,8 @@ gl_enum!(
         Index = GL_INDEX_ARRAY,
         TexCoord = GL_TEXTURE_COORD_ARRAY,
         EdgeFlag = GL_EDGE_FLAG_ARRAY,
+        FogCoord = GL_FOG_COORDINATE_ARRAY,
+        SecondaryColor = GL_SECONDARY_COLOR_ARRAY,
     }
 );
 
@@ -192,7 +196,7 @@ impl InterleavedFormat {
 }
 
 /// Addresses below this are NULL or small offsets from NULL (what programs written for buffer
-/// objects pass as "pointers"): softgl has no buffer objects, so it never dereferences them.
+/// objects pass as "pointers" when no buffer is bound): softgl never dereferences them.
 pub const FIRST_USABLE_ADDRESS: usize = 4096;
 
 /// softgl's recommendation for glDrawRangeElements (GL_MAX_ELEMENTS_VERTICES / _INDICES):
@@ -208,7 +212,10 @@ pub struct ArrayState {
     pub ty: DataType,
     /// As the application gave it (0 = tightly packed), which is what glGet reports.
     pub stride: usize,
+    /// An address, or an offset into `buffer` when that is not 0.
     pub pointer: usize,
+    /// The buffer object the array is sourced from (GL_*_ARRAY_BUFFER_BINDING; 0: none).
+    pub buffer: u32,
 }
 
 impl ArrayState {
@@ -219,6 +226,7 @@ impl ArrayState {
             ty,
             stride: 0,
             pointer: 0,
+            buffer: 0,
         }
     }
 
@@ -239,6 +247,17 @@ impl ArrayState {
     /// Whether the pointer may be dereferenced (not NULL nor an offset from NULL).
     pub fn pointer_is_usable(&self) -> bool {
         self.pointer >= FIRST_USABLE_ADDRESS
+    }
+
+    /// Where elements `first..=last` lie from the pointer on: (offset, length) in bytes,
+    /// None if that does not fit in the address space.
+    pub fn element_range(&self, first: usize, last: usize) -> Option<(usize, usize)> {
+        let start = first.checked_mul(self.step())?;
+        let len = last
+            .checked_sub(first)?
+            .checked_mul(self.step())?
+            .checked_add(self.element_size())?;
+        Some((start, len))
     }
 }
 
@@ -290,6 +309,12 @@ impl ClientArray {
             ClientArray::TexCoord => (&[1, 2, 3, 4], VERTEX_TYPES, "glTexCoordPointer"),
             // GLboolean, one per element.
             ClientArray::EdgeFlag => (&[1], &[DataType::UnsignedByte], "glEdgeFlagPointer"),
+            ClientArray::FogCoord => (
+                &[1],
+                &[DataType::Float, DataType::Double],
+                "glFogCoordPointer",
+            ),
+            ClientArray::SecondaryColor => (&[3], COLOR_TYPES, "glSecondaryColorPointer"),
         };
         Accepts {
             sizes,
@@ -308,6 +333,14 @@ pub struct ClientArrays {
     pub index: ArrayState,
     pub tex_coord: ArrayState,
     pub edge_flag: ArrayState,
+    /// GL_FOG_COORDINATE_ARRAY (1.4).
+    pub fog_coord: ArrayState,
+    /// GL_SECONDARY_COLOR_ARRAY (1.4).
+    pub secondary_color: ArrayState,
+    /// GL_ARRAY_BUFFER_BINDING: what the next gl*Pointer call sources its array from.
+    pub array_buffer: u32,
+    /// GL_ELEMENT_ARRAY_BUFFER_BINDING: where glDrawElements' indices are, when not 0.
+    pub element_buffer: u32,
 }
 
 impl Default for ClientArrays {
@@ -319,6 +352,10 @@ impl Default for ClientArrays {
             index: ArrayState::initial(1, DataType::Float),
             tex_coord: ArrayState::initial(4, DataType::Float),
             edge_flag: ArrayState::initial(1, DataType::UnsignedByte),
+            fog_coord: ArrayState::initial(1, DataType::Float),
+            secondary_color: ArrayState::initial(3, DataType::Float),
+            array_buffer: 0,
+            element_buffer: 0,
         }
     }
 }
@@ -332,6 +369,8 @@ impl ClientArrays {
             ClientArray::Index => &self.index,
             ClientArray::TexCoord => &self.tex_coord,
             ClientArray::EdgeFlag => &self.edge_flag,
+            ClientArray::FogCoord => &self.fog_coord,
+            ClientArray::SecondaryColor => &self.secondary_color,
         }
     }
 
@@ -343,6 +382,8 @@ impl ClientArrays {
             ClientArray::Index => &mut self.index,
             ClientArray::TexCoord => &mut self.tex_coord,
             ClientArray::EdgeFlag => &mut self.edge_flag,
+            ClientArray::FogCoord => &mut self.fog_coord,
+            ClientArray::SecondaryColor => &mut self.secondary_color,
         }
     }
 
@@ -385,11 +426,13 @@ impl ClientArrays {
                 ty.to_gl(),
             ));
         }
+        let buffer = self.array_buffer;
         let s = self.array_mut(a);
         s.size = size as usize;
         s.ty = ty;
         s.stride = stride as usize;
         s.pointer = pointer;
+        s.buffer = buffer;
         Ok(())
     }
 
@@ -415,6 +458,7 @@ impl ClientArrays {
             stride as usize
         };
         let at = |offset: usize| pointer.wrapping_add(offset);
+        let buffer = self.array_buffer;
         let set = |a: &mut ArrayState, size: usize, ty: DataType, offset: usize| {
             *a = ArrayState {
                 enabled: true,
@@ -422,6 +466,7 @@ impl ClientArrays {
                 ty,
                 stride,
                 pointer: at(offset),
+                buffer,
             };
         };
         self.edge_flag.enabled = false;
@@ -470,8 +515,15 @@ impl ClientArrays {
             GL_TEXTURE_COORD_ARRAY_TYPE => ty(&self.tex_coord),
             GL_TEXTURE_COORD_ARRAY_STRIDE => stride(&self.tex_coord),
             GL_EDGE_FLAG_ARRAY_STRIDE => stride(&self.edge_flag),
+            GL_FOG_COORDINATE_ARRAY_TYPE => ty(&self.fog_coord),
+            GL_FOG_COORDINATE_ARRAY_STRIDE => stride(&self.fog_coord),
+            GL_SECONDARY_COLOR_ARRAY_SIZE => size(&self.secondary_color),
+            GL_SECONDARY_COLOR_ARRAY_TYPE => ty(&self.secondary_color),
+            GL_SECONDARY_COLOR_ARRAY_STRIDE => stride(&self.secondary_color),
+            GL_ARRAY_BUFFER_BINDING => GetValue::int(self.array_buffer as i64),
+            GL_ELEMENT_ARRAY_BUFFER_BINDING => GetValue::int(self.element_buffer as i64),
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => GetValue::int(MAX_ELEMENTS),
-            _ => return None,
+            p => return self.buffer_binding(p).map(|b| GetValue::int(b as i64)),
         })
     }
 
@@ -484,9 +536,50 @@ impl ClientArrays {
             GL_INDEX_ARRAY_POINTER => &self.index,
             GL_TEXTURE_COORD_ARRAY_POINTER => &self.tex_coord,
             GL_EDGE_FLAG_ARRAY_POINTER => &self.edge_flag,
+            GL_FOG_COORDINATE_ARRAY_POINTER => &self.fog_coord,
+            GL_SECONDARY_COLOR_ARRAY_POINTER => &self.secondary_color,
             _ => return None,
         };
         Some(a.pointer)
+    }
+
+    /// GL_*_ARRAY_BUFFER_BINDING of one array; None for other pnames.
+    fn buffer_binding(&self, pname: u32) -> Option<u32> {
+        let a = match pname {
+            GL_VERTEX_ARRAY_BUFFER_BINDING => &self.vertex,
+            GL_NORMAL_ARRAY_BUFFER_BINDING => &self.normal,
+            GL_COLOR_ARRAY_BUFFER_BINDING => &self.color,
+            GL_INDEX_ARRAY_BUFFER_BINDING => &self.index,
+            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => &self.tex_coord,
+            GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => &self.edge_flag,
+            GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING => &self.fog_coord,
+            GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => &self.secondary_color,
+            _ => return None,
+        };
+        Some(a.buffer)
+    }
+
+    /// Every binding to buffer `name` reset to 0 (glDeleteBuffers, section 2.9).
+    pub fn unbind_buffer(&mut self, name: u32) {
+        for b in [&mut self.array_buffer, &mut self.element_buffer] {
+            if *b == name {
+                *b = 0;
+            }
+        }
+        for a in [
+            &mut self.vertex,
+            &mut self.normal,
+            &mut self.color,
+            &mut self.index,
+            &mut self.tex_coord,
+            &mut self.edge_flag,
+            &mut self.fog_coord,
+            &mut self.secondary_color,
+        ] {
+            if a.buffer == name {
+                a.buffer = 0;
+            }
+        }
     }
 }
 

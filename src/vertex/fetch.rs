@@ -24,11 +24,7 @@ pub fn element_span(a: &ArrayState, first: usize, last: usize) -> GlResult<(usiz
         )));
     }
     let beyond = || GlError::invalid_value("the array elements lie beyond the address space");
-    let start = first.checked_mul(a.step()).ok_or_else(beyond)?;
-    let len = (last - first)
-        .checked_mul(a.step())
-        .and_then(|l| l.checked_add(a.element_size()))
-        .ok_or_else(beyond)?;
+    let (start, len) = a.element_range(first, last).ok_or_else(beyond)?;
     let addr = a.pointer.checked_add(start).ok_or_else(beyond)?;
     if addr.checked_add(len).is_none() || len > isize::MAX as usize {
         return Err(beyond());

@@ -2,4 +2,5 @@
 
 pub mod assemble;
 pub mod batch;
+pub mod buffer_source;
 pub mod fetch;
