@@ -1585,6 +1585,66 @@ GLAPI void APIENTRY glSecondaryColor3uiv(const GLuint *v);
 GLAPI void APIENTRY glSecondaryColor3us(GLushort red, GLushort green, GLushort blue);
 GLAPI void APIENTRY glSecondaryColor3usv(const GLushort *v);
 
+/* 1.4 (and EXT_secondary_color): secondary colour, EXT names and the array */
+GLAPI void APIENTRY glSecondaryColor3fEXT(GLfloat red, GLfloat green, GLfloat blue);
+GLAPI void APIENTRY glSecondaryColor3fvEXT(const GLfloat *v);
+GLAPI void APIENTRY glSecondaryColor3ubEXT(GLubyte red, GLubyte green, GLubyte blue);
+GLAPI void APIENTRY glSecondaryColor3ubvEXT(const GLubyte *v);
+GLAPI void APIENTRY glSecondaryColor3bEXT(GLbyte red, GLbyte green, GLbyte blue);
+GLAPI void APIENTRY glSecondaryColor3bvEXT(const GLbyte *v);
+GLAPI void APIENTRY glSecondaryColor3dEXT(GLdouble red, GLdouble green, GLdouble blue);
+GLAPI void APIENTRY glSecondaryColor3dvEXT(const GLdouble *v);
+GLAPI void APIENTRY glSecondaryColor3iEXT(GLint red, GLint green, GLint blue);
+GLAPI void APIENTRY glSecondaryColor3ivEXT(const GLint *v);
+GLAPI void APIENTRY glSecondaryColor3sEXT(GLshort red, GLshort green, GLshort blue);
+GLAPI void APIENTRY glSecondaryColor3svEXT(const GLshort *v);
+GLAPI void APIENTRY glSecondaryColor3uiEXT(GLuint red, GLuint green, GLuint blue);
+GLAPI void APIENTRY glSecondaryColor3uivEXT(const GLuint *v);
+GLAPI void APIENTRY glSecondaryColor3usEXT(GLushort red, GLushort green, GLushort blue);
+GLAPI void APIENTRY glSecondaryColor3usvEXT(const GLushort *v);
+GLAPI void APIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void APIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const GLvoid *pointer);
+
+/* 1.4 (and EXT_fog_coord): fog coordinates */
+GLAPI void APIENTRY glFogCoordf(GLfloat coord);
+GLAPI void APIENTRY glFogCoordfv(const GLfloat *coord);
+GLAPI void APIENTRY glFogCoordd(GLdouble coord);
+GLAPI void APIENTRY glFogCoorddv(const GLdouble *coord);
+GLAPI void APIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void APIENTRY glFogCoordfEXT(GLfloat coord);
+GLAPI void APIENTRY glFogCoordfvEXT(const GLfloat *coord);
+GLAPI void APIENTRY glFogCoorddEXT(GLdouble coord);
+GLAPI void APIENTRY glFogCoorddvEXT(const GLdouble *coord);
+GLAPI void APIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const GLvoid *pointer);
+
+/* 1.4 (and EXT_blend_func_separate): separate RGB and alpha blend factors */
+GLAPI void APIENTRY glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
+GLAPI void APIENTRY glBlendFuncSeparateEXT(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
+
+/* EXT names of the fog-coordinate and secondary-colour tokens */
+#define GL_EXT_fog_coord 1
+#define GL_EXT_secondary_color 1
+#define GL_EXT_blend_func_separate 1
+#define GL_FOG_COORDINATE_SOURCE_EXT 0x8450
+#define GL_FOG_COORDINATE_EXT 0x8451
+#define GL_FRAGMENT_DEPTH_EXT 0x8452
+#define GL_CURRENT_FOG_COORDINATE_EXT 0x8453
+#define GL_FOG_COORDINATE_ARRAY_TYPE_EXT 0x8454
+#define GL_FOG_COORDINATE_ARRAY_STRIDE_EXT 0x8455
+#define GL_FOG_COORDINATE_ARRAY_POINTER_EXT 0x8456
+#define GL_FOG_COORDINATE_ARRAY_EXT 0x8457
+#define GL_COLOR_SUM_EXT 0x8458
+#define GL_CURRENT_SECONDARY_COLOR_EXT 0x8459
+#define GL_SECONDARY_COLOR_ARRAY_SIZE_EXT 0x845A
+#define GL_SECONDARY_COLOR_ARRAY_TYPE_EXT 0x845B
+#define GL_SECONDARY_COLOR_ARRAY_STRIDE_EXT 0x845C
+#define GL_SECONDARY_COLOR_ARRAY_POINTER_EXT 0x845D
+#define GL_SECONDARY_COLOR_ARRAY_EXT 0x845E
+#define GL_BLEND_DST_RGB_EXT 0x80C8
+#define GL_BLEND_SRC_RGB_EXT 0x80C9
+#define GL_BLEND_DST_ALPHA_EXT 0x80CA
+#define GL_BLEND_SRC_ALPHA_EXT 0x80CB
+
 /* 1.4: raster position in window coordinates */
 GLAPI void APIENTRY glWindowPos2d(GLdouble x, GLdouble y);
 GLAPI void APIENTRY glWindowPos2f(GLfloat x, GLfloat y);

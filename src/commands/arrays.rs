@@ -18,6 +18,7 @@ impl Context {
         let textured = self.records_tex_coords();
         let current_tex = self.current_tex_coords();
         self.draw.begin(textured);
+        self.draw.columns = self.optional_columns();
         self.draw.batch.reserve(position.len());
         for (i, &p) in position.iter().enumerate() {
             let normal = v.normal.as_ref().map_or(c.normal, |n| n[i]);
@@ -32,6 +33,7 @@ impl Context {
                 self.draw.batch.tex.push(tex);
             }
         }
+        self.push_fetched_columns(v);
         self.draw_batch(mode);
     }
 
@@ -49,6 +51,12 @@ impl Context {
         }
         if let Some(i) = e.index {
             self.current.index = i;
+        }
+        if let Some(f) = e.fog_coord {
+            self.current.fog_coord = f;
+        }
+        if let Some(s) = e.secondary {
+            self.current.secondary_color = s;
         }
         if let Some(n) = e.normal {
             self.set_normal(n);

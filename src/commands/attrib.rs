@@ -227,6 +227,8 @@ impl Context {
                 f.blend = s.blend;
                 f.blend_src = s.blend_src;
                 f.blend_dst = s.blend_dst;
+                f.blend_src_alpha = s.blend_src_alpha;
+                f.blend_dst_alpha = s.blend_dst_alpha;
                 f.dither = s.dither;
                 f.clear_color = s.clear_color;
                 f.color_mask = s.color_mask;

@@ -25,6 +25,7 @@ impl Context {
             return Err(GlError::invalid_operation("glBegin inside glBegin/glEnd"));
         }
         self.draw.begin(self.records_tex_coords());
+        self.draw.columns = self.optional_columns();
         self.immediate = Some(Immediate { mode });
         Ok(())
     }
@@ -50,6 +51,7 @@ impl Context {
                 let tex = self.current_tex_coords();
                 self.draw.batch.tex.push(tex);
             }
+            self.push_current_columns();
         }
     }
 

@@ -11,6 +11,7 @@ use crate::gl::*;
 use crate::pipeline::transform::transform_and_shade;
 use crate::raster::clip::UserPlanes;
 use crate::state::enums::{BlendEquation, PrimitiveMode};
+use crate::state::fog::FogSource;
 use crate::state::get::GetValue;
 use crate::state::misc::STIPPLE_BYTES;
 use crate::state::PixelStore;
@@ -159,8 +160,12 @@ impl Context {
         r.position = position;
         r.valid = true;
         r.color = color;
-        // As Mesa reports it: the length of the eye position's xyz.
+        // As Mesa reports it: the length of the eye position's xyz; the current fog
+        // coordinate when that is fog's source (section 2.13, 1.4).
         r.distance = eye.xyz().length();
+        if self.fragment.fog.source == FogSource::FogCoordinate {
+            r.distance = self.current.fog_coord as f64;
+        }
         r.index = self.current.index;
         r.tex_coords = tex;
         self.render_mode_raster_pos();
@@ -206,8 +211,12 @@ impl Context {
         r.position = DVec4::new(p.x, p.y, v.near + z * (v.far - v.near), 1.0);
         r.valid = true;
         r.color = self.current.color;
-        // The fog coordinate, which softgl does not have (0, its initial value).
-        r.distance = 0.0;
+        // The current fog coordinate when that is fog's source, otherwise 0 (1.4).
+        r.distance = if self.fragment.fog.source == FogSource::FogCoordinate {
+            self.current.fog_coord as f64
+        } else {
+            0.0
+        };
         r.index = self.current.index;
         r.tex_coords = self.current.tex_coord;
         self.render_mode_raster_pos();

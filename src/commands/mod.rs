@@ -21,3 +21,4 @@ pub mod rasterization;
 pub mod render_mode;
 pub mod stencil;
 pub mod texture;
+pub mod vertex_columns;

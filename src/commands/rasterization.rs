@@ -42,15 +42,25 @@ impl Context {
     }
 
     pub fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) -> GlResult {
+        self.blend_func_separate([src, dst, src, dst])
+    }
+
+    /// glBlendFuncSeparate (1.4): source and destination factors for RGB, then for alpha.
+    pub fn blend_func_separate(&mut self, f: [BlendFactor; 4]) -> GlResult {
         // GL_SRC_ALPHA_SATURATE is a source factor only in OpenGL 1.x; SRC_COLOR and its
         // complement are destination factors only (and DST_COLOR source only) before 1.4.
-        if dst == BlendFactor::SrcAlphaSaturate {
+        if f[1] == BlendFactor::SrcAlphaSaturate || f[3] == BlendFactor::SrcAlphaSaturate {
             return Err(GlError::invalid_enum(
                 "glBlendFunc: GL_SRC_ALPHA_SATURATE is not a destination factor",
             ));
         }
-        self.fragment.blend_src = src;
-        self.fragment.blend_dst = dst;
+        let s = &mut self.fragment;
+        [
+            s.blend_src,
+            s.blend_dst,
+            s.blend_src_alpha,
+            s.blend_dst_alpha,
+        ] = f;
         Ok(())
     }
 

@@ -132,6 +132,54 @@ pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, pointer: *const GLvoid) {
     );
 }
 
+/// glFogCoordPointer (1.4): one GL_FLOAT or GL_DOUBLE per element.
+#[no_mangle]
+pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+    let ty = DataType::from_gl(ty);
+    set_pointer(
+        "glFogCoordPointer",
+        ClientArray::FogCoord,
+        1,
+        ty,
+        stride,
+        pointer,
+    );
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordPointerEXT(ty: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+    glFogCoordPointer(ty, stride, pointer)
+}
+
+/// glSecondaryColorPointer (1.4): size 3.
+#[no_mangle]
+pub extern "C" fn glSecondaryColorPointer(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    pointer: *const GLvoid,
+) {
+    let ty = DataType::from_gl(ty);
+    set_pointer(
+        "glSecondaryColorPointer",
+        ClientArray::SecondaryColor,
+        size,
+        ty,
+        stride,
+        pointer,
+    );
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColorPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    pointer: *const GLvoid,
+) {
+    glSecondaryColorPointer(size, ty, stride, pointer)
+}
+
 #[no_mangle]
 pub extern "C" fn glEnableClientState(array: GLenum) {
     let a = ClientArray::from_gl(array);
@@ -221,6 +269,8 @@ unsafe fn sources(
             color: view(&arrays.color, ctx, first, last)?,
             edge: view(&arrays.edge_flag, ctx, first, last)?,
             tex_coord: view(&arrays.tex_coord, ctx, first, last)?,
+            fog_coord: view(&arrays.fog_coord, ctx, first, last)?,
+            secondary: view(&arrays.secondary_color, ctx, first, last)?,
             index: if all {
                 view(&arrays.index, ctx, first, last)?
             } else {

@@ -1,4 +1,5 @@
-//! glFog (section 3.10).
+//! glFog (section 3.10) and the fog coordinate (1.4: glFogCoord{f,d}[v] and their EXT names;
+//! glFogCoordPointer is with the other arrays).
 #![allow(non_snake_case)]
 
 use glam::Vec4;
@@ -17,6 +18,7 @@ fn scalar(pname: GLenum, v: f64) -> Result<FogParam, GlError> {
         GL_FOG_START => FogParam::Start(v as f32),
         GL_FOG_END => FogParam::End(v as f32),
         GL_FOG_INDEX => FogParam::Index(v as f32),
+        GL_FOG_COORDINATE_SOURCE => FogParam::Source(v as u32),
         _ => return Err(GlError::bad_enum("scalar glFog parameter", pname)),
     })
 }
@@ -66,3 +68,33 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     };
     fog("glFogiv", p);
 }
+
+// ----- glFogCoord (1.4): the current fog coordinate, recorded in display lists -----
+
+fn fog_coord(c: f32) {
+    gl_record("glFogCoord", Inside::Allowed, move |ctx| {
+        ok!(ctx.current.fog_coord = c)
+    });
+}
+
+/// glFogCoord{f,d}[v] under the names given.
+macro_rules! fog_coord_fns {
+    ($t:ty: $n:ident $v:ident) => {
+        #[no_mangle]
+        pub extern "C" fn $n(coord: $t) {
+            fog_coord(coord as f32);
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn $v(coord: *const $t) {
+            // SAFETY: one value, or NULL (ignored, as the other vector forms do).
+            if let Some([c]) = unsafe { read_array::<$t, 1>(coord) } {
+                $n(c);
+            }
+        }
+    };
+}
+
+fog_coord_fns!(GLfloat: glFogCoordf glFogCoordfv);
+fog_coord_fns!(GLdouble: glFogCoordd glFogCoorddv);
+fog_coord_fns!(GLfloat: glFogCoordfEXT glFogCoordfvEXT);
+fog_coord_fns!(GLdouble: glFogCoorddEXT glFogCoorddvEXT);

@@ -103,6 +103,15 @@ secondary_color_fns!(GLdouble: glSecondaryColor3d glSecondaryColor3dv);
 secondary_color_fns!(GLubyte: glSecondaryColor3ub glSecondaryColor3ubv);
 secondary_color_fns!(GLushort: glSecondaryColor3us glSecondaryColor3usv);
 secondary_color_fns!(GLuint: glSecondaryColor3ui glSecondaryColor3uiv);
+// EXT_secondary_color's names.
+secondary_color_fns!(GLbyte: glSecondaryColor3bEXT glSecondaryColor3bvEXT);
+secondary_color_fns!(GLshort: glSecondaryColor3sEXT glSecondaryColor3svEXT);
+secondary_color_fns!(GLint: glSecondaryColor3iEXT glSecondaryColor3ivEXT);
+secondary_color_fns!(GLfloat: glSecondaryColor3fEXT glSecondaryColor3fvEXT);
+secondary_color_fns!(GLdouble: glSecondaryColor3dEXT glSecondaryColor3dvEXT);
+secondary_color_fns!(GLubyte: glSecondaryColor3ubEXT glSecondaryColor3ubvEXT);
+secondary_color_fns!(GLushort: glSecondaryColor3usEXT glSecondaryColor3usvEXT);
+secondary_color_fns!(GLuint: glSecondaryColor3uiEXT glSecondaryColor3uivEXT);
 
 // ----- Colour buffers and clear values of the buffers softgl lacks -----
 

@@ -139,6 +139,30 @@ pub extern "C" fn glBlendFunc(src: GLenum, dst: GLenum) {
 }
 
 #[no_mangle]
+pub extern "C" fn glBlendFuncSeparate(
+    src_rgb: GLenum,
+    dst_rgb: GLenum,
+    src_alpha: GLenum,
+    dst_alpha: GLenum,
+) {
+    let f = [src_rgb, dst_rgb, src_alpha, dst_alpha].map(BlendFactor::from_gl);
+    gl_record("glBlendFuncSeparate", Inside::Forbidden, move |ctx| {
+        let [a, b, c, d] = f.clone();
+        ctx.blend_func_separate([a?, b?, c?, d?])
+    });
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendFuncSeparateEXT(
+    src_rgb: GLenum,
+    dst_rgb: GLenum,
+    src_alpha: GLenum,
+    dst_alpha: GLenum,
+) {
+    glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
+}
+
+#[no_mangle]
 pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
     let f = CompareFunc::from_gl(func);
     gl_record("glAlphaFunc", Inside::Forbidden, move |ctx| {

@@ -26,6 +26,9 @@ pub struct DrawPath {
     /// Whether the draw being recorded is textured (fixed at glBegin: glEnable is not
     /// allowed inside glBegin/glEnd), so its vertices carry texture coordinates.
     pub textured: bool,
+    /// Whether the draw being recorded carries fog coordinates and secondary colours (the
+    /// batch's optional columns, fixed at glBegin as `textured` is).
+    pub columns: crate::vertex::batch::OptionalColumns,
 }
 
 impl DrawPath {

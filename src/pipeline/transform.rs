@@ -195,7 +195,10 @@ pub fn transform_and_shade(
     };
     out.clip
         .extend(positions.iter().map(|&p| apply(&t.mvp, &t.mvp64, p)));
-    if t.fog {
+    if t.fog && batch.fog_coord.len() >= range.end {
+        // GL_FOG_COORDINATE: the vertices' own (glFogCoord, the fog-coordinate array).
+        out.fog.extend_from_slice(&batch.fog_coord[range.clone()]);
+    } else if t.fog {
         // Fog coordinate: the eye-plane distance |z_e| (what Mesa uses by default).
         // (Of the homogeneous eye position, not divided by w — as Mesa computes it.)
         let row_z = t.modelview64.row(2);
@@ -235,7 +238,12 @@ pub fn transform_and_shade(
         );
         (out.eye, out.eye_normal) = (eye, normals);
     } else {
-        shade_fn(lighting, &[], &[], &batch.color[range], out);
+        shade_fn(lighting, &[], &[], &batch.color[range.clone()], out);
+        if batch.secondary.len() >= range.end {
+            // GL_COLOR_SUM with lighting off: the vertices' secondary colours are summed.
+            out.front_secondary
+                .extend_from_slice(&batch.secondary[range]);
+        }
     }
 }
 

@@ -107,7 +107,7 @@ pub struct FragmentOps<'a, P = NoProbe> {
     /// GL_COLOR_LOGIC_OP: replaces blending.
     logic_op: Option<LogicOp>,
     /// Source and destination factors, equation, constant colour.
-    blend: Option<(BlendFactor, BlendFactor, BlendEquation, Vec4)>,
+    blend: Option<BlendSetup>,
     mask: [bool; 4],
     /// Depth-buffer resolution as a window-depth step (for polygon offset units).
     pub depth_resolution: f64,
@@ -354,9 +354,16 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             _ => None,
         };
         self.logic_op = s.color_logic_op.then_some(s.logic_op);
-        self.blend = s
-            .blend
-            .then_some((s.blend_src, s.blend_dst, s.blend_equation, s.blend_color));
+        self.blend = s.blend.then_some((
+            [
+                s.blend_src,
+                s.blend_dst,
+                s.blend_src_alpha,
+                s.blend_dst_alpha,
+            ],
+            s.blend_equation,
+            s.blend_color,
+        ));
         // glDrawBuffer(GL_NONE): no colour buffer is written.
         self.mask = if s.draw_buffer == GL_NONE {
             [false; 4]
@@ -671,20 +678,34 @@ pub fn to_unorm8(c: Vec4) -> [u8; 4] {
 /// The blend equation (section 4.1.7) of source colour `src` and destination `dst`:
 /// GL_MIN and GL_MAX ignore the factors.
 #[inline(always)]
-fn blend(b: (BlendFactor, BlendFactor, BlendEquation, Vec4), src: Vec4, dst: Vec4) -> Vec4 {
-    let (sf, df, eq, k) = b;
+fn blend(b: BlendSetup, src: Vec4, dst: Vec4) -> Vec4 {
+    let ([sf, df, sfa, dfa], eq, k) = b;
     match eq {
         BlendEquation::Min => src.min(dst),
         BlendEquation::Max => src.max(dst),
         _ => {
-            let s = src * factor(sf, src, dst, k);
-            let d = dst * factor(df, src, dst, k);
+            let s = src * factors(sf, sfa, src, dst, k);
+            let d = dst * factors(df, dfa, src, dst, k);
             match eq {
                 BlendEquation::Subtract => s - d,
                 BlendEquation::ReverseSubtract => d - s,
                 _ => s + d,
             }
         }
+    }
+}
+
+/// The factors (RGB, alpha: glBlendFuncSeparate, constant colour) of one blend.
+type BlendSetup = ([BlendFactor; 4], BlendEquation, Vec4);
+
+/// The RGB factor `rgb` with the alpha of factor `alpha` (the same one unless separate).
+#[inline(always)]
+fn factors(rgb: BlendFactor, alpha: BlendFactor, src: Vec4, dst: Vec4, k: Vec4) -> Vec4 {
+    let f = factor(rgb, src, dst, k);
+    if rgb == alpha {
+        f
+    } else {
+        f.truncate().extend(factor(alpha, src, dst, k).w)
     }
 }
 

@@ -15,6 +15,14 @@ crate::gl_enum::gl_enum!(
     }
 );
 
+crate::gl_enum::gl_enum!(
+    /// GL_FOG_COORDINATE_SOURCE (1.4): where a fragment's fog coordinate comes from.
+    FogSource, "fog coordinate source" {
+        FogCoordinate = GL_FOG_COORDINATE,
+        FragmentDepth = GL_FRAGMENT_DEPTH,
+    }
+);
+
 /// Fog state (table 6.10); `enabled` is GL_FOG.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fog {
@@ -25,6 +33,8 @@ pub struct Fog {
     pub end: f32,
     pub color: Vec4,
     pub index: f32,
+    /// GL_FRAGMENT_DEPTH: the eye distance; GL_FOG_COORDINATE: the vertices' fog coordinates.
+    pub source: FogSource,
 }
 
 impl Default for Fog {
@@ -37,6 +47,7 @@ impl Default for Fog {
             end: 1.0,
             color: Vec4::ZERO,
             index: 0.0,
+            source: FogSource::FragmentDepth,
         }
     }
 }
@@ -50,6 +61,7 @@ pub enum FogParam {
     End(f32),
     Index(f32),
     Color(Vec4),
+    Source(u32),
 }
 
 impl Fog {
@@ -68,12 +80,18 @@ impl Fog {
             FogParam::Start(s) => self.start = s,
             FogParam::End(e) => self.end = e,
             FogParam::Index(i) => self.index = i,
+            FogParam::Source(s) => self.source = FogSource::from_gl(s)?,
             FogParam::Color(c) => {
                 self.color =
                     Vec4::select(c.is_nan_mask(), Vec4::ZERO, c).clamp(Vec4::ZERO, Vec4::ONE)
             }
         }
         Ok(())
+    }
+
+    /// Whether a draw's vertices carry fog coordinates (fog is on and sourced from them).
+    pub fn uses_fog_coords(&self) -> bool {
+        self.enabled && self.source == FogSource::FogCoordinate
     }
 
     /// The fog factor f for eye distance `c` (equations 3.24–3.26), clamped to [0, 1].

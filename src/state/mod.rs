@@ -30,6 +30,8 @@ pub struct CurrentAttribs {
     pub tex_coord: Vec4,
     pub edge_flag: bool,
     pub index: f32,
+    /// GL_CURRENT_FOG_COORDINATE (1.4).
+    pub fog_coord: f32,
 }
 
 impl Default for CurrentAttribs {
@@ -41,6 +43,7 @@ impl Default for CurrentAttribs {
             tex_coord: Vec4::new(0.0, 0.0, 0.0, 1.0),
             edge_flag: true,
             index: 1.0,
+            fog_coord: 0.0,
         }
     }
 }
@@ -207,6 +210,9 @@ pub struct FragmentState {
     pub blend: bool,
     pub blend_src: BlendFactor,
     pub blend_dst: BlendFactor,
+    /// glBlendFuncSeparate's alpha factors (1.4); glBlendFunc sets them with the RGB ones.
+    pub blend_src_alpha: BlendFactor,
+    pub blend_dst_alpha: BlendFactor,
     /// glBlendEquation and glBlendColor (1.2 imaging subset, core in 1.4).
     pub blend_equation: BlendEquation,
     pub blend_color: Vec4,
@@ -265,6 +271,8 @@ impl Default for FragmentState {
             blend: false,
             blend_src: BlendFactor::One,
             blend_dst: BlendFactor::Zero,
+            blend_src_alpha: BlendFactor::One,
+            blend_dst_alpha: BlendFactor::Zero,
             blend_equation: BlendEquation::Add,
             blend_color: Vec4::ZERO,
             alpha_test: false,

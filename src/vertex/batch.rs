@@ -20,6 +20,17 @@ pub struct VertexBatch {
     /// The texture coordinates of every unit, as given: empty unless a unit textures
     /// (recorded only then, so untextured draws pay nothing).
     pub tex: Vec<TexCoords>,
+    /// Fog coordinates (1.4): empty unless fog is on and GL_FOG_COORDINATE is its source.
+    pub fog_coord: Vec<f32>,
+    /// Secondary colours (1.4): empty unless GL_COLOR_SUM adds them with lighting off.
+    pub secondary: Vec<Vec4>,
+}
+
+/// Which optional per-vertex columns a draw records.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OptionalColumns {
+    pub fog_coord: bool,
+    pub secondary: bool,
 }
 
 /// (s, t, r, q) of each texture unit.
@@ -41,6 +52,8 @@ impl VertexBatch {
         self.color.clear();
         self.edge.clear();
         self.tex.clear();
+        self.fog_coord.clear();
+        self.secondary.clear();
     }
 
     /// Room for `n` more vertices (no reallocation while they are pushed).

@@ -103,6 +103,11 @@ impl<'a> ArrayView<'a> {
     fn index(&self, i: usize) -> f32 {
         self.components(i, false)[0]
     }
+
+    /// A fog coordinate, or a secondary colour (three components, alpha 1, clamped).
+    fn fog_coord(&self, i: usize) -> f32 {
+        self.components(i, false)[0]
+    }
 }
 
 /// One component from exactly `ty.size()` bytes in the machine's byte order.
@@ -142,6 +147,8 @@ pub struct ArraySources<'a> {
     pub edge: Option<ArrayView<'a>>,
     pub tex_coord: Option<ArrayView<'a>>,
     pub index: Option<ArrayView<'a>>,
+    pub fog_coord: Option<ArrayView<'a>>,
+    pub secondary: Option<ArrayView<'a>>,
 }
 
 /// What a draw dereferenced, vertex by vertex; `None` for a disabled array.
@@ -154,6 +161,8 @@ pub struct FetchedVertices {
     pub edge: Option<Vec<bool>>,
     /// Unit 0's (glTexCoordPointer).
     pub tex_coord: Option<Vec<Vec4>>,
+    pub fog_coord: Option<Vec<f32>>,
+    pub secondary: Option<Vec<Vec4>>,
 }
 
 impl FetchedVertices {
@@ -175,6 +184,8 @@ pub fn fetch(src: &ArraySources, indices: &[usize]) -> FetchedVertices {
         color: column(&src.color, indices, ArrayView::color),
         edge: column(&src.edge, indices, ArrayView::edge),
         tex_coord: column(&src.tex_coord, indices, ArrayView::coords),
+        fog_coord: column(&src.fog_coord, indices, ArrayView::fog_coord),
+        secondary: column(&src.secondary, indices, ArrayView::color),
     }
 }
 
@@ -197,6 +208,8 @@ pub struct FetchedElement {
     pub edge: Option<bool>,
     pub tex_coord: Option<Vec4>,
     pub index: Option<f32>,
+    pub fog_coord: Option<f32>,
+    pub secondary: Option<Vec4>,
 }
 
 pub fn fetch_element(src: &ArraySources, i: usize) -> FetchedElement {
@@ -207,6 +220,8 @@ pub fn fetch_element(src: &ArraySources, i: usize) -> FetchedElement {
         edge: src.edge.map(|v| v.edge(i)),
         tex_coord: src.tex_coord.map(|v| v.coords(i)),
         index: src.index.map(|v| v.index(i)),
+        fog_coord: src.fog_coord.map(|v| v.fog_coord(i)),
+        secondary: src.secondary.map(|v| v.color(i)),
     }
 }
 

@@ -1,0 +1,48 @@
+//! The optional per-vertex columns of a draw (1.4): fog coordinates, used while fog is on and
+//! GL_FOG_COORDINATE is its source, and secondary colours, which GL_COLOR_SUM adds with
+//! lighting off (with lighting on the secondary colour is lighting's own). A draw that uses
+//! neither leaves both columns of its batch empty.
+
+use crate::context::Context;
+use crate::vertex::batch::OptionalColumns;
+use crate::vertex::fetch::FetchedVertices;
+
+impl Context {
+    /// The columns a draw begun now records (the state cannot change until it ends).
+    pub fn optional_columns(&self) -> OptionalColumns {
+        OptionalColumns {
+            fog_coord: self.fragment.fog.uses_fog_coords(),
+            secondary: self.fragment.color_sum && !self.lighting.enabled,
+        }
+    }
+
+    /// One vertex's optional columns from the current values (glVertex).
+    pub(crate) fn push_current_columns(&mut self) {
+        let c = self.draw.columns;
+        if c.fog_coord {
+            self.draw.batch.fog_coord.push(self.current.fog_coord);
+        }
+        if c.secondary {
+            self.draw.batch.secondary.push(self.current.secondary_color);
+        }
+    }
+
+    /// The optional columns of fetched vertices: each array's values, or the current value
+    /// for a disabled array.
+    pub(crate) fn push_fetched_columns(&mut self, v: &FetchedVertices) {
+        let (c, n) = (self.draw.columns, v.len());
+        let batch = &mut self.draw.batch;
+        if c.fog_coord {
+            match &v.fog_coord {
+                Some(f) => batch.fog_coord.extend_from_slice(f),
+                None => batch.fog_coord.resize(n, self.current.fog_coord),
+            }
+        }
+        if c.secondary {
+            match &v.secondary {
+                Some(s) => batch.secondary.extend_from_slice(s),
+                None => batch.secondary.resize(n, self.current.secondary_color),
+            }
+        }
+    }
+}
