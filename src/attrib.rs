@@ -18,7 +18,7 @@ pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, in the order `capability_slot` numbers them.
-pub(crate) const CAPABILITIES: [Capability; 50 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
+pub(crate) const CAPABILITIES: [Capability; 54 + MAX_LIGHTS + MAX_CLIP_PLANES] = [
     Capability::CullFace,
     Capability::DepthTest,
     Capability::Blend,
@@ -83,6 +83,10 @@ pub(crate) const CAPABILITIES: [Capability; 50 + MAX_LIGHTS + MAX_CLIP_PLANES] =
     Capability::Map2(MapKind::Vertex3),
     Capability::Map2(MapKind::Vertex4),
     Capability::AutoNormal,
+    Capability::Multisample,
+    Capability::SampleAlphaToCoverage,
+    Capability::SampleAlphaToOne,
+    Capability::SampleCoverage,
 ];
 
 /// The index of `c` in `CAPABILITIES`. No wildcard arm on purpose: a new capability does
@@ -119,6 +123,10 @@ pub(crate) fn capability_slot(c: Capability) -> usize {
         Capability::Map1(k) => 31 + MAX_LIGHTS + MAX_CLIP_PLANES + k.index(),
         Capability::Map2(k) => 40 + MAX_LIGHTS + MAX_CLIP_PLANES + k.index(),
         Capability::AutoNormal => 49 + MAX_LIGHTS + MAX_CLIP_PLANES,
+        Capability::Multisample => 50 + MAX_LIGHTS + MAX_CLIP_PLANES,
+        Capability::SampleAlphaToCoverage => 51 + MAX_LIGHTS + MAX_CLIP_PLANES,
+        Capability::SampleAlphaToOne => 52 + MAX_LIGHTS + MAX_CLIP_PLANES,
+        Capability::SampleCoverage => 53 + MAX_LIGHTS + MAX_CLIP_PLANES,
     }
 }
 

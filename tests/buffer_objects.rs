@@ -361,3 +361,29 @@ fn fog_coordinates_secondary_colours_and_blend_factors() {
     assert_eq!(integer(GL_BLEND_SRC_ALPHA), GL_SRC_ALPHA as i32);
     assert_eq!(integer(GL_BLEND_DST_ALPHA), GL_ONE as i32);
 }
+
+#[test]
+fn sample_coverage_is_kept_without_sample_buffers() {
+    let _o = Offscreen::new(8, 8);
+    assert_eq!((integer(GL_SAMPLE_BUFFERS), integer(GL_SAMPLES)), (0, 0));
+    assert_eq!(glIsEnabled(GL_MULTISAMPLE), 1, "initially on");
+    glDisable(GL_MULTISAMPLE);
+    glEnable(GL_SAMPLE_COVERAGE);
+    assert_eq!(
+        (glIsEnabled(GL_MULTISAMPLE), glIsEnabled(GL_SAMPLE_COVERAGE)),
+        (0, 1)
+    );
+    glSampleCoverage(0.25, 1);
+    assert_eq!(floats(GL_SAMPLE_COVERAGE_VALUE)[0], 0.25);
+    assert_eq!(integer(GL_SAMPLE_COVERAGE_INVERT), 1);
+    glSampleCoverageARB(7.0, 0);
+    assert_eq!(floats(GL_SAMPLE_COVERAGE_VALUE)[0], 1.0, "clamped");
+    glPushAttrib(GL_ENABLE_BIT);
+    glEnable(GL_MULTISAMPLE);
+    glPopAttrib();
+    assert_eq!((error(), glIsEnabled(GL_MULTISAMPLE)), (GL_NO_ERROR, 0));
+    glBegin(GL_POINTS);
+    glSampleCoverage(0.5, 0);
+    glEnd();
+    assert_eq!(error(), GL_INVALID_OPERATION);
+}

@@ -1617,6 +1617,10 @@ GLAPI void APIENTRY glFogCoorddEXT(GLdouble coord);
 GLAPI void APIENTRY glFogCoorddvEXT(const GLdouble *coord);
 GLAPI void APIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const GLvoid *pointer);
 
+/* 1.3 (and ARB_multisample): sample coverage, kept (no multisample buffers) */
+GLAPI void APIENTRY glSampleCoverage(GLclampf value, GLboolean invert);
+GLAPI void APIENTRY glSampleCoverageARB(GLclampf value, GLboolean invert);
+
 /* 1.4 (and EXT_blend_func_separate): separate RGB and alpha blend factors */
 GLAPI void APIENTRY glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
 GLAPI void APIENTRY glBlendFuncSeparateEXT(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);

@@ -39,6 +39,10 @@ impl Context {
             Capability::Map1(k) => self.eval.settings.set_enabled(k, 1, on),
             Capability::Map2(k) => self.eval.settings.set_enabled(k, 2, on),
             Capability::AutoNormal => self.eval.settings.auto_normal = on,
+            Capability::Multisample => self.misc.multisample.enabled = on,
+            Capability::SampleAlphaToCoverage => self.misc.multisample.alpha_to_coverage = on,
+            Capability::SampleAlphaToOne => self.misc.multisample.alpha_to_one = on,
+            Capability::SampleCoverage => self.misc.multisample.coverage = on,
         }
     }
 
@@ -74,6 +78,10 @@ impl Context {
             Capability::Map1(k) => self.eval.settings.enabled(k, 1),
             Capability::Map2(k) => self.eval.settings.enabled(k, 2),
             Capability::AutoNormal => self.eval.settings.auto_normal,
+            Capability::Multisample => self.misc.multisample.enabled,
+            Capability::SampleAlphaToCoverage => self.misc.multisample.alpha_to_coverage,
+            Capability::SampleAlphaToOne => self.misc.multisample.alpha_to_one,
+            Capability::SampleCoverage => self.misc.multisample.coverage,
         }
     }
 }

@@ -56,6 +56,9 @@ impl Context {
         if let Some(v) = self.get_render_mode(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.misc.multisample.get(pname) {
+            return Ok(v);
+        }
         let t = &self.transform;
         let r = &self.raster;
         let f = &self.fragment;

@@ -152,6 +152,19 @@ pub extern "C" fn glBlendFuncSeparate(
     });
 }
 
+/// glSampleCoverage (1.3): kept and reported; no multisample buffers use it.
+#[no_mangle]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    gl_record("glSampleCoverage", Inside::Forbidden, move |ctx| {
+        ok!(ctx.misc.multisample.set_coverage(value, invert != 0))
+    });
+}
+
+#[no_mangle]
+pub extern "C" fn glSampleCoverageARB(value: GLclampf, invert: GLboolean) {
+    glSampleCoverage(value, invert)
+}
+
 #[no_mangle]
 pub extern "C" fn glBlendFuncSeparateEXT(
     src_rgb: GLenum,

@@ -219,6 +219,12 @@ pub enum Capability {
     Map1(MapKind),
     Map2(MapKind),
     AutoNormal,
+    /// GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE and
+    /// GL_SAMPLE_COVERAGE: kept, without effect (no multisample buffers).
+    Multisample,
+    SampleAlphaToCoverage,
+    SampleAlphaToOne,
+    SampleCoverage,
 }
 
 /// softgl has the eight lights GL requires at least (GL_MAX_LIGHTS).
@@ -267,6 +273,10 @@ impl Capability {
             GL_COLOR_LOGIC_OP => Capability::ColorLogicOp,
             GL_INDEX_LOGIC_OP => Capability::IndexLogicOp,
             GL_AUTO_NORMAL => Capability::AutoNormal,
+            GL_MULTISAMPLE => Capability::Multisample,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => Capability::SampleAlphaToCoverage,
+            GL_SAMPLE_ALPHA_TO_ONE => Capability::SampleAlphaToOne,
+            GL_SAMPLE_COVERAGE => Capability::SampleCoverage,
             v => match MapKind::from_gl(v) {
                 Ok((kind, 1)) => Capability::Map1(kind),
                 Ok((kind, _)) => Capability::Map2(kind),

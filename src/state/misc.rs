@@ -31,6 +31,8 @@ pub struct MiscState {
     pub clear_accum: Vec4,
     /// glReadBuffer's buffer (a GLenum; every accepted one names the one colour buffer).
     pub read_buffer: u32,
+    /// GL_MULTISAMPLE and glSampleCoverage's state (kept; there are no sample buffers).
+    pub multisample: super::multisample::Multisample,
 }
 
 impl Default for MiscState {
@@ -48,6 +50,7 @@ impl Default for MiscState {
             clear_stencil: 0,
             clear_accum: Vec4::ZERO,
             read_buffer: GL_FRONT,
+            multisample: Default::default(),
         }
     }
 }

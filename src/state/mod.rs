@@ -7,6 +7,7 @@ pub mod fog;
 pub mod get;
 pub mod matrix;
 pub mod misc;
+pub mod multisample;
 pub mod normalized;
 pub mod pixel_transfer;
 pub mod point_params;
