@@ -198,7 +198,7 @@ pub(crate) struct TextureSaved {
 #[derive(Clone, Debug)]
 pub(crate) enum SavedClient {
     PixelStore(PixelStore),
-    VertexArrays(ClientArrays),
+    VertexArrays(Box<ClientArrays>),
 }
 
 /// The server and client attribute stacks of a context.

@@ -215,7 +215,14 @@ fn draws_source_buffers_and_refuse_bad_ones() {
 
     // Indices beyond the element buffer; an index beyond the array buffer.
     glColor3f(0.0, 0.0, 1.0);
-    unsafe { glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, 1 as *const _) };
+    unsafe {
+        glDrawElements(
+            GL_TRIANGLES,
+            3,
+            GL_UNSIGNED_BYTE,
+            ptr::null::<u8>().wrapping_add(1).cast(),
+        )
+    };
     assert_eq!(error(), GL_INVALID_OPERATION);
     unsafe { glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, ptr::null()) };
     assert_eq!(error(), GL_INVALID_OPERATION, "6 bytes of a 3-byte buffer");

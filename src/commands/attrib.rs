@@ -295,7 +295,7 @@ impl Context {
             entry.push(SavedClient::PixelStore(self.pixel_store));
         }
         if mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
-            entry.push(SavedClient::VertexArrays(self.arrays.clone()));
+            entry.push(SavedClient::VertexArrays(Box::new(self.arrays.clone())));
         }
         self.attrib.client.push(entry);
         Ok(())
@@ -310,7 +310,7 @@ impl Context {
         for saved in entry {
             match saved {
                 SavedClient::PixelStore(p) => self.pixel_store = p,
-                SavedClient::VertexArrays(a) => self.arrays = a,
+                SavedClient::VertexArrays(a) => self.arrays = *a,
             }
         }
         Ok(())
