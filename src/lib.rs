@@ -28,7 +28,7 @@
 //! ```
 //!
 //! Layered by imports (no cycles, no import running back up), from the ground: framebuffer,
-//! quality, workers, gl_enum → error, glu → texture, occlusion → state → lighting, eval,
+//! quality, workers, gl_enum → error, glu → texture, occlusion, buffers → state → lighting, eval,
 //! lists → attrib (what glPushAttrib saves), vertex → raster → pipeline, accum → explain,
 //! render_mode → context → commands, output → glut → ffi, tools.
 //!
