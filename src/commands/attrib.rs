@@ -227,6 +227,8 @@ impl Context {
                 f.blend = s.blend;
                 f.blend_src = s.blend_src;
                 f.blend_dst = s.blend_dst;
+                f.blend_src_alpha = s.blend_src_alpha;
+                f.blend_dst_alpha = s.blend_dst_alpha;
                 f.dither = s.dither;
                 f.clear_color = s.clear_color;
                 f.color_mask = s.color_mask;
@@ -293,7 +295,7 @@ impl Context {
             entry.push(SavedClient::PixelStore(self.pixel_store));
         }
         if mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
-            entry.push(SavedClient::VertexArrays(self.arrays.clone()));
+            entry.push(SavedClient::VertexArrays(Box::new(self.arrays.clone())));
         }
         self.attrib.client.push(entry);
         Ok(())
@@ -308,7 +310,7 @@ impl Context {
         for saved in entry {
             match saved {
                 SavedClient::PixelStore(p) => self.pixel_store = p,
-                SavedClient::VertexArrays(a) => self.arrays = a,
+                SavedClient::VertexArrays(a) => self.arrays = *a,
             }
         }
         Ok(())

@@ -56,6 +56,9 @@ impl Context {
         if let Some(v) = self.get_render_mode(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.misc.multisample.get(pname) {
+            return Ok(v);
+        }
         let t = &self.transform;
         let r = &self.raster;
         let f = &self.fragment;
@@ -126,13 +129,17 @@ impl Context {
             GL_FOG_END => GetValue::float(f.fog.end as f64),
             GL_FOG_INDEX => GetValue::float(f.fog.index as f64),
             GL_FOG_COLOR => GetValue::normalized(&f.fog.color.to_array()),
+            GL_FOG_COORDINATE_SOURCE => GetValue::enumerant(f.fog.source.to_gl()),
+            GL_CURRENT_FOG_COORDINATE => GetValue::float(c.fog_coord as f64),
             GL_DEPTH_FUNC => GetValue::enumerant(f.depth_func.to_gl()),
             GL_DEPTH_WRITEMASK => GetValue::bool(f.depth_mask),
             GL_DEPTH_CLEAR_VALUE => GetValue::Normalized(vec![f.clear_depth]),
             GL_COLOR_CLEAR_VALUE => GetValue::normalized(&f.clear_color.to_array()),
             GL_COLOR_WRITEMASK => GetValue::Bools(f.color_mask.to_vec()),
-            GL_BLEND_SRC => GetValue::enumerant(f.blend_src.to_gl()),
-            GL_BLEND_DST => GetValue::enumerant(f.blend_dst.to_gl()),
+            GL_BLEND_SRC | GL_BLEND_SRC_RGB => GetValue::enumerant(f.blend_src.to_gl()),
+            GL_BLEND_DST | GL_BLEND_DST_RGB => GetValue::enumerant(f.blend_dst.to_gl()),
+            GL_BLEND_SRC_ALPHA => GetValue::enumerant(f.blend_src_alpha.to_gl()),
+            GL_BLEND_DST_ALPHA => GetValue::enumerant(f.blend_dst_alpha.to_gl()),
             GL_ALPHA_TEST_FUNC => GetValue::enumerant(f.alpha_func.to_gl()),
             GL_ALPHA_TEST_REF => GetValue::normalized(&[f.alpha_ref]),
             GL_SCISSOR_BOX => GetValue::Ints(f.scissor.iter().map(|&v| v as i64).collect()),

@@ -139,6 +139,43 @@ pub extern "C" fn glBlendFunc(src: GLenum, dst: GLenum) {
 }
 
 #[no_mangle]
+pub extern "C" fn glBlendFuncSeparate(
+    src_rgb: GLenum,
+    dst_rgb: GLenum,
+    src_alpha: GLenum,
+    dst_alpha: GLenum,
+) {
+    let f = [src_rgb, dst_rgb, src_alpha, dst_alpha].map(BlendFactor::from_gl);
+    gl_record("glBlendFuncSeparate", Inside::Forbidden, move |ctx| {
+        let [a, b, c, d] = f.clone();
+        ctx.blend_func_separate([a?, b?, c?, d?])
+    });
+}
+
+/// glSampleCoverage (1.3): kept and reported; no multisample buffers use it.
+#[no_mangle]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    gl_record("glSampleCoverage", Inside::Forbidden, move |ctx| {
+        ok!(ctx.misc.multisample.set_coverage(value, invert != 0))
+    });
+}
+
+#[no_mangle]
+pub extern "C" fn glSampleCoverageARB(value: GLclampf, invert: GLboolean) {
+    glSampleCoverage(value, invert)
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendFuncSeparateEXT(
+    src_rgb: GLenum,
+    dst_rgb: GLenum,
+    src_alpha: GLenum,
+    dst_alpha: GLenum,
+) {
+    glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
+}
+
+#[no_mangle]
 pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
     let f = CompareFunc::from_gl(func);
     gl_record("glAlphaFunc", Inside::Forbidden, move |ctx| {

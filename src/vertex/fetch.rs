@@ -24,11 +24,7 @@ pub fn element_span(a: &ArrayState, first: usize, last: usize) -> GlResult<(usiz
         )));
     }
     let beyond = || GlError::invalid_value("the array elements lie beyond the address space");
-    let start = first.checked_mul(a.step()).ok_or_else(beyond)?;
-    let len = (last - first)
-        .checked_mul(a.step())
-        .and_then(|l| l.checked_add(a.element_size()))
-        .ok_or_else(beyond)?;
+    let (start, len) = a.element_range(first, last).ok_or_else(beyond)?;
     let addr = a.pointer.checked_add(start).ok_or_else(beyond)?;
     if addr.checked_add(len).is_none() || len > isize::MAX as usize {
         return Err(beyond());
@@ -107,6 +103,11 @@ impl<'a> ArrayView<'a> {
     fn index(&self, i: usize) -> f32 {
         self.components(i, false)[0]
     }
+
+    /// A fog coordinate, or a secondary colour (three components, alpha 1, clamped).
+    fn fog_coord(&self, i: usize) -> f32 {
+        self.components(i, false)[0]
+    }
 }
 
 /// One component from exactly `ty.size()` bytes in the machine's byte order.
@@ -146,6 +147,8 @@ pub struct ArraySources<'a> {
     pub edge: Option<ArrayView<'a>>,
     pub tex_coord: Option<ArrayView<'a>>,
     pub index: Option<ArrayView<'a>>,
+    pub fog_coord: Option<ArrayView<'a>>,
+    pub secondary: Option<ArrayView<'a>>,
 }
 
 /// What a draw dereferenced, vertex by vertex; `None` for a disabled array.
@@ -158,6 +161,8 @@ pub struct FetchedVertices {
     pub edge: Option<Vec<bool>>,
     /// Unit 0's (glTexCoordPointer).
     pub tex_coord: Option<Vec<Vec4>>,
+    pub fog_coord: Option<Vec<f32>>,
+    pub secondary: Option<Vec<Vec4>>,
 }
 
 impl FetchedVertices {
@@ -179,6 +184,8 @@ pub fn fetch(src: &ArraySources, indices: &[usize]) -> FetchedVertices {
         color: column(&src.color, indices, ArrayView::color),
         edge: column(&src.edge, indices, ArrayView::edge),
         tex_coord: column(&src.tex_coord, indices, ArrayView::coords),
+        fog_coord: column(&src.fog_coord, indices, ArrayView::fog_coord),
+        secondary: column(&src.secondary, indices, ArrayView::color),
     }
 }
 
@@ -201,6 +208,8 @@ pub struct FetchedElement {
     pub edge: Option<bool>,
     pub tex_coord: Option<Vec4>,
     pub index: Option<f32>,
+    pub fog_coord: Option<f32>,
+    pub secondary: Option<Vec4>,
 }
 
 pub fn fetch_element(src: &ArraySources, i: usize) -> FetchedElement {
@@ -211,6 +220,8 @@ pub fn fetch_element(src: &ArraySources, i: usize) -> FetchedElement {
         edge: src.edge.map(|v| v.edge(i)),
         tex_coord: src.tex_coord.map(|v| v.coords(i)),
         index: src.index.map(|v| v.index(i)),
+        fog_coord: src.fog_coord.map(|v| v.fog_coord(i)),
+        secondary: src.secondary.map(|v| v.color(i)),
     }
 }
 
