@@ -6,8 +6,9 @@
  * quadrics (spheres, cylinders, disks).  The quadrics emit the same GL
  * calls, vertex for vertex, as Mesa's GLU 9, so pictures match Mesa's.
  * the polygon tessellator (softgl's own triangulator; its triangles differ from
- * Mesa's, the covered region does not), and mipmap building.  NURBS are not
- * provided.
+ * Mesa's, the covered region does not), mipmap building, and NURBS curves
+ * and surfaces (softgl's own B-spline evaluation and sampling: the surfaces
+ * are Mesa's within a pixel or so, their tessellations are not Mesa's).
  *
  * Token values are those of Mesa's glu.h.  Layout conventions (tools parse
  * this file): every token is one line "#define GLU_NAME <literal>", every
@@ -111,6 +112,101 @@ extern "C" {
 /* Coordinates beyond this are clamped (GLU_TESS_COORD_TOO_LARGE). */
 #define GLU_TESS_MAX_COORD 1.0e150
 
+/* ---- NURBS ------------------------------------------------------------- */
+/* gluNurbsProperty(GLU_DISPLAY_MODE) values (and GLU_FILL) */
+#define GLU_OUTLINE_POLYGON 100240
+#define GLU_OUTLINE_PATCH 100241
+/* gluNurbsCallback */
+#define GLU_NURBS_ERROR 100103
+#define GLU_NURBS_BEGIN 100164
+#define GLU_NURBS_BEGIN_EXT 100164
+#define GLU_NURBS_VERTEX 100165
+#define GLU_NURBS_VERTEX_EXT 100165
+#define GLU_NURBS_NORMAL 100166
+#define GLU_NURBS_NORMAL_EXT 100166
+#define GLU_NURBS_COLOR 100167
+#define GLU_NURBS_COLOR_EXT 100167
+#define GLU_NURBS_TEXTURE_COORD 100168
+#define GLU_NURBS_TEX_COORD_EXT 100168
+#define GLU_NURBS_END 100169
+#define GLU_NURBS_END_EXT 100169
+#define GLU_NURBS_BEGIN_DATA 100170
+#define GLU_NURBS_BEGIN_DATA_EXT 100170
+#define GLU_NURBS_VERTEX_DATA 100171
+#define GLU_NURBS_VERTEX_DATA_EXT 100171
+#define GLU_NURBS_NORMAL_DATA 100172
+#define GLU_NURBS_NORMAL_DATA_EXT 100172
+#define GLU_NURBS_COLOR_DATA 100173
+#define GLU_NURBS_COLOR_DATA_EXT 100173
+#define GLU_NURBS_TEXTURE_COORD_DATA 100174
+#define GLU_NURBS_TEX_COORD_DATA_EXT 100174
+#define GLU_NURBS_END_DATA 100175
+#define GLU_NURBS_END_DATA_EXT 100175
+/* Errors reported to GLU_NURBS_ERROR (gluErrorString describes them) */
+#define GLU_NURBS_ERROR1 100251
+#define GLU_NURBS_ERROR2 100252
+#define GLU_NURBS_ERROR3 100253
+#define GLU_NURBS_ERROR4 100254
+#define GLU_NURBS_ERROR5 100255
+#define GLU_NURBS_ERROR6 100256
+#define GLU_NURBS_ERROR7 100257
+#define GLU_NURBS_ERROR8 100258
+#define GLU_NURBS_ERROR9 100259
+#define GLU_NURBS_ERROR10 100260
+#define GLU_NURBS_ERROR11 100261
+#define GLU_NURBS_ERROR12 100262
+#define GLU_NURBS_ERROR13 100263
+#define GLU_NURBS_ERROR14 100264
+#define GLU_NURBS_ERROR15 100265
+#define GLU_NURBS_ERROR16 100266
+#define GLU_NURBS_ERROR17 100267
+#define GLU_NURBS_ERROR18 100268
+#define GLU_NURBS_ERROR19 100269
+#define GLU_NURBS_ERROR20 100270
+#define GLU_NURBS_ERROR21 100271
+#define GLU_NURBS_ERROR22 100272
+#define GLU_NURBS_ERROR23 100273
+#define GLU_NURBS_ERROR24 100274
+#define GLU_NURBS_ERROR25 100275
+#define GLU_NURBS_ERROR26 100276
+#define GLU_NURBS_ERROR27 100277
+#define GLU_NURBS_ERROR28 100278
+#define GLU_NURBS_ERROR29 100279
+#define GLU_NURBS_ERROR30 100280
+#define GLU_NURBS_ERROR31 100281
+#define GLU_NURBS_ERROR32 100282
+#define GLU_NURBS_ERROR33 100283
+#define GLU_NURBS_ERROR34 100284
+#define GLU_NURBS_ERROR35 100285
+#define GLU_NURBS_ERROR36 100286
+#define GLU_NURBS_ERROR37 100287
+/* gluNurbsProperty */
+#define GLU_AUTO_LOAD_MATRIX 100200
+#define GLU_CULLING 100201
+#define GLU_PARAMETRIC_TOLERANCE 100202
+#define GLU_SAMPLING_TOLERANCE 100203
+#define GLU_DISPLAY_MODE 100204
+#define GLU_SAMPLING_METHOD 100205
+#define GLU_U_STEP 100206
+#define GLU_V_STEP 100207
+#define GLU_NURBS_MODE 100160
+#define GLU_NURBS_MODE_EXT 100160
+#define GLU_NURBS_TESSELLATOR 100161
+#define GLU_NURBS_TESSELLATOR_EXT 100161
+#define GLU_NURBS_RENDERER 100162
+#define GLU_NURBS_RENDERER_EXT 100162
+/* GLU_SAMPLING_METHOD values */
+#define GLU_OBJECT_PARAMETRIC_ERROR 100208
+#define GLU_OBJECT_PARAMETRIC_ERROR_EXT 100208
+#define GLU_OBJECT_PATH_LENGTH 100209
+#define GLU_OBJECT_PATH_LENGTH_EXT 100209
+#define GLU_PATH_LENGTH 100215
+#define GLU_PARAMETRIC_ERROR 100216
+#define GLU_DOMAIN_DISTANCE 100217
+/* gluNurbsCurve / gluPwlCurve types of trimming curves */
+#define GLU_MAP1_TRIM_2 100210
+#define GLU_MAP1_TRIM_3 100211
+
 /* ---- Types ------------------------------------------------------------- */
 #ifndef GLAPIENTRYP
 #define GLAPIENTRYP GLAPIENTRY *
@@ -124,6 +220,11 @@ typedef GLUquadric GLUquadricObj;
 typedef struct GLUtesselator GLUtesselator;
 typedef GLUtesselator GLUtesselatorObj;
 typedef GLUtesselator GLUtriangulatorObj;
+
+/* A NURBS renderer: its properties, callbacks and the curve or surface being
+ * defined. */
+typedef struct GLUnurbs GLUnurbs;
+typedef GLUnurbs GLUnurbsObj;
 
 /* The generic callback type of gluQuadricCallback and gluTessCallback. */
 typedef void (GLAPIENTRYP _GLUfuncptr)(void);
@@ -229,6 +330,38 @@ GLAPI void APIENTRY gluTessNormal(GLUtesselator *tess, GLdouble valueX, GLdouble
 GLAPI void APIENTRY gluBeginPolygon(GLUtesselator *tess);
 GLAPI void APIENTRY gluNextContour(GLUtesselator *tess, GLenum type);
 GLAPI void APIENTRY gluEndPolygon(GLUtesselator *tess);
+
+/* ---- NURBS ------------------------------------------------------------- */
+
+/* A new NURBS renderer: GLU_SAMPLING_TOLERANCE 50 pixels, GLU_PATH_LENGTH,
+ * GLU_FILL, no culling, matrices loaded from GL, GLU_NURBS_RENDERER mode. */
+GLAPI GLUnurbs *APIENTRY gluNewNurbsRenderer(void);
+GLAPI void APIENTRY gluDeleteNurbsRenderer(GLUnurbs *nurb);
+GLAPI void APIENTRY gluNurbsProperty(GLUnurbs *nurb, GLenum property, GLfloat value);
+GLAPI void APIENTRY gluGetNurbsProperty(GLUnurbs *nurb, GLenum property, GLfloat *data);
+/* The matrices sampling and culling use when GLU_AUTO_LOAD_MATRIX is false. */
+GLAPI void APIENTRY gluLoadSamplingMatrices(GLUnurbs *nurb, const GLfloat *model, const GLfloat *perspective, const GLint *view);
+/* which: GLU_NURBS_ERROR, or in GLU_NURBS_TESSELLATOR mode GLU_NURBS_BEGIN ...
+ * GLU_NURBS_END_DATA; NULL removes it. */
+GLAPI void APIENTRY gluNurbsCallback(GLUnurbs *nurb, GLenum which, _GLUfuncptr CallBackFunc);
+/* The pointer the _DATA callbacks receive. */
+GLAPI void APIENTRY gluNurbsCallbackData(GLUnurbs *nurb, GLvoid *userData);
+GLAPI void APIENTRY gluNurbsCallbackDataEXT(GLUnurbs *nurb, GLvoid *userData);
+GLAPI void APIENTRY gluBeginCurve(GLUnurbs *nurb);
+GLAPI void APIENTRY gluEndCurve(GLUnurbs *nurb);
+/* knotCount - order control points, stride floats apart; type GL_MAP1_VERTEX_3/4,
+ * a colour, normal or texture-coordinate map, or GLU_MAP1_TRIM_2/3 in a trim. */
+GLAPI void APIENTRY gluNurbsCurve(GLUnurbs *nurb, GLint knotCount, GLfloat *knots, GLint stride, GLfloat *control, GLint order, GLenum type);
+GLAPI void APIENTRY gluBeginSurface(GLUnurbs *nurb);
+GLAPI void APIENTRY gluEndSurface(GLUnurbs *nurb);
+/* Control point (i, j) at control[i * sStride + j * tStride]; type GL_MAP2_VERTEX_3/4
+ * or a colour, normal or texture-coordinate map. */
+GLAPI void APIENTRY gluNurbsSurface(GLUnurbs *nurb, GLint sKnotCount, GLfloat *sKnots, GLint tKnotCount, GLfloat *tKnots, GLint sStride, GLint tStride, GLfloat *control, GLint sOrder, GLint tOrder, GLenum type);
+/* One closed trimming loop of NURBS and piecewise-linear curves: the part of the
+ * domain to its left is kept. */
+GLAPI void APIENTRY gluBeginTrim(GLUnurbs *nurb);
+GLAPI void APIENTRY gluEndTrim(GLUnurbs *nurb);
+GLAPI void APIENTRY gluPwlCurve(GLUnurbs *nurb, GLint count, GLfloat *data, GLint stride, GLenum type);
 
 #ifdef __cplusplus
 }

@@ -36,7 +36,7 @@ struct Callbacks {
 ///
 /// # Safety
 /// `T` must be an Option of an `extern "C" fn` with the signature the function really has.
-unsafe fn cast<T>(f: Option<extern "C" fn()>) -> T {
+pub(super) unsafe fn cast<T>(f: Option<extern "C" fn()>) -> T {
     assert_eq!(
         std::mem::size_of::<T>(),
         std::mem::size_of::<Option<extern "C" fn()>>()

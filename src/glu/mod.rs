@@ -18,6 +18,7 @@
 //! strings    gluErrorString, gluGetString
 //! mipmap     gluScaleImage, gluBuild1DMipmaps, gluBuild2DMipmaps (box filters)
 //! tess       the polygon tessellator (gluNewTess … gluTessEndPolygon)
+//! nurbs      NURBS curves and surfaces, trimming (gluNewNurbsRenderer … gluEndSurface)
 //! ```
 
 pub mod cylinder;
@@ -25,6 +26,7 @@ pub mod disk;
 pub mod emit;
 pub mod matrix;
 pub mod mipmap;
+pub mod nurbs;
 pub mod project;
 pub mod quadric;
 pub mod sphere;

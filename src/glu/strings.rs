@@ -3,7 +3,8 @@
 use crate::gl::*;
 
 /// The description of a GL or GLU error code, NUL-terminated; None for other codes.
-/// (The wording is Mesa's, so programs print the same messages.)
+/// (The GL and tessellator wording is Mesa's, so programs print the same messages; the
+/// NURBS errors' meanings are GLU's, in softgl's words.)
 pub fn error_string(code: u32) -> Option<&'static [u8]> {
     Some(match code {
         GL_NO_ERROR => b"no error\0",
@@ -26,12 +27,50 @@ pub fn error_string(code: u32) -> Option<&'static [u8]> {
         GLU_TESS_MISSING_END_CONTOUR => b"gluTessEndContour() must follow gluTessBeginContour()\0",
         GLU_TESS_COORD_TOO_LARGE => b"a tessellator coordinate is too large\0",
         GLU_TESS_NEED_COMBINE_CALLBACK => b"the tessellator needs a combine callback\0",
+        GLU_NURBS_ERROR1 => b"unsupported spline order\0",
+        GLU_NURBS_ERROR2 => b"too few knots for the order\0",
+        GLU_NURBS_ERROR3 => b"the valid knot range is empty\0",
+        GLU_NURBS_ERROR4 => b"a knot is smaller than the one before it\0",
+        GLU_NURBS_ERROR5 => b"a knot is repeated more times than the order\0",
+        GLU_NURBS_ERROR6 => b"gluEndCurve() is missing after gluBeginCurve()\0",
+        GLU_NURBS_ERROR7 => b"gluBeginCurve() is missing before gluEndCurve()\0",
+        GLU_NURBS_ERROR8 => b"the position data is missing or given twice\0",
+        GLU_NURBS_ERROR9 => b"piecewise-linear trimming curves cannot be drawn\0",
+        GLU_NURBS_ERROR10 => b"the domain data is missing or given twice\0",
+        GLU_NURBS_ERROR11 => b"the domain data is missing or given twice\0",
+        GLU_NURBS_ERROR12 => b"gluEndTrim() is missing before gluEndSurface()\0",
+        GLU_NURBS_ERROR13 => b"gluBeginSurface() is missing before gluEndSurface()\0",
+        GLU_NURBS_ERROR14 => b"a curve of a non-trimming type was given as a trimming curve\0",
+        GLU_NURBS_ERROR15 => b"gluBeginSurface() is missing before gluBeginTrim()\0",
+        GLU_NURBS_ERROR16 => b"gluEndTrim() is missing after gluBeginTrim()\0",
+        GLU_NURBS_ERROR17 => b"gluBeginTrim() is missing before gluEndTrim()\0",
+        GLU_NURBS_ERROR18 => b"a trimming curve is invalid or missing\0",
+        GLU_NURBS_ERROR19 => b"gluBeginTrim() is missing before gluPwlCurve()\0",
+        GLU_NURBS_ERROR20 => b"a piecewise-linear trimming curve is used twice\0",
+        GLU_NURBS_ERROR21 => b"piecewise-linear trimming curves and NURBS curves are mixed\0",
+        GLU_NURBS_ERROR22 => b"a trimming type is used where it does not belong\0",
+        GLU_NURBS_ERROR23 => b"a NURBS curve is used twice\0",
+        GLU_NURBS_ERROR24 => b"NURBS curves and piecewise-linear trimming curves are mixed\0",
+        GLU_NURBS_ERROR25 => b"a NURBS surface is used twice\0",
+        GLU_NURBS_ERROR26 => b"invalid NURBS property\0",
+        GLU_NURBS_ERROR27 => b"gluEndSurface() is missing after gluBeginSurface()\0",
+        GLU_NURBS_ERROR28 => b"trimming curves intersect or are wrongly oriented\0",
+        GLU_NURBS_ERROR29 => b"trimming curves intersect\0",
+        GLU_NURBS_ERROR30 => b"(unused NURBS error)\0",
+        GLU_NURBS_ERROR31 => b"trimming curves are not connected end to end\0",
+        GLU_NURBS_ERROR32 => b"an unknown knot error\0",
+        GLU_NURBS_ERROR33 => b"a negative count was given\0",
+        GLU_NURBS_ERROR34 => b"a negative stride was given\0",
+        GLU_NURBS_ERROR35 => b"unknown curve or surface type\0",
+        GLU_NURBS_ERROR36 => b"a control-point or knot pointer is NULL\0",
+        GLU_NURBS_ERROR37 => b"a piecewise-linear trimming curve repeats a point\0",
         _ => return None,
     })
 }
 
-/// gluGetString: GLU_VERSION is "1.3"; GLU_EXTENSIONS is empty (softgl has neither the
-/// NURBS nor the tessellator extensions); None for other names.
+/// gluGetString: GLU_VERSION is "1.3"; GLU_EXTENSIONS is empty (the NURBS tessellator
+/// callbacks and object-space sampling are GLU 1.3's own, not named as extensions); None
+/// for other names.
 pub fn get_string(name: u32) -> Option<&'static [u8]> {
     match name {
         GLU_VERSION => Some(b"1.3\0"),
