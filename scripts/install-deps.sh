@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs what softgl's tests need on Debian: a C and C++ compiler, Mesa's OSMesa (the
 # reference renderer the tests compare against, and the library a "drop-in" test links
-# against), GLU, and freeglut + Xvfb for the GLUT reference images. Python 3 (stdlib only)
+# against), GLU, freeglut + Xvfb for the GLUT reference images, and cmake + pkg-config for the
+# test that builds programs against `softgl install`. Python 3 (stdlib only)
 # runs the reference scripts. Already-installed packages are left alone.
 set -euo pipefail
-packages=(gcc g++ make python3 libosmesa6-dev libglu1-mesa-dev freeglut3-dev xvfb xauth)
+packages=(gcc g++ make cmake pkg-config python3 libosmesa6-dev libglu1-mesa-dev freeglut3-dev xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -186,7 +186,7 @@ fn a_glut_program_runs_its_script_and_exits_cleanly() {
         assert_eq!(png_size(f), (80, 60), "{t}");
     }
     assert!(!dir.join("frame-003.png").exists());
-    assert!(t.contains("frame 2 ->"), "progress on stderr: {t}");
+    assert!(t.contains("frame 3/3 ->"), "progress on stderr: {t}");
     let red = |f: &Path| image::open(f).unwrap().to_rgb8().get_pixel(0, 0).0[0];
     assert!(red(&frames[0]) < red(&frames[1]) && red(&frames[1]) < red(&frames[2]));
     assert!(sheet.exists());
@@ -285,7 +285,7 @@ fn libdir_and_flags_describe_the_library() {
         "{flags}"
     );
     let o = softgl(&["--help"]);
-    assert!(o.status.success() && text(&o).contains("softgl run PROGRAM.c"));
+    assert!(o.status.success() && text(&o).contains("Usage: softgl"));
 }
 
 #[test]
@@ -344,4 +344,158 @@ int main(int argc, char **argv) {
     assert_eq!(o.status.code(), Some(4), "{t}");
     assert!(t.contains("without calling glutSwapBuffers"), "{t}");
     assert!(t.contains("wrote no picture"), "{t}");
+}
+
+#[test]
+fn every_subcommand_has_help_and_there_is_a_version() {
+    let dir = workdir("help");
+    for sub in [
+        "run", "sheet", "libdir", "flags", "install", "compare", "grade",
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_softgl"))
+            .args([sub, "--help"])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{sub} --help: {}", text(&o));
+        assert!(text(&o).contains("Usage: softgl"), "{sub}: {}", text(&o));
+    }
+    let o = softgl(&["grade", "merge", "--help"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(
+        std::fs::read_dir(&dir).unwrap().next().is_none(),
+        "--help created something"
+    );
+    let o = softgl(&["--version"]);
+    assert!(o.status.success());
+    assert_eq!(
+        String::from_utf8_lossy(&o.stdout).trim(),
+        format!("softgl {}", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+#[test]
+fn the_extension_chooses_the_format_or_is_refused() {
+    let dir = workdir("formats");
+    let src = write(&dir, "teapot.c", GLUT_PROGRAM);
+    let jpg = dir.join("x.jpg");
+    let o = softgl(&["run", &src, "-o", jpg.to_str().unwrap()]);
+    let t = text(&o);
+    assert_eq!(o.status.code(), Some(2), "{t}");
+    assert!(
+        t.contains(".png") && t.contains(".ppm") && !t.contains("wrote"),
+        "{t}"
+    );
+    assert!(!jpg.exists());
+    // PPM and BMP: the same pixels as the PNG.
+    let png = dir.join("x.png");
+    assert!(softgl(&["run", &src, "-o", png.to_str().unwrap()])
+        .status
+        .success());
+    let want = image::open(&png).unwrap().to_rgb8();
+    for ext in ["ppm", "bmp"] {
+        let out = dir.join(format!("x.{ext}"));
+        let o = softgl(&["run", &src, "-o", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", text(&o));
+        let bytes = std::fs::read(&out).unwrap();
+        if ext == "ppm" {
+            assert!(bytes.starts_with(b"P6"), "a binary PPM");
+        }
+        assert_eq!(image::open(&out).unwrap().to_rgb8(), want, "{ext}");
+    }
+    // Several frames into .gif: one animated GIF, and progress as frame i/N.
+    let gif = dir.join("anim.gif");
+    let o = softgl(&["run", &src, "-o", gif.to_str().unwrap(), "--keys", "rr"]);
+    let t = text(&o);
+    assert!(o.status.success(), "{t}");
+    assert!(t.contains("frame 1/3") && t.contains("frame 3/3"), "{t}");
+    assert!(t.contains("wrote 3 frames as"), "{t}");
+    use image::AnimationDecoder;
+    let decoder = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(
+        std::fs::File::open(&gif).unwrap(),
+    ))
+    .unwrap();
+    let frames = decoder.into_frames().collect_frames().unwrap();
+    assert_eq!(frames.len(), 3);
+    let red = |k: usize| frames[k].buffer().get_pixel(0, 0).0[0];
+    assert!(red(0) < red(1) && red(1) < red(2));
+}
+
+#[test]
+fn mixed_c_and_cpp_sources_use_cc_and_cxx() {
+    let dir = workdir("mixed");
+    let main = write(
+        &dir,
+        "main.c",
+        "#include <GL/glut.h>\nvoid draw(void);\nstatic void display(void) { draw(); glFlush(); }\n\
+         int main(int c, char **v) { glutInit(&c, v); glutInitWindowSize(8, 8); \
+         glutCreateWindow(\"m\"); glutDisplayFunc(display); glutMainLoop(); return 0; }\n",
+    );
+    let draw = write(
+        &dir,
+        "draw.cpp",
+        "#include <GL/gl.h>\n#include <vector>\nextern \"C\" void draw() { std::vector<float> c{0.0f, 1.0f}; \
+         glClearColor(c[0], c[1], c[0], 1.0f); glClear(GL_COLOR_BUFFER_BIT); }\n",
+    );
+    // Wrappers that record each call: CC must see main.c only, CXX draw.cpp and the link.
+    let calls = dir.join("calls.txt");
+    for (name, real) in [("my-cc", "cc"), ("my-cxx", "c++")] {
+        let script = dir.join(name);
+        std::fs::write(
+            &script,
+            format!(
+                "#!/bin/sh\necho \"{name} $*\" >> {}\nexec {real} \"$@\"\n",
+                calls.display()
+            ),
+        )
+        .unwrap();
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&script, std::fs::Permissions::from_mode(0o755)).unwrap();
+    }
+    let out = dir.join("m.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_softgl"))
+        .args(["run", &main, &draw, "-o", out.to_str().unwrap()])
+        .env("CC", dir.join("my-cc"))
+        .env("CXX", dir.join("my-cxx"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(
+        image::open(&out).unwrap().to_rgb8().get_pixel(0, 0).0,
+        [0, 255, 0]
+    );
+    let log = std::fs::read_to_string(&calls).unwrap();
+    let lines: Vec<&str> = log.lines().collect();
+    assert_eq!(lines.len(), 3, "{log}");
+    assert!(
+        lines[0].starts_with("my-cc -c") && lines[0].contains("main.c"),
+        "{log}"
+    );
+    assert!(
+        lines[1].starts_with("my-cxx -c") && lines[1].contains("draw.cpp"),
+        "{log}"
+    );
+    assert!(
+        lines[2].starts_with("my-cxx ") && lines[2].contains("-lGL"),
+        "{log}"
+    );
+}
+
+#[test]
+fn a_missing_gl_function_gets_a_hint() {
+    let dir = workdir("hint");
+    let src = write(
+        &dir,
+        "vbo.c",
+        "#include <GL/gl.h>\nint main(void) { unsigned b; glGenBuffers(1, &b); return 0; }\n",
+    );
+    let o = softgl(&["run", &src, "-o", dir.join("x.png").to_str().unwrap()]);
+    let t = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{t}");
+    assert!(
+        t.contains(
+            "glGenBuffers is part of buffer objects (OpenGL 1.5), which softgl does not implement"
+        ),
+        "{t}"
+    );
 }

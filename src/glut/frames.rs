@@ -11,7 +11,14 @@ pub fn write_frame(g: &mut Glut, id: i32) {
     g.frames += 1;
     g.idle_iterations = 0;
     g.event_awaits_frame = false;
-    let progress = g.settings.progress;
+    // "frame i/N": N is the frames asked for, or one per scripted event after the first.
+    let progress = g.settings.progress.then(|| {
+        let total = g.settings.frames.unwrap_or(1 + g.settings.events.len());
+        match number < total {
+            true => format!("{}/{total}", number + 1),
+            false => format!("{}", number + 1),
+        }
+    });
     let pattern = g.settings.out.clone();
     let Some(window) = g.window_mut(id) else {
         return;
@@ -22,8 +29,11 @@ pub fn write_frame(g: &mut Glut, id: i32) {
     };
     let path = frame_path(&pattern, number);
     match write_png(&mut window.ctx, &path) {
-        Ok(()) if progress => eprintln!("softgl: frame {number} -> {path}"),
-        Ok(()) => {}
+        Ok(()) => {
+            if let Some(counter) = progress {
+                eprintln!("softgl: frame {counter} -> {path}");
+            }
+        }
         Err(e) => eprintln!("softgl: GLUT: cannot write frame {number} to {path}: {e}"),
     }
     window.ctx.explain_frame(number, Some(&path));

@@ -1,84 +1,271 @@
-//! The `softgl` command line: argument parsing and the subcommands.
+//! The `softgl` command line: the subcommands and their options (parsed by clap), each
+//! handed to the module that does the work.
 
 use std::path::PathBuf;
 use std::time::Duration;
 
+use clap::{Args, Parser, Subcommand};
+
+use super::compare::{self, Tolerance};
+use super::grade::{self, GradeOptions};
 use super::run::{self, Options};
-use super::{contact_sheet, home};
+use super::{contact_sheet, home, install};
 use crate::explain::Target;
 use crate::glut::settings::parse_size;
 
-pub const USAGE: &str = "\
-softgl — run OpenGL 1.x / GLUT / OSMesa C and C++ programs headless on softgl
-
-USAGE
-  softgl run PROGRAM.c [MORE.c|.cpp ...] [OPTIONS] [-- PROGRAM ARGUMENTS]
-      Compile the program with cc (c++ if a source is C++) against softgl's headers
-      and library, run it without a window, and write its picture(s).
-        -o, --out FILE        the picture (default: <first source>.png); with several
-                              frames FILE-000.png, FILE-001.png, ... (or give a %03d)
-        --size WxH            window size for GLUT programs (overrides the program's)
-        --frames N            frames to write before the program is ended
-                              (default: 1 + the number of scripted events)
-        --keys SCRIPT         scripted input for GLUT programs, one event per frame:
-                              characters are key presses; <LEFT> <RIGHT> <UP> <DOWN>
-                              <PAGE_UP> <PAGE_DOWN> <HOME> <END> <INSERT> <F1>..<F12>
-                              <SPACE> <ESC> <ENTER> <TAB> <BACKSPACE> <DELETE> <LT>
-                              <TICK> <WAIT:ms> <CLICK:x,y> <DRAG:x0,y0,x1,y1> <MENU:n>,
-                              and <EVENT*N> repeats, e.g. --keys 'aa<LEFT*3>'
-        --contact-sheet FILE  also write all frames side by side into FILE
-        --columns N           frames per row of the contact sheet
-        --cflag ARG           pass ARG to the compiler (repeatable), e.g. --cflag -O2
-        --timeout SECONDS     stop the program after this long (default 300)
-        --explain X,Y         print on stdout why pixel (X, Y) of the last frame has
-                              its colour: the primitive that wrote it, each vertex's
-                              lighting terms (emission, global ambient, and per light
-                              attenuation, spot, ambient, diffuse with n·L, specular
-                              with n·h and the exponent), the interpolation weights
-                              and the 8-bit value in the framebuffer (docs/explain.md).
-                              X, Y are window coordinates, origin at the bottom-left
-                              as in GL
-        --top-left            with --explain: Y counts rows down from the top (as in
-                              an image viewer)
-  softgl run DIR --contact-sheet FILE [--columns N]
-  softgl sheet FILE INPUT... [--columns N]
-      Write one contact sheet of the PNG files given (directories: all their PNGs).
-  softgl libdir [DIR]
-      Print the library directory (libGL.so.1, libOSMesa.so.8, libGLU.so.1,
-      libglut.so.3, all softgl); with DIR, lay it out there.
-  softgl flags
-      Print the compiler and linker flags for building a program yourself.
-
+const AFTER_HELP: &str = "\
 ENVIRONMENT (set by `softgl run`; usable directly with a program built against softgl)
-  SOFTGL_OUT, SOFTGL_FRAMES, SOFTGL_KEYS, SOFTGL_SIZE    as the options above
+  SOFTGL_OUT, SOFTGL_FRAMES, SOFTGL_KEYS, SOFTGL_SIZE    as the options of `softgl run`
   SOFTGL_FRAME_MS   virtual milliseconds per main-loop pass (default 16)
   SOFTGL_PNG        OSMesa programs: write a PNG at every glFinish
   SOFTGL_EXPLAIN    X,Y or X,Y,top-left: explain that pixel at every frame written
   SOFTGL_EXPLAIN_OUT  the file each frame's explanation replaces (default: stdout)
   SOFTGL_HOME       the softgl source tree (headers in $SOFTGL_HOME/include)
+  CC, CXX           the C and C++ compilers `softgl run` uses (default cc, c++)
 
-EXIT STATUS
+EXIT STATUS of `softgl run`
   0 pictures written, 1 compile error, 2 usage or setup error,
-  3 the program crashed, failed or timed out, 4 the program wrote no picture
-";
+  3 the program crashed, failed or timed out, 4 the program wrote no picture";
+
+/// softgl — run OpenGL 1.x / GLUT / OSMesa C and C++ programs headless on softgl
+#[derive(Parser, Debug)]
+#[command(name = "softgl", version, after_help = AFTER_HELP)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Compile a program (.c with $CC, .cpp/.cc/.cxx with $CXX) against softgl, run it
+    /// without a window and write its picture(s). `softgl run DIR --contact-sheet FILE`
+    /// makes a contact sheet of DIR's PNG files instead.
+    Run(RunArgs),
+    /// Write one contact sheet of the pictures given (directories: all their PNGs).
+    Sheet {
+        /// The contact sheet to write (.png, .ppm, .bmp, .gif)
+        out: PathBuf,
+        /// Pictures or directories of PNGs
+        #[arg(required = true)]
+        inputs: Vec<PathBuf>,
+        /// Frames per row
+        #[arg(long, value_name = "N")]
+        columns: Option<usize>,
+        /// Leave out the label (file name) under each frame
+        #[arg(long)]
+        no_labels: bool,
+    },
+    /// Print the library directory (libGL.so.1, libOSMesa.so.8, libGLU.so.1, libglut.so.3,
+    /// … all softgl); with DIR, lay it out there.
+    Libdir {
+        /// Where to lay the library directory out
+        dir: Option<PathBuf>,
+    },
+    /// Print the compiler and linker flags for building a program yourself.
+    Flags,
+    /// Install headers, libraries (every soname), pkg-config files and this command under
+    /// a prefix: DIR/include, DIR/lib, DIR/lib/pkgconfig, DIR/bin/softgl.
+    Install {
+        /// The installation prefix
+        #[arg(long, value_name = "DIR")]
+        prefix: PathBuf,
+    },
+    /// Compare two pictures (PNG, PPM, …): exit 0 when ACTUAL is within the tolerances of
+    /// EXPECTED, 1 when it differs, 2 when a picture cannot be read.
+    Compare(CompareArgs),
+    /// Grade a class: run every submission (a program or a folder of .c/.cpp files) on
+    /// softgl, compare its picture with the expected one, and write report.html, report.csv
+    /// and report.json. `softgl grade merge` joins the reports of shards.
+    #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+    Grade {
+        #[command(subcommand)]
+        merge: Option<GradeCommand>,
+        #[command(flatten)]
+        args: GradeArgs,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum GradeCommand {
+    /// Join the output directories of `softgl grade --shard K/N` runs into one report.
+    Merge {
+        /// The merged output directory
+        #[arg(short, long, value_name = "DIR")]
+        out: PathBuf,
+        /// The shards' output directories
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+    },
+}
+
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// The program's sources (C and C++ may be mixed)
+    #[arg(required = true, value_name = "SOURCE")]
+    sources: Vec<PathBuf>,
+    /// The picture (default: <first source>.png); the extension chooses the format (.png,
+    /// .ppm, .bmp, .gif). Several frames go to FILE-000.png, FILE-001.png, … (or give a
+    /// %03d); with .gif they make one animated GIF.
+    #[arg(short, long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    /// Window size for GLUT programs (overrides the program's), e.g. 640x480
+    #[arg(long, value_name = "WxH", value_parser = size)]
+    size: Option<(i32, i32)>,
+    /// Frames to write before the program is ended (default: 1 + the number of scripted
+    /// events)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    frames: Option<u64>,
+    /// Scripted input for GLUT programs, one event per frame: characters are key presses;
+    /// <LEFT> <RIGHT> <UP> <DOWN> <PAGE_UP> <PAGE_DOWN> <HOME> <END> <INSERT> <F1>..<F12>
+    /// <SPACE> <ESC> <ENTER> <TAB> <BACKSPACE> <DELETE> <LT> <TICK> <WAIT:ms> <CLICK:x,y>
+    /// <DRAG:x0,y0,x1,y1> <MENU:n>, and <EVENT*N> repeats, e.g. --keys 'aa<LEFT*3>'
+    #[arg(long, value_name = "SCRIPT")]
+    keys: Option<String>,
+    /// Also write all frames side by side, labelled, into FILE
+    #[arg(long, value_name = "FILE")]
+    contact_sheet: Option<PathBuf>,
+    /// Frames per row of the contact sheet
+    #[arg(long, value_name = "N")]
+    columns: Option<usize>,
+    /// Milliseconds each frame of an animated GIF is shown
+    #[arg(long, value_name = "MS", default_value_t = 100)]
+    gif_delay: u32,
+    /// Pass ARG to the compiler (repeatable), e.g. --cflag -O2
+    #[arg(long = "cflag", value_name = "ARG", allow_hyphen_values = true)]
+    cflags: Vec<String>,
+    /// Stop the program after this long
+    #[arg(long, value_name = "SECONDS", default_value_t = 300.0)]
+    timeout: f64,
+    /// Print on stdout why pixel (X, Y) of the last frame has its colour: the primitive
+    /// that wrote it, each vertex's lighting terms, the interpolation weights and the 8-bit
+    /// value in the framebuffer (docs/explain.md). Window coordinates, origin bottom-left.
+    #[arg(long, value_name = "X,Y")]
+    explain: Option<String>,
+    /// With --explain: Y counts rows down from the top (as in an image viewer)
+    #[arg(long, requires = "explain")]
+    top_left: bool,
+    /// Arguments for the program
+    #[arg(last = true, value_name = "PROGRAM ARGUMENTS")]
+    program_args: Vec<String>,
+}
+
+#[derive(Args, Debug, Clone)]
+struct ToleranceArgs {
+    /// Largest channel difference (0–255) a pixel may have and still count as equal
+    #[arg(long, value_name = "LEVELS", default_value_t = Tolerance::default().level)]
+    level: u8,
+    /// Largest share of pixels, in percent, that may differ by more than --level
+    #[arg(long, value_name = "PERCENT", default_value_t = Tolerance::default().share_percent)]
+    share: f64,
+}
+
+impl ToleranceArgs {
+    fn tolerance(&self) -> Tolerance {
+        Tolerance {
+            level: self.level,
+            share_percent: self.share,
+        }
+    }
+}
+
+#[derive(Args, Debug)]
+struct CompareArgs {
+    /// The expected picture
+    expected: PathBuf,
+    /// The picture to check
+    actual: PathBuf,
+    #[command(flatten)]
+    tolerance: ToleranceArgs,
+    /// Write a difference image (ACTUAL greyed, pixels beyond --level red, others off by
+    /// more than 1 level yellow)
+    #[arg(long, value_name = "FILE")]
+    diff: Option<PathBuf>,
+    /// Write the figures as JSON to FILE (`-`: stdout)
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct GradeArgs {
+    /// Submissions: programs, folders of .c/.cpp files, or a class folder holding them
+    #[arg(required = true, value_name = "SUBMISSION")]
+    submissions: Vec<PathBuf>,
+    /// The output directory (report.html, report.csv, report.json, one folder per
+    /// submission)
+    #[arg(short, long, value_name = "DIR", required = true)]
+    out: Option<PathBuf>,
+    /// The reference program (repeatable for several sources): its picture on softgl is the
+    /// expected one
+    #[arg(long, value_name = "SOURCE", required_unless_present = "expected")]
+    reference: Vec<PathBuf>,
+    /// The expected picture, given
+    #[arg(long, value_name = "PICTURE", conflicts_with = "reference")]
+    expected: Option<PathBuf>,
+    /// Submissions run at once (default: the number of cores)
+    #[arg(short, long, value_name = "N")]
+    jobs: Option<usize>,
+    /// Time limit per submission (compiling and running)
+    #[arg(long, value_name = "SECONDS", default_value_t = 20.0)]
+    timeout: f64,
+    /// Grade only shard K of N (1 ≤ K ≤ N): every N-th submission of the sorted list
+    #[arg(long, value_name = "K/N", value_parser = grade::Shard::parse)]
+    shard: Option<grade::Shard>,
+    #[command(flatten)]
+    tolerance: ToleranceArgs,
+    /// Window size for every program, e.g. 320x240
+    #[arg(long, value_name = "WxH", value_parser = size)]
+    size: Option<(i32, i32)>,
+    /// Scripted input for every program (see `softgl run --help`); the last frame is graded
+    #[arg(long, value_name = "SCRIPT")]
+    keys: Option<String>,
+    /// Frames each program draws; the last is graded
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    frames: Option<u64>,
+    /// Pass ARG to the compiler (repeatable)
+    #[arg(long = "cflag", value_name = "ARG", allow_hyphen_values = true)]
+    cflags: Vec<String>,
+}
+
+fn size(s: &str) -> Result<(i32, i32), String> {
+    parse_size(s).ok_or_else(|| format!("expected WxH, e.g. 640x480, not '{s}'"))
+}
 
 /// Runs the command; returns the process exit status.
 pub fn main(args: &[String]) -> i32 {
-    let Some(command) = args.get(1) else {
-        eprint!("{USAGE}");
-        return 2;
-    };
-    let rest = &args[2..];
-    let result = match command.as_str() {
-        "run" => cmd_run(rest),
-        "sheet" => cmd_sheet(rest),
-        "libdir" => cmd_libdir(rest),
-        "flags" => cmd_flags(),
-        "help" | "--help" | "-h" => {
-            print!("{USAGE}");
-            Ok(0)
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { 2 } else { 0 };
         }
-        other => Err((2, format!("unknown command '{other}' (see softgl --help)"))),
+    };
+    let result = match cli.command {
+        Command::Run(a) => cmd_run(a),
+        Command::Sheet {
+            out,
+            inputs,
+            columns,
+            no_labels,
+        } => cmd_sheet(&out, &inputs, columns, !no_labels),
+        Command::Libdir { dir } => cmd_libdir(dir),
+        Command::Flags => cmd_flags(),
+        Command::Install { prefix } => install::install(&prefix)
+            .map(|report| {
+                eprint!("{report}");
+                0
+            })
+            .map_err(|e| (2, e)),
+        Command::Compare(a) => cmd_compare(a),
+        Command::Grade {
+            merge: Some(GradeCommand::Merge { out, shards }),
+            ..
+        } => grade::merge::merge(&shards, &out)
+            .map(|summary| {
+                eprintln!("softgl: {summary}");
+                0
+            })
+            .map_err(|e| (2, e)),
+        Command::Grade { merge: None, args } => cmd_grade(args),
     };
     match result {
         Ok(code) => code,
@@ -95,124 +282,48 @@ fn usage(message: impl Into<String>) -> (i32, String) {
     (2, message.into())
 }
 
-/// `--name value` or `--name=value`.
-struct Args<'a> {
-    items: std::slice::Iter<'a, String>,
-}
-
-impl<'a> Args<'a> {
-    fn value(&mut self, flag: &str, inline: Option<&'a str>) -> Result<&'a str, (i32, String)> {
-        match inline {
-            Some(v) => Ok(v),
-            None => self
-                .items
-                .next()
-                .map(String::as_str)
-                .ok_or_else(|| usage(format!("{flag} needs a value"))),
+fn cmd_run(a: RunArgs) -> CmdResult {
+    let explain = match &a.explain {
+        Some(spec) => {
+            let mut target = Target::parse(spec).ok_or_else(|| {
+                usage(format!(
+                    "--explain {spec}: expected X,Y (window coordinates, origin at the \
+                     bottom-left), e.g. --explain 120,80"
+                ))
+            })?;
+            target.top_left |= a.top_left;
+            Some(target)
         }
-    }
-}
-
-fn number<T: std::str::FromStr>(flag: &str, v: &str) -> Result<T, (i32, String)> {
-    v.parse()
-        .map_err(|_| usage(format!("{flag} {v}: expected a number")))
-}
-
-fn cmd_run(rest: &[String]) -> CmdResult {
-    let mut opts = Options::default();
-    let mut args = Args { items: rest.iter() };
-    let mut explain: Option<String> = None;
-    let mut top_left = false;
-    while let Some(arg) = args.items.next() {
-        let (flag, inline) = match arg.split_once('=') {
-            Some((f, v)) if f.starts_with("--") => (f, Some(v)),
-            _ => (arg.as_str(), None),
-        };
-        match flag {
-            "-o" | "--out" => opts.out = Some(PathBuf::from(args.value(flag, inline)?)),
-            "--size" => {
-                let v = args.value(flag, inline)?;
-                opts.size = Some(
-                    parse_size(v)
-                        .ok_or_else(|| usage(format!("--size {v}: expected WxH, e.g. 640x480")))?,
-                );
-            }
-            "--frames" => {
-                let n: usize = number(flag, args.value(flag, inline)?)?;
-                if n == 0 {
-                    return Err(usage("--frames must be at least 1"));
-                }
-                opts.frames = Some(n);
-            }
-            "--keys" => opts.keys = Some(args.value(flag, inline)?.to_string()),
-            "--contact-sheet" => {
-                opts.contact_sheet = Some(PathBuf::from(args.value(flag, inline)?))
-            }
-            "--columns" => opts.columns = Some(number(flag, args.value(flag, inline)?)?),
-            "--cflag" => opts
-                .compiler_args
-                .push(args.value(flag, inline)?.to_string()),
-            "--timeout" => {
-                let s: f64 = number(flag, args.value(flag, inline)?)?;
-                opts.timeout = Some(Duration::from_secs_f64(s.max(0.1)));
-            }
-            "--explain" => explain = Some(args.value(flag, inline)?.to_string()),
-            "--top-left" => top_left = true,
-            "--" => {
-                opts.program_args = args.items.by_ref().cloned().collect();
-            }
-            f if f.starts_with('-') && f.len() > 1 => {
-                return Err(usage(format!("unknown option {f} (see softgl --help)")))
-            }
-            _ => opts.sources.push(PathBuf::from(arg)),
-        }
-    }
-    if let Some(spec) = explain {
-        let mut target = Target::parse(&spec).ok_or_else(|| {
-            usage(format!(
-                "--explain {spec}: expected X,Y (window coordinates, origin at the bottom-left), \
-                 e.g. --explain 120,80"
-            ))
-        })?;
-        target.top_left |= top_left;
-        opts.explain = Some(target);
-    } else if top_left {
-        return Err(usage("--top-left goes with --explain X,Y"));
-    }
-    if opts.sources.len() == 1 && opts.sources[0].is_dir() {
-        let dir = &opts.sources[0];
-        let Some(sheet) = &opts.contact_sheet else {
+        None => None,
+    };
+    if a.sources.len() == 1 && a.sources[0].is_dir() {
+        let dir = &a.sources[0];
+        let Some(sheet) = &a.contact_sheet else {
             return Err(usage(format!(
                 "{} is a directory: to make a contact sheet of its PNGs add --contact-sheet FILE",
                 dir.display()
             )));
         };
-        let frames = contact_sheet::pngs_in(dir).map_err(|e| (2, e))?;
-        contact_sheet::write(&frames, sheet, opts.columns).map_err(|e| (2, e))?;
-        eprintln!(
-            "softgl: contact sheet of {} frame(s): {}",
-            frames.len(),
-            sheet.display()
-        );
-        return Ok(0);
+        return cmd_sheet(sheet, std::slice::from_ref(dir), a.columns, true);
     }
-    if opts.sources.is_empty() {
-        return Err(usage(
-            "softgl run needs a program: softgl run prog.c (see softgl --help)",
-        ));
-    }
+    let opts = Options {
+        sources: a.sources,
+        out: a.out,
+        size: a.size,
+        frames: a.frames.map(|n| n as usize),
+        keys: a.keys,
+        contact_sheet: a.contact_sheet,
+        columns: a.columns,
+        compiler_args: a.cflags,
+        program_args: a.program_args,
+        timeout: Some(Duration::from_secs_f64(a.timeout.max(0.1))),
+        explain,
+        gif_delay_ms: a.gif_delay,
+        ..Options::default()
+    };
     match run::run(&opts) {
-        Ok(frames) => {
-            match frames.as_slice() {
-                [one] => eprintln!("softgl: wrote {}", one.display()),
-                [first, .., last] => eprintln!(
-                    "softgl: wrote {} frames: {} … {}",
-                    frames.len(),
-                    first.display(),
-                    last.display()
-                ),
-                [] => {}
-            }
+        Ok(written) => {
+            eprintln!("softgl: {}", written.summary());
             if let Some(sheet) = &opts.contact_sheet {
                 eprintln!("softgl: contact sheet: {}", sheet.display());
             }
@@ -222,37 +333,22 @@ fn cmd_run(rest: &[String]) -> CmdResult {
     }
 }
 
-fn cmd_sheet(rest: &[String]) -> CmdResult {
-    let mut out = None;
-    let mut inputs = Vec::new();
-    let mut columns = None;
-    let mut args = Args { items: rest.iter() };
-    while let Some(arg) = args.items.next() {
-        let (flag, inline) = match arg.split_once('=') {
-            Some((f, v)) if f.starts_with("--") => (f, Some(v)),
-            _ => (arg.as_str(), None),
-        };
-        match flag {
-            "--columns" => columns = Some(number(flag, args.value(flag, inline)?)?),
-            f if f.starts_with('-') && f.len() > 1 => {
-                return Err(usage(format!("unknown option {f}")))
-            }
-            _ if out.is_none() => out = Some(PathBuf::from(arg)),
-            _ => inputs.push(PathBuf::from(arg)),
-        }
-    }
-    let Some(out) = out else {
-        return Err(usage("softgl sheet OUT.png INPUT... (see softgl --help)"));
-    };
+fn cmd_sheet(
+    out: &std::path::Path,
+    inputs: &[PathBuf],
+    columns: Option<usize>,
+    labels: bool,
+) -> CmdResult {
     let mut frames = Vec::new();
     for input in inputs {
         if input.is_dir() {
-            frames.extend(contact_sheet::pngs_in(&input).map_err(|e| (2, e))?);
+            frames.extend(contact_sheet::pngs_in(input).map_err(|e| (2, e))?);
         } else {
-            frames.push(input);
+            frames.push(input.clone());
         }
     }
-    contact_sheet::write(&frames, &out, columns).map_err(|e| (2, e))?;
+    let layout = contact_sheet::Layout { columns, labels };
+    contact_sheet::write(&frames, out, &layout).map_err(|e| (2, e))?;
     eprintln!(
         "softgl: contact sheet of {} frame(s): {}",
         frames.len(),
@@ -261,13 +357,10 @@ fn cmd_sheet(rest: &[String]) -> CmdResult {
     Ok(0)
 }
 
-fn cmd_libdir(rest: &[String]) -> CmdResult {
-    let dir = match rest {
-        [] => home::library_dir(),
-        [dir] => {
-            home::built_library().and_then(|lib| home::ensure_layout(&lib, &PathBuf::from(dir)))
-        }
-        _ => return Err(usage("softgl libdir [DIR]")),
+fn cmd_libdir(dir: Option<PathBuf>) -> CmdResult {
+    let dir = match dir {
+        None => home::library_dir(),
+        Some(dir) => home::built_library().and_then(|lib| home::ensure_layout(&lib, &dir)),
     }
     .map_err(|e| (2, e))?;
     println!("{}", dir.canonicalize().unwrap_or(dir).display());
@@ -278,5 +371,59 @@ fn cmd_flags() -> CmdResult {
     let include = home::include_dir().map_err(|e| (2, e))?;
     let lib = home::library_dir().map_err(|e| (2, e))?;
     println!("{}", home::build_flags(&include, &lib).join(" "));
+    Ok(0)
+}
+
+fn cmd_compare(a: CompareArgs) -> CmdResult {
+    let unreadable = |e: String| (compare::EXIT_UNREADABLE, e);
+    let expected = compare::load(&a.expected).map_err(unreadable)?;
+    let actual = compare::load(&a.actual).map_err(unreadable)?;
+    let tolerance = a.tolerance.tolerance();
+    let c = compare::compare(&expected, &actual, tolerance);
+    if let Some(path) = &a.diff {
+        compare::diff_image(&expected, &actual, tolerance)
+            .save(path)
+            .map_err(|e| (2, format!("cannot write {}: {e}", path.display())))?;
+    }
+    if let Some(path) = &a.json {
+        let text = serde_json::to_string_pretty(&c).unwrap_or_default();
+        if path.as_os_str() == "-" {
+            println!("{text}");
+        } else {
+            std::fs::write(path, text + "\n")
+                .map_err(|e| (2, format!("cannot write {}: {e}", path.display())))?;
+        }
+    }
+    if a.json.as_deref().is_none_or(|p| p.as_os_str() != "-") {
+        println!("{}", c.summary());
+    }
+    Ok(if c.within_tolerance {
+        0
+    } else {
+        compare::EXIT_DIFFERS
+    })
+}
+
+fn cmd_grade(a: GradeArgs) -> CmdResult {
+    let jobs = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    let opts = GradeOptions {
+        submissions: a.submissions,
+        out: a.out.unwrap_or_default(),
+        reference: a.reference,
+        expected: a.expected,
+        jobs,
+        timeout: Duration::from_secs_f64(a.timeout.max(0.1)),
+        shard: a.shard,
+        tolerance: a.tolerance.tolerance(),
+        size: a.size,
+        keys: a.keys,
+        frames: a.frames.map(|n| n as usize),
+        compiler_args: a.cflags,
+    };
+    let summary = grade::grade(&opts).map_err(|e| (2, e))?;
+    eprintln!("softgl: {summary}");
     Ok(0)
 }

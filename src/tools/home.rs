@@ -1,5 +1,7 @@
 //! Where the `softgl` command finds softgl's headers and its built library.
 //!
+//! * An installed command (`softgl install --prefix DIR` put it in `DIR/bin`) uses
+//!   `DIR/include` and `DIR/lib`, found relative to itself, unless `SOFTGL_HOME` is set.
 //! * Headers: `$SOFTGL_HOME/include` if `SOFTGL_HOME` is set, else the `include/` of the
 //!   source tree the command was built from (its path is baked in at compile time).
 //! * Library: the `libsoftgl.so` next to the running executable (a cargo target
@@ -13,6 +15,25 @@ use super::libdir::{built_library_near, lay_out, LIBRARY_NAMES};
 
 pub const HOME_VAR: &str = "SOFTGL_HOME";
 
+/// The prefix this command is installed under: `PREFIX/bin/softgl` with
+/// `PREFIX/include/GL/gl.h` and `PREFIX/lib/libsoftgl.so` beside it (None for a command
+/// in a cargo target directory, or when `SOFTGL_HOME` says where to look).
+pub fn installed_prefix() -> Option<PathBuf> {
+    if std::env::var_os(HOME_VAR).is_some_and(|h| !h.is_empty()) {
+        return None;
+    }
+    let exe = std::env::current_exe().ok()?.canonicalize().ok()?;
+    let bin = exe.parent()?;
+    let prefix = bin.parent()?;
+    let installed = bin.file_name()? == "bin"
+        && prefix.join("include/GL/gl.h").is_file()
+        && prefix
+            .join("lib")
+            .join(super::install::LIBRARY_FILE)
+            .is_file();
+    installed.then(|| prefix.to_path_buf())
+}
+
 /// The softgl source tree: `SOFTGL_HOME`, or where this command was built from.
 pub fn home() -> PathBuf {
     match std::env::var_os(HOME_VAR) {
@@ -23,7 +44,10 @@ pub fn home() -> PathBuf {
 
 /// The directory holding `GL/gl.h`, `GL/glut.h`, ….
 pub fn include_dir() -> Result<PathBuf, String> {
-    let dir = home().join("include");
+    let dir = match installed_prefix() {
+        Some(prefix) => prefix.join("include"),
+        None => home().join("include"),
+    };
     if dir.join("GL").join("gl.h").exists() {
         Ok(dir)
     } else {
@@ -36,6 +60,9 @@ pub fn include_dir() -> Result<PathBuf, String> {
 
 /// The built `libsoftgl.so`.
 pub fn built_library() -> Result<PathBuf, String> {
+    if let Some(prefix) = installed_prefix() {
+        return Ok(prefix.join("lib").join(super::install::LIBRARY_FILE));
+    }
     let exe = std::env::current_exe().map_err(|e| format!("cannot find this executable: {e}"))?;
     if let Some(found) = built_library_near(&exe) {
         return Ok(found);
@@ -133,6 +160,10 @@ pub fn ensure_layout(library: &Path, dir: &Path) -> Result<PathBuf, String> {
 
 /// The default library directory, `softgl-lib/` beside the built library, laid out.
 pub fn library_dir() -> Result<PathBuf, String> {
+    if let Some(prefix) = installed_prefix() {
+        // The install laid every name out in PREFIX/lib.
+        return Ok(prefix.join("lib"));
+    }
     let library = built_library()?;
     let parent = library.parent().unwrap_or(Path::new("."));
     ensure_layout(&library, &parent.join("softgl-lib"))

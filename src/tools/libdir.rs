@@ -16,6 +16,9 @@ pub const LIBRARY_NAMES: &[&str] = &[
     // freeglut 3.4's soname (Debian 12): what a program linked with the system's -lglut asks for.
     "libglut.so.3.12",
     "libglut.so",
+    // GLVND's name for the GL entry points: what CMake's find_package(OpenGL) links first.
+    "libOpenGL.so.0",
+    "libOpenGL.so",
 ];
 
 /// Creates `dir` (if needed) and, inside it, a symbolic link per name in [`LIBRARY_NAMES`]

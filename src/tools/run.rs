@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
-use super::home;
+use super::{build, contact_sheet, picture_format};
 use crate::explain::{Target, EXPLAIN_OUT_VAR, EXPLAIN_VAR};
 use crate::glut::script;
 use crate::glut::settings::{self as vars, several_frames};
@@ -28,6 +28,40 @@ pub struct Options {
     pub timeout: Option<Duration>,
     /// `--explain X,Y`: explain that pixel of the last frame (printed on stdout).
     pub explain: Option<Target>,
+    /// How long each frame of an animated GIF is shown (0: the default, 100 ms).
+    pub gif_delay_ms: u32,
+    /// Where the compiler's and the program's output go (appended); None: this process's
+    /// stdout and stderr (and the program reads this process's stdin).
+    pub log: Option<PathBuf>,
+    /// The program's working directory (default: this process's).
+    pub workdir: Option<PathBuf>,
+}
+
+/// What a successful run wrote.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Written {
+    /// The files, in frame order (one animated GIF holds every frame).
+    pub files: Vec<PathBuf>,
+    pub frames: usize,
+}
+
+impl Written {
+    /// "wrote FILE", "wrote N frames: FIRST … LAST", "wrote N frames as FILE".
+    pub fn summary(&self) -> String {
+        match self.files.as_slice() {
+            [one] if self.frames > 1 => {
+                format!("wrote {} frames as {}", self.frames, one.display())
+            }
+            [one] => format!("wrote {}", one.display()),
+            [first, .., last] => format!(
+                "wrote {} frames: {} … {}",
+                self.files.len(),
+                first.display(),
+                last.display()
+            ),
+            [] => "wrote nothing".into(),
+        }
+    }
 }
 
 pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(300);
@@ -41,6 +75,8 @@ pub enum Failure {
     Compile {
         compiler: String,
         status: ExitStatus,
+        /// One line per GL/GLU/GLUT/GLX function softgl lacks that the messages name.
+        hints: Vec<String>,
     },
     /// The program was killed by a signal (status 3).
     Crashed { signal: i32, frames: Vec<PathBuf> },
@@ -74,12 +110,20 @@ impl std::fmt::Display for Failure {
         };
         match self {
             Failure::Setup(m) => write!(f, "{m}"),
-            Failure::Compile { compiler, status } => {
+            Failure::Compile {
+                compiler,
+                status,
+                hints,
+            } => {
                 write!(
                     f,
                     "compiling failed ({compiler} exited with {})",
                     describe_status(*status)
-                )
+                )?;
+                for hint in hints {
+                    write!(f, "\nsoftgl: {hint}")?;
+                }
+                Ok(())
             }
             Failure::Crashed { signal, frames } => write!(
                 f,
@@ -134,20 +178,6 @@ pub fn signal_name(signal: i32) -> &'static str {
         libc::SIGINT => "SIGINT",
         libc::SIGPIPE => "SIGPIPE",
         _ => "a signal",
-    }
-}
-
-/// The compiler for the sources: c++ if any is C++, else cc.
-pub fn compiler_for(sources: &[PathBuf]) -> &'static str {
-    let cpp = sources.iter().any(|s| {
-        s.extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| matches!(e, "cpp" | "cc" | "cxx" | "C" | "c++"))
-    });
-    if cpp {
-        "c++"
-    } else {
-        "cc"
     }
 }
 
@@ -218,8 +248,29 @@ fn absolute(p: &Path) -> PathBuf {
     }
 }
 
-/// Builds and runs the program; the frames it wrote on success.
-pub fn run(opts: &Options) -> Result<Vec<PathBuf>, Failure> {
+/// The default picture: `<first source's name>.png`.
+pub fn default_out(first: &Path) -> PathBuf {
+    PathBuf::from(format!(
+        "{}.png",
+        first.file_stem().unwrap_or_default().to_string_lossy()
+    ))
+}
+
+/// Where the compiler's and the program's messages go.
+fn open_log(log: &Option<PathBuf>) -> Result<Option<std::fs::File>, Failure> {
+    let Some(path) = log else {
+        return Ok(None);
+    };
+    std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map(Some)
+        .map_err(|e| Failure::Setup(format!("cannot open the log {}: {e}", path.display())))
+}
+
+/// Builds and runs the program; the pictures it wrote on success.
+pub fn run(opts: &Options) -> Result<Written, Failure> {
     let first = opts
         .sources
         .first()
@@ -234,38 +285,36 @@ pub fn run(opts: &Options) -> Result<Vec<PathBuf>, Failure> {
         None => Vec::new(),
     };
     let several = several_frames(opts.frames, &events);
-    let include = home::include_dir().map_err(Failure::Setup)?;
-    let lib = home::library_dir().map_err(Failure::Setup)?;
-
-    let scratch = Scratch::new().map_err(Failure::Setup)?;
-    let exe = scratch.0.join(first.file_stem().unwrap_or_default());
-    let compiler = compiler_for(&opts.sources);
-    let status = Command::new(compiler)
-        .args(&opts.sources)
-        .arg("-o")
-        .arg(&exe)
-        .args(home::build_flags(&include, &lib))
-        .args(&opts.compiler_args)
-        .status()
-        .map_err(|e| {
-            Failure::Setup(format!(
-                "cannot run the compiler {compiler}: {e} (apt-get install gcc g++)"
-            ))
-        })?;
-    if !status.success() {
-        return Err(Failure::Compile {
-            compiler: compiler.into(),
-            status,
-        });
+    let out = absolute(&opts.out.clone().unwrap_or_else(|| default_out(first)));
+    // Refuse a format softgl cannot write before anything is built.
+    let format = picture_format::format_of(&out).map_err(Failure::Setup)?;
+    for path in [&opts.contact_sheet].into_iter().flatten() {
+        picture_format::format_of(path).map_err(Failure::Setup)?;
     }
 
-    let out = opts.out.clone().unwrap_or_else(|| {
-        PathBuf::from(format!(
-            "{}.png",
-            first.file_stem().unwrap_or_default().to_string_lossy()
-        ))
-    });
-    let out = absolute(&out);
+    let scratch = Scratch::new().map_err(Failure::Setup)?;
+    let mut log = open_log(&opts.log)?;
+    let exe = scratch.0.join(first.file_stem().unwrap_or_default());
+    let mut stderr = std::io::stderr();
+    let sink: &mut dyn std::io::Write = match log.as_mut() {
+        Some(f) => f,
+        None => &mut stderr,
+    };
+    build::build(&opts.sources, &opts.compiler_args, &scratch.0, &exe, sink).map_err(
+        |e| match e {
+            build::BuildError::NoCompiler(m) => Failure::Setup(m),
+            build::BuildError::Failed {
+                compiler,
+                status,
+                hints,
+            } => Failure::Compile {
+                compiler,
+                status,
+                hints,
+            },
+        },
+    )?;
+
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| {
             Failure::Setup(format!(
@@ -274,15 +323,48 @@ pub fn run(opts: &Options) -> Result<Vec<PathBuf>, Failure> {
             ))
         })?;
     }
+    // The program writes PNG frames: where asked, or into the scratch directory when they
+    // are to be converted (another format, or one animated GIF).
     let pattern = frame_pattern(&out, several);
+    let animated =
+        format == image::ImageFormat::Gif && several && !out.to_string_lossy().contains('%');
+    let png_pattern = if format == image::ImageFormat::Png {
+        pattern.clone()
+    } else {
+        scratch
+            .0
+            .join("frame-%03d.png")
+            .to_string_lossy()
+            .into_owned()
+    };
+    let final_pattern = if animated {
+        out.to_string_lossy().into_owned()
+    } else {
+        frame_pattern(&out, several)
+    };
     for stale in existing_frames(&pattern) {
         let _ = std::fs::remove_file(stale);
     }
     let mut cmd = Command::new(&exe);
     cmd.args(&opts.program_args)
-        .env(vars::OUT_VAR, &pattern)
-        .env(vars::PNG_VAR, &pattern)
-        .stdin(Stdio::inherit());
+        .env(vars::OUT_VAR, &png_pattern)
+        .env(vars::PNG_VAR, &png_pattern);
+    if let Some(dir) = &opts.workdir {
+        cmd.current_dir(dir);
+    }
+    match &log {
+        Some(f) => {
+            let clone = |f: &std::fs::File| f.try_clone().map(Stdio::from);
+            let (o, e) = (clone(f), clone(f));
+            if let (Ok(o), Ok(e)) = (o, e) {
+                cmd.stdout(o).stderr(e);
+            }
+            cmd.stdin(Stdio::null());
+        }
+        None => {
+            cmd.stdin(Stdio::inherit());
+        }
+    }
     let explanation = scratch.0.join("explain.txt");
     for (var, value) in [
         (EXPLAIN_VAR, opts.explain.map(|t| t.spec())),
@@ -314,36 +396,73 @@ pub fn run(opts: &Options) -> Result<Vec<PathBuf>, Failure> {
             Err(_) => eprintln!("softgl: --explain: no frame was written, nothing to explain"),
         }
     }
-    let frames = existing_frames(&pattern);
+    let pngs = existing_frames(&png_pattern);
     use std::os::unix::process::ExitStatusExt;
     match status {
         None => {
             return Err(Failure::TimedOut {
                 after: timeout,
-                frames,
+                frames: pngs,
             })
         }
         Some(s) if s.signal().is_some() => {
             return Err(Failure::Crashed {
                 signal: s.signal().unwrap_or(0),
-                frames,
+                frames: pngs,
             })
         }
         Some(s) if !s.success() => {
             return Err(Failure::Exited {
                 code: s.code().unwrap_or(-1),
-                frames,
+                frames: pngs,
             })
         }
         Some(_) => {}
     }
-    if frames.is_empty() {
+    if pngs.is_empty() {
         return Err(Failure::NoFrame { out: pattern });
     }
-    if let Some(sheet) = &opts.contact_sheet {
-        super::contact_sheet::write(&frames, sheet, opts.columns).map_err(Failure::Setup)?;
+    for png in &pngs {
+        picture_format::check_written(png).map_err(Failure::Setup)?;
     }
-    Ok(frames)
+    let files = if animated {
+        picture_format::write_animated_gif(
+            &pngs,
+            &out,
+            match opts.gif_delay_ms {
+                0 => 100,
+                ms => ms,
+            },
+        )
+        .map_err(Failure::Setup)?;
+        vec![out.clone()]
+    } else if format == image::ImageFormat::Png {
+        pngs.clone()
+    } else {
+        let mut files = Vec::with_capacity(pngs.len());
+        for (i, png) in pngs.iter().enumerate() {
+            let file = PathBuf::from(frame_path(&final_pattern, i));
+            picture_format::convert(png, &file).map_err(Failure::Setup)?;
+            files.push(file);
+        }
+        files
+    };
+    for f in &files {
+        picture_format::check_written(f).map_err(Failure::Setup)?;
+    }
+    if let Some(sheet) = &opts.contact_sheet {
+        let layout = contact_sheet::Layout {
+            columns: opts.columns,
+            labels: true,
+        };
+        // Labelled with the frame numbers (those of the file names), drawn from the PNGs.
+        let labels: Vec<String> = (0..pngs.len()).map(|i| format!("frame {i}")).collect();
+        contact_sheet::write_labelled(&pngs, &labels, sheet, &layout).map_err(Failure::Setup)?;
+    }
+    Ok(Written {
+        files,
+        frames: pngs.len(),
+    })
 }
 
 /// Runs `cmd` to the end, or kills it after `timeout` (None then).
