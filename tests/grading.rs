@@ -208,7 +208,7 @@ fn grade_a_class_and_merge_shards() {
     assert_eq!(status("grace"), Status::Pass);
     assert_eq!(report.class_size, 7);
     let bob = report.results.iter().find(|r| r.id == "bob").unwrap();
-    assert!(bob.comparison.as_ref().unwrap().max_error > 50);
+    assert!(bob.comparison.as_ref().unwrap().percent_over_level > 10.0);
     assert!(out.join(bob.diff.as_ref().unwrap()).is_file());
     let carol = report.results.iter().find(|r| r.id == "carol").unwrap();
     assert!(carol.log_tail.contains("error"), "{}", carol.log_tail);

@@ -160,7 +160,11 @@ fn an_install_builds_runs_and_moves() {
 
     // The install copied elsewhere, the original removed: `softgl run` from the copy finds
     // its headers and libraries beside itself, nothing of the source tree.
-    let moved = dir("moved").join("opt");
+    // Outside the source tree (the test's own scratch lies inside it).
+    let away = std::env::temp_dir().join(format!("softgl-install-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&away);
+    std::fs::create_dir_all(&away).unwrap();
+    let moved = away.join("opt");
     must(
         Command::new("cp").arg("-a").arg(&prefix).arg(&moved),
         "cp -a",
@@ -179,7 +183,8 @@ fn an_install_builds_runs_and_moves() {
             && !flags.contains(env!("CARGO_MANIFEST_DIR")),
         "{flags}"
     );
-    let work = dir("run");
+    let work = away.join("run");
+    std::fs::create_dir_all(&work).unwrap();
     let src = program(&work);
     let out = work.join("run.png");
     must(
@@ -196,4 +201,5 @@ fn an_install_builds_runs_and_moves() {
         std::fs::read(&out).unwrap() == by_pkg_config,
         "softgl run from the install draws what the installed library drew"
     );
+    std::fs::remove_dir_all(&away).unwrap();
 }

@@ -9,7 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use super::compare::{self, Tolerance};
 use super::grade::{self, GradeOptions};
 use super::run::{self, Options};
-use super::{contact_sheet, home, install};
+use super::{contact_sheet, home, install, picture_format};
 use crate::explain::Target;
 use crate::glut::settings::parse_size;
 
@@ -381,9 +381,8 @@ fn cmd_compare(a: CompareArgs) -> CmdResult {
     let tolerance = a.tolerance.tolerance();
     let c = compare::compare(&expected, &actual, tolerance);
     if let Some(path) = &a.diff {
-        compare::diff_image(&expected, &actual, tolerance)
-            .save(path)
-            .map_err(|e| (2, format!("cannot write {}: {e}", path.display())))?;
+        picture_format::save(&compare::diff_image(&expected, &actual, tolerance), path)
+            .map_err(|e| (2, e))?;
     }
     if let Some(path) = &a.json {
         let text = serde_json::to_string_pretty(&c).unwrap_or_default();

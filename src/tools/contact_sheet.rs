@@ -106,9 +106,7 @@ pub fn write_labelled(
             draw_text(&mut sheet, label, cell_x as i64, baseline, cell_w as i64);
         }
     }
-    sheet
-        .save(out)
-        .map_err(|e| format!("cannot write {}: {e}", out.display()))
+    super::picture_format::save(&sheet, out)
 }
 
 /// Draws `text` left-aligned from `x` on `baseline` (image rows, top down), cut at `width`

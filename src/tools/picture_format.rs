@@ -4,14 +4,18 @@
 
 use std::path::{Path, PathBuf};
 
+use std::io::Write;
+
 use image::codecs::gif::{GifEncoder, Repeat};
-use image::{Delay, Frame, ImageFormat};
+use image::codecs::pnm::{PnmEncoder, PnmSubtype, SampleEncoding};
+use image::{Delay, DynamicImage, ExtendedColorType, Frame, ImageEncoder, ImageFormat, RgbImage};
 
 /// The extensions softgl can write, for messages.
 pub fn writable_extensions() -> Vec<&'static str> {
     ImageFormat::all()
         .filter(|f| f.writing_enabled())
         .flat_map(|f| f.extensions_str().iter().copied())
+        .filter(|e| *e != "pbm") // one bit per pixel: not for rendered pictures
         .collect()
 }
 
@@ -28,18 +32,57 @@ pub fn format_of(path: &Path) -> Result<ImageFormat, String> {
                 .join(", ")
         )
     };
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
     match ImageFormat::from_path(path) {
-        Ok(f) if f.writing_enabled() => Ok(f),
+        Ok(f) if f.writing_enabled() && ext.as_deref() != Some("pbm") => Ok(f),
         _ => Err(wanted()),
     }
+}
+
+/// Writes `img` in the format `path`'s extension names. The PNM family is written as its
+/// extension says, in binary (the `image` crate's own choice for all of them is PAM, P7).
+pub fn save(img: &RgbImage, path: &Path) -> Result<(), String> {
+    let fail = |e: image::ImageError| format!("cannot write {}: {e}", path.display());
+    let format = format_of(path)?;
+    if format != ImageFormat::Pnm {
+        return img.save(path).map_err(fail);
+    }
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    let (subtype, data) = match ext.as_str() {
+        "pgm" => (
+            PnmSubtype::Graymap(SampleEncoding::Binary),
+            DynamicImage::ImageRgb8(img.clone()).to_luma8().into_raw(),
+        ),
+        "pam" => (PnmSubtype::ArbitraryMap, img.as_raw().clone()),
+        _ => (
+            PnmSubtype::Pixmap(SampleEncoding::Binary),
+            img.as_raw().clone(),
+        ),
+    };
+    let colour = match subtype {
+        PnmSubtype::Graymap(_) => ExtendedColorType::L8,
+        _ => ExtendedColorType::Rgb8,
+    };
+    let file = std::fs::File::create(path)
+        .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
+    let mut w = std::io::BufWriter::new(file);
+    PnmEncoder::new(&mut w)
+        .with_subtype(subtype)
+        .write_image(&data, img.width(), img.height(), colour)
+        .map_err(fail)?;
+    w.flush()
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// Writes `frame` (a picture file) as `out` in `out`'s format.
 pub fn convert(frame: &Path, out: &Path) -> Result<(), String> {
     let img = image::open(frame).map_err(|e| format!("cannot read {}: {e}", frame.display()))?;
-    img.to_rgb8()
-        .save(out)
-        .map_err(|e| format!("cannot write {}: {e}", out.display()))
+    save(&img.to_rgb8(), out)
 }
 
 /// Writes one animated GIF of `frames` (each shown `delay_ms`, looping forever).
@@ -80,5 +123,6 @@ mod tests {
         let e = format_of(Path::new("a.jpg")).unwrap_err();
         assert!(e.contains(".png") && e.contains(".ppm"), "{e}");
         assert!(format_of(Path::new("noextension")).is_err());
+        assert!(format_of(Path::new("a.pbm")).is_err());
     }
 }
