@@ -2,32 +2,15 @@
 //! compile, crashes, fails or draws nothing — and that the working paths (GLUT, OSMesa,
 //! contact sheets, libdir, flags) do what `softgl --help` says.
 
+#[path = "common/command.rs"]
+mod command;
+use command::{softgl, text};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn softgl(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_softgl"))
-        .args(args)
-        .output()
-        .expect("running the softgl command")
-}
-
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
-}
-
-/// A fresh directory for one test.
 fn workdir(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    command::workdir("cli", name)
 }
 
 fn write(dir: &Path, file: &str, source: &str) -> String {

@@ -3,33 +3,16 @@
 //! crashes, one that loops past the time limit, a mixed C/C++ folder and a loose file;
 //! then the same class in two shards merged, which must equal the unsharded report.
 
+#[path = "common/command.rs"]
+mod command;
+use command::{softgl, text};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use softgl::tools::grade::{Report, Status};
 
-fn softgl(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_softgl"))
-        .args(args)
-        .output()
-        .expect("running the softgl command")
-}
-
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
-}
-
 fn workdir(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("grading")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    command::workdir("grading", name)
 }
 
 fn s(p: &Path) -> &str {

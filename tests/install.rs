@@ -4,24 +4,15 @@
 //! library from DIR, and `DIR/bin/softgl run` works from a copy of the install with the
 //! original install removed.
 
+#[path = "common/command.rs"]
+mod command;
+use command::text;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn dir(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("install")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
+    command::workdir("install", name)
 }
 
 /// Runs a command that must succeed; a missing tool fails the test saying how to get it.
