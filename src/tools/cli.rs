@@ -204,7 +204,7 @@ struct GradeArgs {
     /// Submissions run at once (default: the number of cores)
     #[arg(short, long, value_name = "N")]
     jobs: Option<usize>,
-    /// Time limit per submission (compiling and running)
+    /// Time limit for running each submission (its program is killed after it)
     #[arg(long, value_name = "SECONDS", default_value_t = 20.0)]
     timeout: f64,
     /// Grade only shard K of N (1 ≤ K ≤ N): every N-th submission of the sorted list
