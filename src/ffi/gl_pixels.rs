@@ -10,8 +10,8 @@ use super::types::*;
 use crate::accum::AccumOp;
 use crate::commands::misc::{sized_bitmap_layout, unpack_bits};
 use crate::commands::pixels::{CopyKind, DrawFormat, DrawImage, Groups};
-use crate::error::{try_vec, GlResult};
-use crate::state::pixel_transfer::{PixelMap, TransferParam};
+use crate::error::{try_vec, GlError, GlResult};
+use crate::state::pixel_transfer::{PixelMap, TransferParam, MAX_PIXEL_MAP_TABLE};
 use crate::texture::pixels::{read_depth, read_group, read_index, ImageLayout};
 
 /// Unpacks glDrawPixels' image: None for NULL (nothing is drawn).
@@ -176,6 +176,13 @@ unsafe fn pixel_map<T: Copy>(
     gl_record_with("glPixelMap", Inside::Forbidden, |_| {
         let args = m.and_then(|m| {
             let n = mapsize.max(0) as usize;
+            // Refused before the array is read: a size over the table's limit must not make
+            // softgl read that many entries (found by the fuzzer: 116 M entries).
+            if n > MAX_PIXEL_MAP_TABLE {
+                return Err(GlError::invalid_value(format!(
+                    "glPixelMap: size {n} is over GL_MAX_PIXEL_MAP_TABLE ({MAX_PIXEL_MAP_TABLE})"
+                )));
+            }
             // SAFETY: the application's array holds `mapsize` entries.
             let v = unsafe { c_slice(values, n) }.map_err(|e| e.gl("glPixelMap's values"))?;
             let index = m.holds_indices();
@@ -184,9 +191,9 @@ unsafe fn pixel_map<T: Copy>(
                 v.iter().map(|&x| convert(x, index)).collect::<Vec<f32>>(),
             ))
         });
-        let size_ok = (mapsize >= 0).then_some(()).ok_or_else(|| {
-            crate::error::GlError::invalid_value(format!("glPixelMap: negative size {mapsize}"))
-        });
+        let size_ok = (mapsize >= 0)
+            .then_some(())
+            .ok_or_else(|| GlError::invalid_value(format!("glPixelMap: negative size {mapsize}")));
         move |ctx| {
             size_ok.clone()?;
             let (m, v) = args.clone()?;

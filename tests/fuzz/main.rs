@@ -1,0 +1,329 @@
+//! A seeded, deterministic random call-sequence fuzzer over softgl's C API (GL, GLU, GLUT,
+//! OSMesa), issue 17. Each batch of sequences runs in a child process (so a crash or hang is
+//! counted, not fatal), twice: with SOFTGL_THREADS=1 and with the default thread count, and
+//! the two must produce the same hash for every sequence (pictures, results, return values).
+//! Every buffer handed to softgl has guard bytes; a write outside one is a failure. A failing
+//! sequence is minimized (delta debugging over its calls) and written out as a C reproducer
+//! under target/fuzz/.
+//!
+//! `cargo test --release --test fuzz` runs the short campaign CI runs. A long one:
+//! `FUZZ_SEQUENCES=100000 FUZZ_SEED=7 cargo test --release --test fuzz` (see docs/fuzzing.md).
+
+mod calls;
+mod memory;
+mod repro;
+mod rng;
+mod runtime;
+mod vocabulary;
+
+use std::collections::HashSet;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn env_u64(name: &str, default: u64) -> u64 {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// The child: runs sequences `first..first + count` and prints one line per sequence.
+fn child() {
+    let seed = env_u64("FUZZ_SEED", 1);
+    let first = env_u64("FUZZ_FIRST", 0);
+    let count = env_u64("FUZZ_COUNT", 1);
+    let len = env_u64("FUZZ_CALLS", 1000) as usize;
+    let skip: HashSet<usize> = std::env::var("FUZZ_SKIP")
+        .unwrap_or_default()
+        .split(',')
+        .filter_map(|s| s.parse().ok())
+        .collect();
+    runtime::glut_init_once();
+    let mut out = std::io::stdout().lock();
+    for index in first..first + count {
+        let seq = runtime::generate(seed, index, len);
+        let outcome = runtime::execute(&seq, &skip);
+        if let Some((call, name)) = outcome.guard_hit {
+            let _ = writeln!(out, "guard {index} {call} {name}");
+            let _ = out.flush();
+            std::process::exit(3);
+        }
+        let _ = writeln!(out, "seq {index} {:016x}", outcome.hash);
+        let _ = out.flush();
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Verdict {
+    /// Every sequence ran; its (index, hash) lines.
+    Ran(Vec<(u64, String)>),
+    Crashed(String),
+    Hung,
+    Guard(String),
+}
+
+struct Job {
+    seed: u64,
+    len: u64,
+    threads_one: bool,
+}
+
+fn scratch_dir() -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz");
+    std::fs::create_dir_all(&dir).expect("target/fuzz");
+    dir
+}
+
+/// Runs sequences `first..first+count` in a child; `timeout` bounds it.
+fn run_child(
+    job: &Job,
+    first: u64,
+    count: u64,
+    skip: &str,
+    timeout: Duration,
+) -> (Verdict, Vec<(u64, String)>) {
+    let dir = scratch_dir();
+    let out_path = dir.join(format!(
+        "child-{}-{}.out",
+        std::process::id(),
+        job.threads_one
+    ));
+    let out = std::fs::File::create(&out_path).expect("child output file");
+    let mut cmd = Command::new(std::env::current_exe().expect("the test binary"));
+    cmd.env("FUZZ_ROLE", "child")
+        .env("FUZZ_SEED", job.seed.to_string())
+        .env("FUZZ_FIRST", first.to_string())
+        .env("FUZZ_COUNT", count.to_string())
+        .env("FUZZ_CALLS", job.len.to_string())
+        .env("FUZZ_SKIP", skip)
+        .env_remove("SOFTGL_DEBUG")
+        .stdout(Stdio::from(out))
+        .stderr(Stdio::null());
+    if job.threads_one {
+        cmd.env("SOFTGL_THREADS", "1");
+    } else {
+        cmd.env_remove("SOFTGL_THREADS");
+    }
+    let mut child = cmd.spawn().expect("spawn the fuzz child");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("wait for the child") {
+            break Some(s);
+        }
+        if start.elapsed() > timeout {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    };
+    let text = std::fs::read_to_string(&out_path).unwrap_or_default();
+    let mut lines = Vec::new();
+    let mut guard = None;
+    for l in text.lines() {
+        let w: Vec<&str> = l.split_whitespace().collect();
+        match w.as_slice() {
+            ["seq", i, h] => lines.push((i.parse().unwrap_or(0), h.to_string())),
+            ["guard", ..] => guard = Some(l.to_string()),
+            _ => {}
+        }
+    }
+    let verdict = match status {
+        None => Verdict::Hung,
+        Some(_) if guard.is_some() => Verdict::Guard(guard.unwrap()),
+        Some(s) if s.success() => Verdict::Ran(lines.clone()),
+        Some(s) => Verdict::Crashed(format!("{s}")),
+    };
+    (verdict, lines)
+}
+
+/// How one sequence fails (None: it doesn't), judged by running it alone in both modes.
+fn failure_of(seed: u64, len: u64, index: u64, skip: &str) -> Option<String> {
+    let timeout = Duration::from_secs(20);
+    let one = run_child(
+        &Job {
+            seed,
+            len,
+            threads_one: true,
+        },
+        index,
+        1,
+        skip,
+        timeout,
+    )
+    .0;
+    let many = run_child(
+        &Job {
+            seed,
+            len,
+            threads_one: false,
+        },
+        index,
+        1,
+        skip,
+        timeout,
+    )
+    .0;
+    match (&one, &many) {
+        (Verdict::Ran(a), Verdict::Ran(b)) if a == b => None,
+        (Verdict::Ran(_), Verdict::Ran(_)) => {
+            Some("pictures differ between 1 and the default thread count".into())
+        }
+        (Verdict::Ran(_), v) | (v, _) => Some(format!("{v:?}")),
+    }
+}
+
+/// Delta debugging over the calls of a failing sequence: the smallest set of calls found
+/// (within a budget of child runs) that still fails the same way.
+fn minimize(seed: u64, len: u64, index: u64, kind: &str) -> Vec<usize> {
+    let same = |keep: &[usize]| {
+        let keep: HashSet<usize> = keep.iter().copied().collect();
+        let skip: Vec<String> = (0..len as usize)
+            .filter(|i| !keep.contains(i))
+            .map(|i| i.to_string())
+            .collect();
+        failure_of(seed, len, index, &skip.join(","))
+            .is_some_and(|k| k.split('(').next() == kind.split('(').next())
+    };
+    let mut keep: Vec<usize> = (0..len as usize).collect();
+    let mut chunks = 2;
+    let mut budget = env_u64("FUZZ_MIN_BUDGET", 60) as i64;
+    while keep.len() > 1 && budget > 0 {
+        let size = keep.len().div_ceil(chunks);
+        let mut reduced = false;
+        for c in 0..chunks {
+            let rest: Vec<usize> = keep
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| i / size != c)
+                .map(|(_, &k)| k)
+                .collect();
+            budget -= 1;
+            if rest.len() < keep.len() && same(&rest) {
+                keep = rest;
+                chunks = (chunks - 1).max(2);
+                reduced = true;
+                break;
+            }
+            if budget == 0 {
+                break;
+            }
+        }
+        if !reduced {
+            if size == 1 {
+                break;
+            }
+            chunks = (chunks * 2).min(keep.len());
+        }
+    }
+    keep
+}
+
+fn main() {
+    if std::env::var("FUZZ_ROLE").as_deref() == Ok("child") {
+        child();
+        return;
+    }
+    // Called as a test binary: `--list` etc. from cargo's harness conventions.
+    if std::env::args().any(|a| a == "--list") {
+        println!("fuzz: test");
+        return;
+    }
+    let seed = env_u64("FUZZ_SEED", 1);
+    let sequences = env_u64("FUZZ_SEQUENCES", 400);
+    let len = env_u64("FUZZ_CALLS", 1000);
+    let batch = env_u64("FUZZ_BATCH", 50).max(1);
+    let start = Instant::now();
+    let mut failures: Vec<String> = Vec::new();
+    let (mut aborts, mut hangs, mut diffs, mut guards) = (0, 0, 0, 0);
+    let mut first = env_u64("FUZZ_FIRST", 0);
+    while first < sequences && failures.len() < 5 {
+        let count = batch.min(sequences - first);
+        let timeout = Duration::from_secs(30 + count * len / 2000);
+        let (a, la) = run_child(
+            &Job {
+                seed,
+                len,
+                threads_one: true,
+            },
+            first,
+            count,
+            "",
+            timeout,
+        );
+        let (b, lb) = run_child(
+            &Job {
+                seed,
+                len,
+                threads_one: false,
+            },
+            first,
+            count,
+            "",
+            timeout,
+        );
+        let mut bad: Option<(u64, String)> = None;
+        match (&a, &b) {
+            (Verdict::Ran(x), Verdict::Ran(y)) => {
+                if let Some(((i, _), _)) = x.iter().zip(y).find(|(p, q)| p != q) {
+                    diffs += 1;
+                    bad = Some((
+                        *i,
+                        "pictures differ between 1 and the default thread count".into(),
+                    ));
+                }
+            }
+            _ => {
+                // The sequence after the last one that finished in the failing run.
+                let (v, lines) = if !matches!(a, Verdict::Ran(_)) {
+                    (&a, &la)
+                } else {
+                    (&b, &lb)
+                };
+                match v {
+                    Verdict::Hung => hangs += 1,
+                    Verdict::Guard(_) => guards += 1,
+                    _ => aborts += 1,
+                }
+                let next = lines.last().map_or(first, |(i, _)| i + 1);
+                bad = Some((next, format!("{v:?}")));
+            }
+        }
+        if let Some((index, kind)) = bad {
+            let kind = failure_of(seed, len, index, "").unwrap_or(kind);
+            let keep = minimize(seed, len, index, &kind);
+            let seq = runtime::generate(seed, index, len as usize);
+            let path = scratch_dir().join(format!("repro-{seed}-{index}.c"));
+            std::fs::write(&path, repro::c_program(&seq, &keep, seed, index, &kind))
+                .expect("write the reproducer");
+            failures.push(format!(
+                "sequence {index} of seed {seed}: {kind}; {} calls kept; reproducer {}",
+                keep.len(),
+                path.display()
+            ));
+            // Go on after the failing sequence.
+            first = index + 1;
+            continue;
+        }
+        first += count;
+    }
+    let ran = first.min(sequences) - env_u64("FUZZ_FIRST", 0);
+    let secs = start.elapsed().as_secs_f64();
+    let report = format!(
+        "fuzz: seed {seed}: {ran} sequences × {len} calls ({} calls, run twice) in {secs:.1} s: {aborts} aborts, {hangs} hangs, {diffs} thread-count differences, {guards} guard-byte hits",
+        ran * len
+    );
+    println!("{report}");
+    let _ = std::fs::write(
+        scratch_dir().join("report.txt"),
+        format!("{report}\n{}\n", failures.join("\n")),
+    );
+    if !failures.is_empty() {
+        for f in &failures {
+            eprintln!("fuzz failure: {f}");
+        }
+        std::process::exit(1);
+    }
+}
