@@ -4,7 +4,15 @@ against softgl, timed in the same run, reported as ms per frame, ratios and peak
 
     python3 scripts/bench_frames.py [--frames N] [--repeat R] [--only NAME]
                                     [--modes reference,exact,fast,pixel] [--markdown]
-                                    [--plot out.png]
+                                    [--plot out.png] [--sizes 256,512,1024,2048]
+                                    [--threads 1]
+                                    [--mesa llvmpipe]
+
+The fill-bound programs (fill_quads: 48 lit full-viewport quads back to front, opaque, depth
+test; fill_quads_blend: the same blended) read their window size from BENCH_SIZE: --sizes runs
+each program that does (those calling `bench_size`, benches/frames/bench_common.h) once per size, as scene "name@size" — the
+resolution sweep. --threads N runs every renderer with SOFTGL_THREADS=N and LP_NUM_THREADS=N
+(llvmpipe's), for one-thread figures.
 
 Rows: softgl in each quality mode (SOFTGL_QUALITY), Mesa llvmpipe (both threads) and Mesa
 softpipe (fewer frames: it is slow); with --repeat R every renderer runs R times, the rounds
@@ -69,6 +77,19 @@ def run_measured(cmd, env, tmp):
         if last and last[-1].isdigit():
             return out, int(last[-1]), True
     return out, usage.ru_maxrss, False
+
+
+def source_with_headers(path):
+    """A program's text with that of the local headers it includes (one level deep)."""
+    with open(path) as f:
+        text = f.read()
+    for line in text.splitlines():
+        if line.startswith('#include "'):
+            header = os.path.join(os.path.dirname(path), line.split('"')[1])
+            if os.path.exists(header):
+                with open(header) as f:
+                    text += f.read()
+    return text
 
 
 def read_ppm(path):
@@ -365,6 +386,12 @@ def main():
                     help="rounds of every renderer (interleaved); rows show the median")
     ap.add_argument("--markdown", action="store_true", help="also print a Markdown table")
     ap.add_argument("--plot", metavar="PNG", help="write error against time as a PNG")
+    ap.add_argument("--sizes", help="comma-separated window sizes for the programs that read"
+                    " BENCH_SIZE (a resolution sweep)")
+    ap.add_argument("--mesa", default="llvmpipe,softpipe",
+                    help="comma-separated Mesa drivers to run (llvmpipe is required)")
+    ap.add_argument("--threads", type=int,
+                    help="SOFTGL_THREADS and LP_NUM_THREADS for every renderer")
     args = ap.parse_args()
     libdir = os.path.join(ROOT, "target", "release", "softgl-lib")
     so = os.path.join(ROOT, "target", "release", "libsoftgl.so")
@@ -393,26 +420,42 @@ def main():
         "peak MiB"))
     results = []
     rss_exact = True
+    base_env = dict(os.environ)
+    if args.threads:
+        base_env.update(SOFTGL_THREADS=str(args.threads), LP_NUM_THREADS=str(args.threads))
+    scenes = []
     for prog in programs:
+        src = os.path.join(BENCH, prog + ".c")
+        sized = "bench_size(" in source_with_headers(src)
+        if args.sizes and sized:
+            scenes += [(prog, "%s@%s" % (prog, n), n) for n in args.sizes.split(",") if n]
+        else:
+            scenes.append((prog, prog, None))
+    built = set()
+    for prog, scene, size in scenes:
         src = os.path.join(BENCH, prog + ".c")
         soft = os.path.join(tmp, prog + "_softgl")
         mesa = os.path.join(tmp, prog + "_mesa")
-        sh(["cc", "-O2", "-I", os.path.join(ROOT, "include"), src, "-L", libdir,
-            "-Wl,-rpath," + libdir, "-lOSMesa", "-lGL", "-lm", "-o", soft])
-        sh(["cc", "-O2", src, "-lOSMesa", "-lm", "-o", mesa])
+        if prog not in built:
+            sh(["cc", "-O2", "-I", os.path.join(ROOT, "include"), src, "-L", libdir,
+                "-Wl,-rpath," + libdir, "-lOSMesa", "-lGL", "-lm", "-o", soft])
+            sh(["cc", "-O2", src, "-lOSMesa", "-lm", "-o", mesa])
+            built.add(prog)
+        env = dict(base_env, BENCH_SIZE=size) if size else base_env
         # Every renderer once per round, rounds interleaved (so a noisy moment hits them all
         # alike); each row reports the median of its rounds and the largest peak memory.
-        renderers = [("softgl " + m, [soft], dict(os.environ, SOFTGL_QUALITY=m), args.frames)
+        renderers = [("softgl " + m, [soft], dict(env, SOFTGL_QUALITY=m), args.frames)
                      for m in modes]
-        renderers += [("mesa " + d, [mesa], dict(os.environ, GALLIUM_DRIVER=d), frames)
+        renderers += [("mesa " + d, [mesa], dict(env, GALLIUM_DRIVER=d), frames)
                       for d, frames in (("llvmpipe", args.frames),
-                                        ("softpipe", max(2, args.frames // 10)))]
+                                        ("softpipe", max(2, args.frames // 10)))
+                      if d in args.mesa.split(",")]
         times = {label: [] for label, _, _, _ in renderers}
         peak = {label: 0 for label, _, _, _ in renderers}
         images = {}
         for _ in range(args.repeat):
             for label, cmd, env, frames in renderers:
-                out = os.path.join(tmp, "%s_%s.ppm" % (prog, label.replace(" ", "_")))
+                out = os.path.join(tmp, "%s_%s.ppm" % (scene, label.replace(" ", "_")))
                 text, rss, exact = run_measured(cmd + [str(frames), out], env, tmp)
                 rss_exact = rss_exact and exact
                 times[label].append(float(text.split()[1]))
@@ -431,8 +474,8 @@ def main():
             rows.append(dict(label=label, ms=ms, ratio=ms / llvm, speedup=speedup, max=mx,
                              mean=mean, off=off, rss=rss))
             print("%-16s %-17s %10.3f %7.2fx %7.2fx %5d %8.4f %7.3f%% %9.1f" % (
-                prog, label, ms, ms / llvm, speedup, mx, mean, off, rss / 1024.0), flush=True)
-        results.append((prog, rows))
+                scene, label, ms, ms / llvm, speedup, mx, mean, off, rss / 1024.0), flush=True)
+        results.append((scene, rows))
     print("(error columns: against %s)" % against)
     if not rss_exact:
         print("(peak MiB: GNU time is missing, so these are wait4's figures, which include this"

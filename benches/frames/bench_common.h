@@ -23,6 +23,15 @@ static void bench_begin(int w, int h)
     }
 }
 
+/* The window size: `fallback` (square), or BENCH_SIZE from the environment when set — how
+ * scripts/bench_frames.py --sizes sweeps a program over resolutions. */
+static int bench_size(int fallback)
+{
+    const char *s = getenv("BENCH_SIZE");
+    int n = s ? atoi(s) : 0;
+    return n > 0 ? n : fallback;
+}
+
 static double bench_now_ms(void)
 {
     struct timespec t;
