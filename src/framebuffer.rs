@@ -438,6 +438,11 @@ impl DepthBand<'_> {
     pub fn fill(&mut self, i: usize, n: usize, v: u32) {
         self.data[i..i + n].fill(v);
     }
+    /// The `n` values from index `i` (a span of one row).
+    #[inline(always)]
+    pub fn span_mut(&mut self, i: usize, n: usize) -> &mut [u32] {
+        &mut self.data[i..i + n]
+    }
     #[inline(always)]
     pub fn quantize(&self, z: f64) -> u32 {
         quantize_depth(z, self.max)

@@ -1,6 +1,13 @@
 //! Per-fragment operations (section 4.1): scissor (as a rectangle the rasterizers stay in),
 //! alpha test, stencil test, depth test, blending or the logic op, colour mask, and the
 //! write — into one band of rows.
+//!
+//! Three forms of the same operations: `fragment_at`, one fragment (lines, points, pixel
+//! rectangles, pixel mode); `span_tests` + `span_write`, a chunk of a triangle's row, stage by
+//! stage with the state's choices made once per chunk (the general triangle loop); and
+//! `SpanTarget::fill_span`, the fast path of the common states (depth test, blending in
+//! RGBA/BGRA, no other operation) compiled per depth function and blend. A new operation
+//! joins the first two and turns the third off (`set_state`'s `plain`).
 
 use glam::{Vec4, Vec4Swizzles};
 
@@ -26,6 +33,16 @@ impl Cursor {
     #[inline(always)]
     pub fn color_offset(self) -> usize {
         self.color
+    }
+
+    /// The pixel `k` to the right.
+    #[inline(always)]
+    pub fn plus(self, k: usize) -> Cursor {
+        Cursor {
+            color: self.color + k * self.step,
+            pixel: self.pixel + k,
+            step: self.step,
+        }
     }
 
     /// The pixel to the right.
@@ -124,13 +141,17 @@ pub struct FragmentOps<'a, P = NoProbe> {
     pub samples: u64,
 }
 
-/// The common per-fragment state — no alpha test, blending, fog or probe; every channel of a
-/// 4-byte colour buffer written — for which rasterizers fill whole spans with `SpanTarget::fill_span`,
-/// its depth test and pixel layout decided once per primitive instead of per fragment.
+/// The common per-fragment state — no alpha test, stencil test, logic op, fog, occlusion
+/// count or probe; every channel of a 4-byte colour buffer written; blending only where alpha
+/// is the pixel's last byte — for which rasterizers fill whole spans with
+/// `SpanTarget::fill_span`, its depth test, blending and pixel layout decided once per
+/// primitive instead of per fragment.
 #[derive(Clone, Copy, Debug)]
 pub struct FastSpans {
     /// The depth test (None: off, or no depth buffer) and whether it writes.
     pub depth: Option<(CompareFunc, bool)>,
+    /// GL_BLEND: its factors and equation, the constant colour in memory order.
+    pub blend: Option<SpanBlend>,
     /// The channel of each byte of a stored pixel (`memory_lanes`), with the common layouts
     /// as their own cases: decided once per state, so a triangle permutes its colour planes
     /// with a swizzle (or not at all) instead of indexing by a runtime layout.
@@ -173,11 +194,89 @@ impl MemoryOrder {
     }
 }
 
+/// Blending as the span path does it (section 4.1.7), on colours in memory order. Made only
+/// for layouts whose alpha is byte 3 (RGBA, BGRA), where the memory order moves no channel
+/// into or out of the alpha lane: each factor then is the memory order of the factor, and
+/// the blend of colours in memory order is the memory order of `fragment_at`'s blend.
+#[derive(Clone, Copy, Debug)]
+pub struct SpanBlend {
+    pub src: BlendFactor,
+    pub dst: BlendFactor,
+    pub equation: BlendEquation,
+    /// GL_BLEND_COLOR in memory order.
+    pub constant: Vec4,
+}
+
+/// How a span blends a fragment's clamped colour `src` with the stored pixel `dst` (both in
+/// memory order, [0, 1]): compiled per common blend so the factors are no match per fragment.
+pub trait BlendOp: Copy {
+    /// Whether there is blending at all (`NoBlend`: the fragment replaces the pixel).
+    const BLENDS: bool;
+    fn blend(self, src: Vec4, dst: Vec4) -> Vec4;
+}
+
+/// GL_BLEND off.
+#[derive(Clone, Copy, Debug)]
+pub struct NoBlend;
+
+impl BlendOp for NoBlend {
+    const BLENDS: bool = false;
+    #[inline(always)]
+    fn blend(self, src: Vec4, _dst: Vec4) -> Vec4 {
+        src
+    }
+}
+
+/// glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), GL_FUNC_ADD: `blend`'s arithmetic for
+/// those factors, operation for operation.
+#[derive(Clone, Copy, Debug)]
+pub struct BlendOver;
+
+impl BlendOp for BlendOver {
+    const BLENDS: bool = true;
+    #[inline(always)]
+    fn blend(self, src: Vec4, dst: Vec4) -> Vec4 {
+        src * Vec4::splat(src.w) + dst * Vec4::splat(1.0 - src.w)
+    }
+}
+
+impl BlendOp for SpanBlend {
+    const BLENDS: bool = true;
+    #[inline(always)]
+    fn blend(self, src: Vec4, dst: Vec4) -> Vec4 {
+        blend((self.src, self.dst, self.equation, self.constant), src, dst)
+    }
+}
+
+impl SpanBlend {
+    /// Whether this is `BlendOver`'s blend.
+    pub fn is_over(&self) -> bool {
+        matches!(
+            (self.src, self.dst, self.equation),
+            (
+                BlendFactor::SrcAlpha,
+                BlendFactor::OneMinusSrcAlpha,
+                BlendEquation::Add
+            )
+        )
+    }
+}
+
+/// A stored pixel's bytes as [0, 1] floats (lane i from byte i), as `fragment_at` converts
+/// the destination colour.
+#[inline(always)]
+pub fn unpack_pixel(p: [u8; 4]) -> Vec4 {
+    Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, p[3] as f32) / 255.0
+}
+
 /// The colours of a span's fragments, left to right, for `SpanTarget::fill_span`.
 pub trait SpanColors {
     /// The current fragment's packed pixel (asked only for fragments that pass the depth
     /// test, as `fragment_at` evaluates its colour).
     fn pixel(&self) -> u32;
+    /// The current fragment's colour in memory order, unclamped (what blending reads; asked
+    /// only for fragments that pass the depth test).
+    fn color(&self) -> Vec4;
     /// On to the next fragment (after every fragment, written or not).
     fn step(&mut self);
 }
@@ -201,19 +300,30 @@ impl SpanTarget<'_> {
     /// function when `TEST`, `WRITE` its depth writes): window depths `z`, `z + dz`, …
     /// accumulated as the rasterizers step them, colours from `colors`. Writes exactly what
     /// `FragmentOps::fragment_at` would for each fragment in turn.
+    /// With a blend op (`B::BLENDS`), each written pixel is the blend of the fragment's
+    /// clamped colour and the stored pixel, as `fragment_at` blends.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool>(
+    pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
         &mut self,
         x: usize,
         n: usize,
         mut z: f64,
         dz: f64,
         func: D,
+        blend: B,
         colors: &mut impl SpanColors,
     ) {
         let c = self.color_row.wrapping_add(x);
         let pixels = &mut self.pixels[c..c + n];
+        let write = |px: &mut [u8; 4], colors: &mut _| {
+            *px = if B::BLENDS {
+                let src = SpanColors::color(colors).clamp(Vec4::ZERO, Vec4::ONE);
+                pack_in_order(blend.blend(src, unpack_pixel(*px))).to_le_bytes()
+            } else {
+                SpanColors::pixel(colors).to_le_bytes()
+            };
+        };
         if TEST {
             let d = self.depth_row + x;
             let max = self.max;
@@ -223,14 +333,14 @@ impl SpanTarget<'_> {
                     if WRITE {
                         *stored = incoming;
                     }
-                    *px = colors.pixel().to_le_bytes();
+                    write(px, colors);
                 }
                 z += dz;
                 colors.step();
             }
         } else {
             for px in pixels {
-                *px = colors.pixel().to_le_bytes();
+                write(px, colors);
                 colors.step();
             }
         }
@@ -367,18 +477,32 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         self.counting = s.count_samples;
         let plain = !P::ACTIVE
             && !self.counting
-            && self.polygon_stipple.is_none()
-            && self.alpha.is_none()
             && self.stencil.is_none()
             && self.logic_op.is_none()
-            && self.blend.is_none()
+            && self.polygon_stipple.is_none()
+            && self.alpha.is_none()
             && self.fog.is_none()
             && self.mask == [true; 4];
         self.fast = match (&self.color, plain) {
             (Some(c), true) => c.packing().and_then(|packing| {
-                memory_lanes(packing).map(|lanes| FastSpans {
+                let order = MemoryOrder::new(memory_lanes(packing)?);
+                let blend = match self.blend {
+                    None => None,
+                    // Blending in memory order needs alpha in the last lane (`SpanBlend`).
+                    Some(_) if !matches!(order, MemoryOrder::Rgba | MemoryOrder::Bgra) => {
+                        return None
+                    }
+                    Some((src, dst, equation, k)) => Some(SpanBlend {
+                        src,
+                        dst,
+                        equation,
+                        constant: order.apply(k),
+                    }),
+                };
+                Some(FastSpans {
                     depth: self.depth_test,
-                    order: MemoryOrder::new(lanes),
+                    blend,
+                    order,
                 })
             }),
             _ => None,
@@ -545,12 +669,22 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         if self.counting {
             self.samples += 1;
         }
-        let Some(cb) = self.color.as_mut() else {
+        if self.color.is_none() {
             return;
-        };
+        }
         let color = match pending {
             Some(f) => f(),
             None => value,
+        };
+        self.write_color(at, z, color);
+    }
+
+    /// The colour stages of a fragment that passed the tests: blending or the logic op, the
+    /// colour mask, the write (and the probe's record of it).
+    #[inline(always)]
+    fn write_color(&mut self, at: Cursor, z: f64, color: Vec4) {
+        let Some(cb) = self.color.as_mut() else {
+            return;
         };
         let before = if P::ACTIVE {
             cb.get_at(at.color)
@@ -577,6 +711,116 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
         if P::ACTIVE {
             let after = cb.get_at(at.color);
             self.probe.written(at, z, color, before, after, self.mask);
+        }
+    }
+
+    /// Whether `span_tests` needs the span's colours (the alpha test reads them): else the
+    /// rasterizer shades only the fragments that pass, between `span_tests` and
+    /// `span_write`.
+    #[inline(always)]
+    pub fn colors_first(&self) -> bool {
+        self.alpha.is_some()
+    }
+
+    /// The tests of a span's fragments (`f`, from `at` rightwards), each stage over the whole
+    /// span with the state's choices made once: the alpha test (colours filled), the
+    /// stencil test with the depth test, or the depth test; the occlusion count. Clears
+    /// `live` where a fragment fails and updates depth and stencil as `fragment_at` does —
+    /// the fragments are distinct pixels, so stage by stage over the span is fragment by
+    /// fragment.
+    pub fn span_tests(&mut self, at: Cursor, f: &mut SpanFragments) {
+        let n = f.n;
+        let (live, z) = (&mut f.live[..n], &f.z[..n]);
+        if let Some((func, ref_a)) = self.alpha {
+            for (l, c) in live.iter_mut().zip(&f.color[..n]) {
+                *l = *l && func.passes(c.w, ref_a);
+            }
+        }
+        if let Some(st) = self.stencil {
+            for (k, l) in live.iter_mut().enumerate() {
+                if *l {
+                    *l = self.stencil_and_depth(st, at.pixel + k, z[k]);
+                }
+            }
+        } else if let Some((func, write)) = self.depth_test {
+            let depth = self
+                .depth
+                .as_mut()
+                .expect("depth test prepared with a depth buffer");
+            let max = depth.max;
+            let stored = depth.span_mut(at.pixel, n);
+            match (func, write) {
+                (CompareFunc::Less, true) => {
+                    depth_stage::<_, true>(DepthLess, max, z, stored, live)
+                }
+                (CompareFunc::LessEqual, true) => {
+                    depth_stage::<_, true>(DepthLessEqual, max, z, stored, live)
+                }
+                (func, true) => depth_stage::<_, true>(func, max, z, stored, live),
+                (func, false) => depth_stage::<_, false>(func, max, z, stored, live),
+            }
+        }
+        if self.counting {
+            self.samples += live.iter().filter(|&&l| l).count() as u64;
+        }
+    }
+
+    /// The colour stages of a span's live fragments (`span_tests` run, colours filled).
+    pub fn span_write(&mut self, at: Cursor, f: &SpanFragments) {
+        if self.color.is_none() {
+            return;
+        }
+        for k in 0..f.n {
+            if f.live[k] {
+                self.write_color(at.plus(k), f.z[k], f.color[k]);
+            }
+        }
+    }
+}
+
+/// The depth test over a span (`live` fragments only), writing when `WRITE`.
+#[inline(always)]
+fn depth_stage<D: DepthCompare, const WRITE: bool>(
+    func: D,
+    max: u32,
+    z: &[f64],
+    stored: &mut [u32],
+    live: &mut [bool],
+) {
+    for ((l, s), &z) in live.iter_mut().zip(stored).zip(z) {
+        if *l {
+            let incoming = quantize_depth(z, max);
+            if func.test(incoming, *s) {
+                if WRITE {
+                    *s = incoming;
+                }
+            } else {
+                *l = false;
+            }
+        }
+    }
+}
+
+/// Fragments per chunk of a span in the general loop (`SpanFragments`).
+pub const SPAN: usize = 64;
+
+/// Up to `SPAN` consecutive fragments of one row for the span stages
+/// (`FragmentOps::span_tests`, `span_write`): window depths (clamped to [0, 1]), colours,
+/// and which fragments are still alive.
+pub struct SpanFragments {
+    pub n: usize,
+    pub z: [f64; SPAN],
+    pub color: [Vec4; SPAN],
+    pub live: [bool; SPAN],
+}
+
+impl Default for SpanFragments {
+    fn default() -> Self {
+        SpanFragments {
+            n: 0,
+            z: [0.0; SPAN],
+            color: [Vec4::ZERO; SPAN],
+            live: [false; SPAN],
         }
     }
 }

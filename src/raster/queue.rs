@@ -1,11 +1,15 @@
 //! Deferred rasterization: draws turn their primitives into window-space `RasterPrim`s here,
 //! and the queue rasterizes them all at once when the picture is needed (glFinish, glFlush,
 //! glReadPixels, a rebind, a PNG) or when it is full — as Mesa's llvmpipe does. A flush
-//! splits the framebuffer into bands of rows handed round-robin to the threads; every thread
-//! walks the whole queue in order for each of its bands, so each pixel sees its primitives in
-//! the order GL requires and the picture never depends on the thread count.
+//! splits the framebuffer into bands of rows; the threads bin the queue for them, then take
+//! bands one at a time until none is left (so they share the work however it lies on the
+//! window), each band drawn whole by one thread walking its primitives in queue order: each
+//! pixel sees its primitives in the order GL requires and the picture never depends on the
+//! thread count.
 
-use std::sync::Arc;
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Barrier, Mutex, MutexGuard};
 
 use glam::Vec4;
 
@@ -26,8 +30,13 @@ use crate::workers::configured_threads;
 /// Rows per band: small enough to balance two threads on any scene, large enough that a
 /// triangle rarely straddles bands (each band a primitive touches repeats its setup).
 const BAND_ROWS: usize = 64;
-/// Queued primitives below which a flush stays on the calling thread.
+/// Queued primitives below which a flush stays on the calling thread — unless they cover
+/// many rows (`MIN_PARALLEL_ROWS`): a few large primitives are fill-bound work too.
 const MIN_PARALLEL: usize = 2048;
+/// Window rows the queued primitives touch, summed (a full-window quad: the window's height
+/// twice), from which a flush uses every thread: 4096 rows of a 1024-pixel-wide window are
+/// ~4 M fragments at most, ~10 ms of work, where spawning a thread costs ~0.1 ms.
+const MIN_PARALLEL_ROWS: usize = 4096;
 /// A queue this long is flushed by the next draw (bounds the memory it holds).
 pub const FLUSH_AT: usize = 1 << 16;
 
@@ -421,6 +430,22 @@ impl RasterQueue {
         other.run_len = 0;
     }
 
+    /// The window rows (of `height`) the queued items may touch, summed: a flush's work
+    /// estimate when there are few items (counting stops at `MIN_PARALLEL_ROWS`).
+    fn rows_touched(&self, height: usize) -> usize {
+        let h = height as i64;
+        let mut sum = 0;
+        for r in self.runs.iter().chain(std::iter::once(&self.current)) {
+            for &(r0, r1) in &r.rows {
+                sum += ((r1 as i64).min(h - 1) - (r0 as i64).max(0) + 1).max(0) as usize;
+                if sum >= MIN_PARALLEL_ROWS {
+                    return sum;
+                }
+            }
+        }
+        sum
+    }
+
     /// Keeps a draw's lighting for its pixel-mode triangles; returns its index.
     pub fn push_lighting(&mut self, l: PixelLighting) -> u32 {
         self.lightings.push(l);
@@ -570,7 +595,8 @@ impl RasterQueue {
             return None;
         }
         let height = fb.height();
-        let threads = if self.len() < MIN_PARALLEL {
+        let threads = if self.len() < MIN_PARALLEL && self.rows_touched(height) < MIN_PARALLEL_ROWS
+        {
             1
         } else {
             configured_threads()
@@ -606,21 +632,48 @@ impl RasterQueue {
             pixel_depths: &self.pixel_depths[..],
             samples_passed: &self.samples_passed,
         };
-        // Band i goes to thread i mod threads, which bins the queue for its own bands.
-        let mut per_thread: Vec<Vec<(Band<'_>, &mut Vec<u32>)>> =
-            (0..threads).map(|_| Vec::new()).collect();
-        for (i, (band, bin)) in fb
+        // Two phases. Binning: thread t fills the bins of bands t, t + threads, … (each scans
+        // the queue once). Drawing: each thread takes the next band not yet taken until none
+        // is left — bands go by work, a thread that drew a light band taking the next one
+        // sooner. A band is drawn whole by one thread, its primitives in queue order, so the
+        // picture never depends on which thread drew it.
+        let bins: Vec<Mutex<Vec<u32>>> = std::mem::take(&mut self.bins)
+            .into_iter()
+            .take(n_bands)
+            .map(Mutex::new)
+            .collect();
+        let bands: Vec<Mutex<Option<Band<'_>>>> = fb
             .bands(band_rows)
             .into_iter()
-            .zip(&mut self.bins)
-            .enumerate()
-        {
-            per_thread[i % threads].push((band, bin));
-        }
-        let run = move |(t, mut work): (usize, Vec<(Band<'_>, &mut Vec<u32>)>)| {
-            bin_bands(&mut work, segs, t, threads, band_rows, n_bands);
+            .map(|b| Mutex::new(Some(b)))
+            .collect();
+        let next_band = AtomicUsize::new(0);
+        let binned = Barrier::new(threads);
+        let (bins_ref, bands_ref) = (&bins[..], &bands[..]);
+        let (next_band, binned) = (&next_band, &binned);
+        let run = move |t: usize| {
+            let binning = catch_unwind(AssertUnwindSafe(|| {
+                let mut mine: Vec<_> = (t..n_bands)
+                    .step_by(threads)
+                    .map(|b| lock(&bins_ref[b]))
+                    .collect();
+                bin_bands(&mut mine, segs, t, threads, band_rows, n_bands);
+            }));
+            // (Past the barrier even if binning failed: the panic resumes at the join.)
+            binned.wait();
+            if let Err(panic) = binning {
+                resume_unwind(panic);
+            }
             let mut seen = None;
-            for (band, bin) in work {
+            loop {
+                let i = next_band.fetch_add(1, Ordering::Relaxed);
+                if i >= n_bands {
+                    return seen;
+                }
+                let Some(band) = lock(&bands_ref[i]).take() else {
+                    continue;
+                };
+                let bin = lock(&bins_ref[i]);
                 let bin = &bin[..];
                 match pixel {
                     Some((x, y)) if y >= 0 && (band.y0..band.y1).contains(&(y as usize)) => {
@@ -643,27 +696,27 @@ impl RasterQueue {
                     }
                 }
             }
-            seen
         };
         let seen = if threads == 1 {
-            per_thread.into_iter().enumerate().filter_map(run).last()
+            run(0)
         } else {
             std::thread::scope(|scope| {
-                let mut per_thread = per_thread.into_iter().enumerate();
-                let mine = per_thread.next().expect("one thread at least");
-                let others: Vec<_> = per_thread
-                    .map(|work| scope.spawn(move || run(work)))
-                    .collect();
-                let mut seen = run(mine);
+                let others: Vec<_> = (1..threads).map(|t| scope.spawn(move || run(t))).collect();
+                let mut seen = run(0);
                 for handle in others {
                     match handle.join() {
                         Ok(s) => seen = seen.or(s),
-                        Err(panic) => std::panic::resume_unwind(panic),
+                        Err(panic) => resume_unwind(panic),
                     }
                 }
                 seen
             })
         };
+        drop(bands);
+        self.bins = bins
+            .into_iter()
+            .map(|b| b.into_inner().unwrap_or_else(|p| p.into_inner()))
+            .collect();
         let write = seen.map(|s| match s {
             Seen::Fragment {
                 item,
@@ -706,6 +759,11 @@ impl RasterQueue {
     }
 }
 
+/// A flush's lock (a panic in another band's thread does not make its data unusable).
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
 /// The queue's side tables (pixel-mode triangles, bitmap rows), shared by the band threads.
 #[derive(Clone, Copy)]
 struct SideTables<'a> {
@@ -727,14 +785,14 @@ struct Seg<'a> {
 /// Fills the bins of thread `t`'s bands (`work[k]` is band `t + k·threads`) with the indices,
 /// in queue order, of the items whose rows touch them.
 fn bin_bands(
-    work: &mut [(Band<'_>, &mut Vec<u32>)],
+    work: &mut [impl std::ops::DerefMut<Target = Vec<u32>>],
     segs: &[Seg<'_>],
     t: usize,
     threads: usize,
     band_rows: usize,
     n_bands: usize,
 ) {
-    work.iter_mut().for_each(|(_, bin)| bin.clear());
+    work.iter_mut().for_each(|bin| bin.clear());
     let items = segs.iter().flat_map(|seg| {
         let first = seg.first;
         seg.run
@@ -745,7 +803,7 @@ fn bin_bands(
     });
     if n_bands == 1 {
         // One band of all `band_rows` rows (a single-threaded flush).
-        if let Some((_, bin)) = work.first_mut() {
+        if let Some(bin) = work.first_mut() {
             let h = band_rows as i32;
             bin.extend(
                 items
@@ -776,7 +834,7 @@ fn bin_bands(
             .min(n_bands);
         for &k in slot.get(lo..hi).unwrap_or(&[]) {
             if k != NONE {
-                work[k as usize].1.push(i);
+                work[k as usize].push(i);
             }
         }
     }

@@ -8,8 +8,8 @@
 use glam::{Vec4, Vec4Swizzles};
 
 use super::fragment::{
-    pack_in_order, DepthCompare, DepthLess, DepthLessEqual, FastSpans, FragmentOps, FragmentProbe,
-    PixelRect, SpanColors,
+    pack_in_order, BlendOp, BlendOver, DepthCompare, DepthLess, DepthLessEqual, FastSpans,
+    FragmentOps, FragmentProbe, NoBlend, PixelRect, SpanColors, SpanFragments, SPAN,
 };
 use super::WinVertex;
 use crate::state::enums::CompareFunc;
@@ -368,7 +368,7 @@ pub fn rasterize_triangle(
         px1,
         py0,
         py1,
-        mut edges,
+        edges,
         ..
     } = t;
 
@@ -471,8 +471,9 @@ pub fn rasterize_triangle(
                 // The colour planes have zero derivatives: every fragment's colour is
                 // `at0` (up to the sign of a zero, which converts alike), converted once —
                 // `pack_in_order` in memory order being `pack_pixel ∘ to_unorm8`.
-                let px = pack_in_order(order.apply(color_plane.at0));
-                fast_rows(&rows, ops, fast, |_, _| FlatColors(px));
+                let col = order.apply(color_plane.at0);
+                let px = pack_in_order(col);
+                fast_rows(&rows, ops, fast, |_, _| FlatColors(px, col));
             }
             TriangleShading::Smooth { .. } if divide => {
                 let cp = in_order();
@@ -495,10 +496,61 @@ pub fn rasterize_triangle(
         return;
     }
 
-    let q_plane = q_plane();
-    for py in py0..=py1 {
+    let general = General {
+        edges,
+        py0,
+        py1,
+        px0,
+        px1,
+        bx0,
+        by0,
+        z_plane,
+        color_plane,
+        secondary_plane,
+        q_plane: q_plane(),
+        fog_plane,
+        fog,
+        divide,
+        perspective,
+    };
+    general_rows(&general, ops);
+}
+
+/// What the general loop needs of a set-up triangle: its rows and interpolation planes.
+#[derive(Clone, Copy)]
+struct General {
+    edges: [Edge; 3],
+    py0: i64,
+    py1: i64,
+    px0: i64,
+    px1: i64,
+    bx0: i64,
+    by0: i64,
+    z_plane: Plane<f64>,
+    color_plane: Plane<Vec4>,
+    secondary_plane: Option<Plane<Vec4>>,
+    q_plane: Plane<f32>,
+    fog_plane: Option<Plane<f32>>,
+    fog: Option<crate::state::fog::Fog>,
+    divide: bool,
+    perspective: bool,
+}
+
+/// The general loop: each row's span in chunks of up to `SPAN` fragments through the span
+/// stages of `FragmentOps` (tests, then colours of the fragments that passed, then the
+/// colour stages), so the state's choices are made per chunk, not per fragment. Every
+/// value is accumulated fragment by fragment as before, skipped fragments included.
+#[inline(always)]
+fn general_rows(t: &General, ops: &mut FragmentOps<'_, impl FragmentProbe>) {
+    let (mut edges, z_plane, color_plane, q_plane) = (t.edges, t.z_plane, t.color_plane, t.q_plane);
+    let (secondary_plane, fog_plane, fog) = (t.secondary_plane, t.fog_plane, t.fog);
+    let (px0, bx0, by0) = (t.px0, t.bx0, t.by0);
+    let (divide, perspective) = (t.divide, t.perspective);
+    let colors_first = ops.colors_first();
+    let mut f = SpanFragments::default();
+    for py in t.py0..=t.py1 {
         let row = py - by0;
-        let (mut lo, mut hi) = (0, px1 - px0);
+        let (mut lo, mut hi) = (0, t.px1 - px0);
         for e in &edges {
             e.clip_span(&mut lo, &mut hi);
         }
@@ -510,32 +562,51 @@ pub fn rasterize_triangle(
             let mut sec = secondary_plane.map(|p| p.at0 + p.dy * fyf + p.dx * fxf);
             let mut q = q_plane.at0 + q_plane.dy * fyf + q_plane.dx * fxf;
             let mut fq = fog_plane.map_or(0.0, |p| p.at0 + p.dy * fyf + p.dx * fxf);
-            let mut at = ops.cursor((px0 + lo) as i32, py as i32);
-            for k in lo..=hi {
-                let (c, s, q_, fq_) = (col, sec, q, fq);
-                if !ops.polygon_stippled_out(px0 + k, py) {
-                    ops.fragment_at(at, z.clamp(0.0, 1.0), || {
-                        let inv_q = if divide { 1.0 / q_ } else { 1.0 };
-                        let color = match s {
-                            Some(sv) => sum_colors(c * inv_q, sv * inv_q),
-                            None => c * inv_q,
+            // Colours of the chunk's fragments (all, or the live ones), stepping the
+            // colour accumulators over every fragment.
+            let mut shade = |f: &mut SpanFragments, all: bool| {
+                for k in 0..f.n {
+                    if all || f.live[k] {
+                        let inv_q = if divide { 1.0 / q } else { 1.0 };
+                        let color = match sec {
+                            Some(sv) => sum_colors(col * inv_q, sv * inv_q),
+                            None => col * inv_q,
                         };
-                        match fog {
-                            Some(f) => f.apply(color, if perspective { fq_ / q_ } else { fq_ }),
+                        f.color[k] = match fog {
+                            Some(fg) => fg.apply(color, if perspective { fq / q } else { fq }),
                             None => color,
-                        }
-                    });
+                        };
+                    }
+                    col += color_plane.dx;
+                    q += q_plane.dx;
+                    if let Some(p) = &fog_plane {
+                        fq += p.dx;
+                    }
+                    if let (Some(sp), Some(sv)) = (secondary_plane.as_ref(), sec.as_mut()) {
+                        *sv += sp.dx;
+                    }
                 }
-                at = at.next();
-                z += z_plane.dx;
-                col += color_plane.dx;
-                q += q_plane.dx;
-                if let Some(p) = &fog_plane {
-                    fq += p.dx;
+            };
+            let mut at = ops.cursor((px0 + lo) as i32, py as i32);
+            let mut k0 = lo;
+            while k0 <= hi {
+                let n = ((hi - k0 + 1) as usize).min(SPAN);
+                f.n = n;
+                for (j, (fz, live)) in f.z[..n].iter_mut().zip(&mut f.live[..n]).enumerate() {
+                    *fz = z.clamp(0.0, 1.0);
+                    *live = !ops.polygon_stippled_out(px0 + k0 + j as i64, py);
+                    z += z_plane.dx;
                 }
-                if let (Some(sp), Some(sv)) = (secondary_plane.as_ref(), sec.as_mut()) {
-                    *sv += sp.dx;
+                if colors_first {
+                    shade(&mut f, true);
                 }
+                ops.span_tests(at, &mut f);
+                if !colors_first {
+                    shade(&mut f, false);
+                }
+                ops.span_write(at, &f);
+                at = at.plus(n);
+                k0 += n as i64;
             }
         }
         for edge in &mut edges {
@@ -593,13 +664,17 @@ struct Rows {
     z: Plane<f64>,
 }
 
-/// Flat shading: one packed pixel for the whole triangle.
-struct FlatColors(u32);
+/// Flat shading: one packed pixel for the whole triangle, and its colour.
+struct FlatColors(u32, Vec4);
 
 impl SpanColors for FlatColors {
     #[inline(always)]
     fn pixel(&self) -> u32 {
         self.0
+    }
+    #[inline(always)]
+    fn color(&self) -> Vec4 {
+        self.1
     }
     #[inline(always)]
     fn step(&mut self) {}
@@ -619,6 +694,10 @@ impl SpanColors for LinearColors {
         pack_in_order(self.col)
     }
     #[inline(always)]
+    fn color(&self) -> Vec4 {
+        self.col
+    }
+    #[inline(always)]
     fn step(&mut self) {
         self.col += self.dx;
     }
@@ -635,7 +714,11 @@ struct PerspectiveColors {
 impl SpanColors for PerspectiveColors {
     #[inline(always)]
     fn pixel(&self) -> u32 {
-        pack_in_order(self.col * (1.0 / self.q))
+        pack_in_order(self.color())
+    }
+    #[inline(always)]
+    fn color(&self) -> Vec4 {
+        self.col * (1.0 / self.q)
     }
     #[inline(always)]
     fn step(&mut self) {
@@ -644,9 +727,9 @@ impl SpanColors for PerspectiveColors {
     }
 }
 
-/// The fast path's row walk, compiled once per depth test (function and writes) so the
-/// per-fragment loop holds no decisions; `start(row, column)` makes a span's colours at its
-/// first fragment (offsets from the bounding box's first pixel, as f32).
+/// The fast path's row walk, compiled once per depth test (function and writes) and blend
+/// so the per-fragment loop holds no decisions; `start(row, column)` makes a span's colours
+/// at its first fragment (offsets from the bounding box's first pixel, as f32).
 #[inline(always)]
 fn fast_rows<C: SpanColors>(
     rows: &Rows,
@@ -654,30 +737,46 @@ fn fast_rows<C: SpanColors>(
     fast: FastSpans,
     start: impl Fn(f32, f32) -> C,
 ) {
-    match fast.depth {
-        None => rows_with::<_, false, false, C>(rows, ops, CompareFunc::Always, start),
-        Some((CompareFunc::Less, true)) => {
-            rows_with::<_, true, true, C>(rows, ops, DepthLess, start)
-        }
-        Some((CompareFunc::Less, false)) => {
-            rows_with::<_, true, false, C>(rows, ops, DepthLess, start)
-        }
-        Some((CompareFunc::LessEqual, true)) => {
-            rows_with::<_, true, true, C>(rows, ops, DepthLessEqual, start)
-        }
-        Some((CompareFunc::LessEqual, false)) => {
-            rows_with::<_, true, false, C>(rows, ops, DepthLessEqual, start)
-        }
-        Some((func, true)) => rows_with::<_, true, true, C>(rows, ops, func, start),
-        Some((func, false)) => rows_with::<_, true, false, C>(rows, ops, func, start),
+    match fast.blend {
+        None => depth_rows(rows, ops, fast, NoBlend, start),
+        Some(b) if b.is_over() => depth_rows(rows, ops, fast, BlendOver, start),
+        Some(b) => depth_rows(rows, ops, fast, b, start),
     }
 }
 
 #[inline(always)]
-fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors>(
+fn depth_rows<C: SpanColors, B: BlendOp>(
+    rows: &Rows,
+    ops: &mut FragmentOps<'_, impl FragmentProbe>,
+    fast: FastSpans,
+    blend: B,
+    start: impl Fn(f32, f32) -> C,
+) {
+    match fast.depth {
+        None => rows_with::<_, false, false, C, B>(rows, ops, CompareFunc::Always, blend, start),
+        Some((CompareFunc::Less, true)) => {
+            rows_with::<_, true, true, C, B>(rows, ops, DepthLess, blend, start)
+        }
+        Some((CompareFunc::Less, false)) => {
+            rows_with::<_, true, false, C, B>(rows, ops, DepthLess, blend, start)
+        }
+        Some((CompareFunc::LessEqual, true)) => {
+            rows_with::<_, true, true, C, B>(rows, ops, DepthLessEqual, blend, start)
+        }
+        Some((CompareFunc::LessEqual, false)) => {
+            rows_with::<_, true, false, C, B>(rows, ops, DepthLessEqual, blend, start)
+        }
+        Some((func, true)) => rows_with::<_, true, true, C, B>(rows, ops, func, blend, start),
+        Some((func, false)) => rows_with::<_, true, false, C, B>(rows, ops, func, blend, start),
+    }
+}
+
+#[inline(always)]
+fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors, B: BlendOp>(
     rows: &Rows,
     ops: &mut FragmentOps<'_, impl FragmentProbe>,
     func: D,
+    blend: B,
     start: impl Fn(f32, f32) -> C,
 ) {
     let Some(mut target) = ops.span_target(rows.py0 as i32) else {
@@ -694,7 +793,7 @@ fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors
             let z0 = z.at0 + z.dy * row as f64 + z.dx * col as f64;
             let mut colors = start(row as f32, col as f32);
             let (x, n) = ((rows.px0 + lo) as usize, (hi - lo + 1) as usize);
-            target.fill_span::<D, TEST, WRITE>(x, n, z0, z.dx, func, &mut colors);
+            target.fill_span::<D, TEST, WRITE, B>(x, n, z0, z.dx, func, blend, &mut colors);
         }
         target.next_row();
         for e in &mut edges {
@@ -1091,18 +1190,47 @@ mod tests {
             CompareFunc::Always,
         ];
         let formats = [PixelFormat::Rgba, PixelFormat::Bgra, PixelFormat::Argb];
-        for (case, &func) in funcs.iter().enumerate() {
+        use crate::state::enums::{BlendEquation as E, BlendFactor as F};
+        // No blending, the common blend, and others over every factor and equation.
+        let blends = [
+            None,
+            Some((F::SrcAlpha, F::OneMinusSrcAlpha, E::Add)),
+            Some((F::One, F::One, E::Add)),
+            Some((F::ConstantColor, F::OneMinusDstAlpha, E::Subtract)),
+            Some((F::SrcAlphaSaturate, F::DstColor, E::ReverseSubtract)),
+            Some((F::OneMinusSrcColor, F::SrcColor, E::Min)),
+            Some((F::DstAlpha, F::OneMinusConstantAlpha, E::Max)),
+            Some((F::ConstantAlpha, F::OneMinusConstantColor, E::Add)),
+            Some((F::OneMinusDstColor, F::Zero, E::Add)),
+        ];
+        let cases = blends
+            .iter()
+            .flat_map(|&b| funcs.iter().map(move |&f| (f, b)));
+        for (case, (func, blend)) in cases.enumerate() {
             for (depth_test, depth_mask) in [(true, true), (true, false), (false, true)] {
                 let format = formats[case % 3];
                 let y_up = case % 2 == 0;
-                let state = FragmentState {
+                let mut state = FragmentState {
                     depth_test,
                     depth_func: func,
                     depth_mask,
                     ..FragmentState::default()
                 };
+                if let Some((src, dst, equation)) = blend {
+                    state.blend = true;
+                    state.blend_src = src;
+                    state.blend_dst = dst;
+                    state.blend_equation = equation;
+                    state.blend_color = Vec4::new(0.2, 0.7, 0.45, 0.6);
+                }
+                // Blending in spans needs alpha last: ARGB takes the general loop.
+                let fast_expected = blend.is_none() || format != PixelFormat::Argb;
                 let draw = |general: bool| {
-                    let storage = ColorStorage::Owned(vec![7; (w + 3) * h * 4]);
+                    // Stored pixels of every value, for blending to read.
+                    let bytes = (0..(w + 3) * h * 4)
+                        .map(|i| ((i * 2_654_435_761usize) >> 7) as u8)
+                        .collect();
+                    let storage = ColorStorage::Owned(bytes);
                     let mut fb = Framebuffer {
                         color: ColorBuffer::new(storage, w, h, format, w + 3, y_up),
                         depth: Some(DepthBuffer::new([16, 24, 32][case % 3], w, h)),
@@ -1114,6 +1242,7 @@ mod tests {
                             *z = ((i as u64 * 2_654_435_761) % max) as u32;
                         }
                     }
+                    let before = fb.color.as_ref().unwrap().bytes().to_vec();
                     for band in fb.bands(9) {
                         if general {
                             let mut ops = FragmentOps::with_probe(band, &state, General);
@@ -1123,22 +1252,23 @@ mod tests {
                             }
                         } else {
                             let mut ops = FragmentOps::new(band, &state);
-                            assert!(ops.fast_spans().is_some());
+                            assert_eq!(ops.fast_spans().is_some(), fast_expected);
                             for (t, sh) in &tris {
                                 rasterize_triangle([&t[0], &t[1], &t[2]], *sh, None, &mut ops);
                             }
                         }
                     }
                     let depth = fb.depth.as_ref().map(|d| d.data.clone());
-                    (fb.color.as_ref().unwrap().bytes().to_vec(), depth)
+                    let after = fb.color.as_ref().unwrap().bytes().to_vec();
+                    let drew = after != before;
+                    (after, depth, drew)
                 };
                 let (fast, general) = (draw(false), draw(true));
-                let drew = fast.0.iter().any(|&b| b != 7);
                 let rare = matches!(func, CompareFunc::Never | CompareFunc::Equal);
-                assert!(drew || depth_test && rare, "{func:?}: nothing drawn");
+                assert!(fast.2 || depth_test && rare, "{func:?}: nothing drawn");
                 assert!(
                     fast == general,
-                    "{func:?} test {depth_test} mask {depth_mask}"
+                    "{func:?} test {depth_test} mask {depth_mask} blend {blend:?} {format:?}"
                 );
             }
         }
