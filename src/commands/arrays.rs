@@ -2,34 +2,101 @@
 //! go through the glBegin/glEnd path (`draw_batch`), and glArrayElement issues one element's
 //! values as the immediate-mode commands would.
 
+use std::ops::Range;
+
 use crate::context::Context;
+use crate::lighting::kernel::LANES;
+use crate::quality::Quality;
 use crate::state::enums::PrimitiveMode;
+use crate::state::CurrentAttribs;
+use crate::vertex::batch::{TexCoords, VertexBatch};
 use crate::vertex::fetch::{FetchedElement, FetchedVertices};
+
+/// Vertices one chunk of a streamed draw holds at most: a multiple of 12, so that a cut
+/// keeps whole points, lines, triangles and quads and the parity of strips, and of the
+/// lighting kernel's group of lanes, so that every vertex shares its group with the same
+/// neighbours as in the uncut draw (`fast` decides some terms per group).
+pub const CHUNK: usize = 4080;
+const _: () = assert!(CHUNK.is_multiple_of(12) && CHUNK.is_multiple_of(LANES));
+
+/// How a draw of `mode` may be cut into chunks: the vertices two consecutive chunks share
+/// (strips go on from the last two), or None where a primitive or the line stipple spans the
+/// whole draw (fans, polygons, line strips and loops).
+fn chunk_overlap(mode: PrimitiveMode) -> Option<usize> {
+    match mode {
+        PrimitiveMode::Points
+        | PrimitiveMode::Lines
+        | PrimitiveMode::Triangles
+        | PrimitiveMode::Quads => Some(0),
+        PrimitiveMode::TriangleStrip | PrimitiveMode::QuadStrip => Some(2),
+        PrimitiveMode::LineStrip
+        | PrimitiveMode::LineLoop
+        | PrimitiveMode::TriangleFan
+        | PrimitiveMode::Polygon => None,
+    }
+}
 
 impl Context {
     /// Draws fetched vertices as `mode` through the path glEnd uses (`draw_batch`); disabled
     /// arrays take the current values. The current values are left as they were: the spec
     /// makes them undefined after a draw, and Mesa leaves them unchanged, so softgl does too.
+    ///
+    /// A large draw goes in chunks of at most `CHUNK` vertices (each a draw of its own, with
+    /// the same snapshot and the same primitives in the same order), so that its working
+    /// memory is bounded and its chunks spread over the worker threads; an indexed draw's
+    /// chunk holds each distinct element once (lit once) and its vertex sequence as indices.
+    /// Explain and feedback/select modes see the draw whole, vertex by vertex, as before.
     pub fn draw_fetched(&mut self, mode: PrimitiveMode, v: &FetchedVertices) {
-        let Some(position) = &v.position else {
+        if v.position.is_none() {
             return;
-        };
-        let c = self.current;
+        }
+        let n = v.len();
+        let streamed =
+            self.render.mode == crate::render_mode::RenderMode::Render && self.explain.is_none();
+        // `fast` decides some lighting terms per group of lanes: there, a strip is not cut
+        // (its chunks would start off the groups) and elements are not shared (a shared
+        // vertex would be lit beside other neighbours), so its pixels stay as they were.
+        let fast = self.quality == Quality::Fast;
+        let overlap = chunk_overlap(mode).filter(|&o| streamed && (o == 0 || !fast));
+        let mut start = 0;
+        loop {
+            let end = match overlap {
+                Some(_) => (start + CHUNK).min(n),
+                None => n,
+            };
+            self.draw_chunk(mode, v, start..end, streamed && !fast);
+            match overlap {
+                Some(o) if end < n => start = end - o,
+                _ => break,
+            }
+        }
+    }
+
+    /// Draws vertices `seq` of the draw's vertex sequence as one draw of `mode`.
+    fn draw_chunk(
+        &mut self,
+        mode: PrimitiveMode,
+        v: &FetchedVertices,
+        seq: Range<usize>,
+        shared: bool,
+    ) {
         let textured = self.records_tex_coords();
-        let current_tex = self.current_tex_coords();
         self.draw.begin(textured);
-        self.draw.batch.reserve(position.len());
-        for (i, &p) in position.iter().enumerate() {
-            let normal = v.normal.as_ref().map_or(c.normal, |n| n[i]);
-            let color = v.color.as_ref().map_or(c.color, |col| col[i]);
-            let edge = v.edge.as_ref().map_or(c.edge_flag, |e| e[i]);
-            self.draw.batch.push(p, normal, color, edge);
-            if textured {
-                let mut tex = current_tex;
-                if let Some(t) = &v.tex_coord {
-                    tex[0] = t[i];
-                }
-                self.draw.batch.tex.push(tex);
+        let c = self.current;
+        let tex = textured.then(|| self.current_tex_coords());
+        match &v.elements {
+            None => gather(&mut self.draw.batch, v, seq, &c, tex),
+            Some(e) if !shared => gather(
+                &mut self.draw.batch,
+                v,
+                e[seq].iter().map(|&i| i as usize),
+                &c,
+                tex,
+            ),
+            Some(e) => {
+                let path = &mut self.draw;
+                let ids = path.remap.chunk(&e[seq], &mut path.batch.elements);
+                gather(&mut path.batch, v, ids.iter().copied(), &c, tex);
             }
         }
         self.draw_batch(mode);
@@ -56,5 +123,44 @@ impl Context {
         if let Some(p) = e.position {
             self.vertex(p);
         }
+    }
+}
+
+/// Appends the fetched vertices `ids` (column indices) to `b`, column by column; disabled
+/// arrays take the current values `c`, and `tex` (when the draw is textured) has unit 0
+/// replaced by the texture coordinate array.
+fn gather(
+    b: &mut VertexBatch,
+    v: &FetchedVertices,
+    ids: impl Iterator<Item = usize> + Clone,
+    c: &CurrentAttribs,
+    tex: Option<TexCoords>,
+) {
+    let Some(position) = &v.position else {
+        return;
+    };
+    let n = ids.clone().count();
+    b.reserve(n);
+    b.position.extend(ids.clone().map(|i| position[i]));
+    match &v.normal {
+        Some(col) => b.normal.extend(ids.clone().map(|i| col[i])),
+        None => b.normal.extend(std::iter::repeat_n(c.normal, n)),
+    }
+    match &v.color {
+        Some(col) => b.color.extend(ids.clone().map(|i| col[i])),
+        None => b.color.extend(std::iter::repeat_n(c.color, n)),
+    }
+    match &v.edge {
+        Some(col) => b.edge.extend(ids.clone().map(|i| col[i])),
+        None => b.edge.extend(std::iter::repeat_n(c.edge_flag, n)),
+    }
+    if let Some(current) = tex {
+        b.tex.extend(ids.map(|i| {
+            let mut t = current;
+            if let Some(col) = &v.tex_coord {
+                t[0] = col[i];
+            }
+            t
+        }));
     }
 }

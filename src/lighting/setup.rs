@@ -220,6 +220,35 @@ impl LitState {
     }
 }
 
+impl LitState {
+    /// `state` with its set-up built now, taking from `previous` what the change left as it
+    /// was: the compiled lights when the lights are the same (a glMaterial between draws
+    /// recompiles the material's products only). Counted as one build.
+    pub fn built_after(state: LightingState, previous: Option<&LitState>) -> Self {
+        let lit = LitState::new(state);
+        let lights = previous
+            .and_then(|p| p.setup.get().map(|s| (&p.state, s)))
+            .filter(|(ps, _)| ps.lights() == lit.state.lights())
+            .map(|(_, s)| s.lights.clone());
+        lit.setup.get_or_init(|| {
+            lit.state.count_setup_build();
+            let lights = lights.unwrap_or_else(|| compile_lights(&lit.state));
+            LightingSetup::build_with(&lit.state, lights)
+        });
+        lit
+    }
+}
+
+/// The enabled lights of `state`, compiled, in GL_LIGHT0 … GL_LIGHT7 order.
+fn compile_lights(state: &LightingState) -> Vec<LightSetup> {
+    state
+        .lights()
+        .iter()
+        .filter(|l| l.enabled)
+        .map(light_setup)
+        .collect()
+}
+
 impl std::ops::Deref for LitState {
     type Target = LightingState;
     fn deref(&self) -> &LightingState {
@@ -229,12 +258,11 @@ impl std::ops::Deref for LitState {
 
 impl LightingSetup {
     pub fn build(state: &LightingState) -> Self {
-        let lights: Vec<LightSetup> = state
-            .lights()
-            .iter()
-            .filter(|l| l.enabled)
-            .map(light_setup)
-            .collect();
+        Self::build_with(state, compile_lights(state))
+    }
+
+    /// `build` with the enabled lights already compiled (`compile_lights` of `state`).
+    fn build_with(state: &LightingState, lights: Vec<LightSetup>) -> Self {
         let global_ambient = sanitize(state.model().ambient).truncate();
         let materials =
             [Side::Front, Side::Back].map(|s| MaterialColors::from_material(state.material(s)));

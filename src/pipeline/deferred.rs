@@ -8,6 +8,7 @@
 //! Immediate-mode programs issue many small draws, too small each to pay for a thread of
 //! their own; this lets their lighting run beside the program and on every core.
 
+use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::mem;
 
@@ -22,6 +23,12 @@ use crate::workers::{configured_threads, Pending, Workers};
 const HAND_OFF_VERTICES: usize = 2048;
 /// Recorded vertices at which the next draw runs them (bounds the memory held).
 pub const RUN_AT: usize = 1 << 16;
+
+thread_local! {
+    /// A worker thread's working space, kept from job to job (no vertex-sized allocation
+    /// per hand-off once warm).
+    static WORKER_SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
 
 /// The draws recorded since the last run.
 #[derive(Default)]
@@ -104,12 +111,14 @@ impl Deferred {
         let expected = self.local_vertices + self.local_vertices / 8;
         self.local_vertices = 0;
         self.in_flight.push_back(workers.submit(move || {
-            let mut scratch = Scratch::default();
             let mut queue = RasterQueue::default();
             queue.reserve(expected);
-            for d in &draws {
-                d.run(&mut scratch, &mut queue, None);
-            }
+            WORKER_SCRATCH.with(|s| {
+                let scratch = &mut s.borrow_mut();
+                for d in &draws {
+                    d.run(scratch, &mut queue, None);
+                }
+            });
             (draws, queue)
         }));
     }

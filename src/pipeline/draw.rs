@@ -65,9 +65,8 @@ impl DrawSnapshot {
             Some(p) if same_lighting(&p.lighting, s.lighting) => Arc::clone(&p.lighting),
             _ => {
                 // Built here, once, so every draw and thread shares it.
-                let lit = LitState::new(s.lighting.clone());
-                let _ = lit.setup();
-                Arc::new(lit)
+                let previous = previous.map(|p| &*p.lighting);
+                Arc::new(LitState::built_after(s.lighting.clone(), previous))
             }
         };
         let t = s.transform;

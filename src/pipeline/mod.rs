@@ -28,7 +28,7 @@ use crate::raster::{ClipVertex, ViewportTransform, WinVertex};
 use crate::state::enums::{Face, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::state::{FragmentState, RasterState, Viewport};
 use crate::texture::{TextureSnapshot, MAX_TEXTURE_UNITS};
-use crate::vertex::assemble::{assemble, Primitive, QuadSplit};
+use crate::vertex::assemble::{assemble, assemble_indexed, Primitive, QuadSplit};
 use crate::vertex::batch::{ShadedVertices, VertexBatch};
 
 /// Everything rasterization reads, borrowed from the context for one draw.
@@ -246,7 +246,13 @@ pub fn rasterize(
         back.stencil.front = st.back;
         prims.stencil_facings = Some(Box::new([*inputs.fragment, back]));
     }
-    assemble(mode, n, &batch.edge, split, |p| prims.primitive(p));
+    if batch.elements.is_empty() {
+        assemble(mode, n, &batch.edge, split, |p| prims.primitive(p));
+    } else {
+        assemble_indexed(mode, &batch.elements, &batch.edge, split, |p| {
+            prims.primitive(p)
+        });
+    }
 }
 
 struct PrimitiveRasterizer<'a, 'e> {

@@ -8,6 +8,7 @@ use crate::lighting::{LightingState, LitState};
 use crate::raster::queue::{RasterQueue, FLUSH_AT};
 use crate::state::enums::PrimitiveMode;
 use crate::vertex::batch::VertexBatch;
+use crate::vertex::remap::ChunkRemap;
 
 use super::deferred::{Deferred, RUN_AT};
 use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs};
@@ -23,6 +24,8 @@ pub struct DrawPath {
     /// Primitives drawn but not yet rasterized.
     pub queue: RasterQueue,
     snapshot: Option<Arc<DrawSnapshot>>,
+    /// The index remap of indexed draws' chunks (kept for the next draw).
+    pub remap: ChunkRemap,
     /// Whether the draw being recorded is textured (fixed at glBegin: glEnable is not
     /// allowed inside glBegin/glEnd), so its vertices carry texture coordinates.
     pub textured: bool,

@@ -39,10 +39,56 @@ pub fn assemble(
     count: usize,
     edge_flags: &[bool],
     split: QuadSplit,
+    emit: impl FnMut(Primitive),
+) {
+    let flag = |i: u32| edge_flags.get(i as usize).copied().unwrap_or(true);
+    assemble_by(mode, count, flag, split, emit);
+}
+
+/// `assemble` of an indexed vertex sequence: vertex k of the sequence is `elements[k]`
+/// (and has that vertex's edge flag); the primitives name the elements.
+pub fn assemble_indexed(
+    mode: PrimitiveMode,
+    elements: &[u32],
+    edge_flags: &[bool],
+    split: QuadSplit,
+    mut emit: impl FnMut(Primitive),
+) {
+    let at = |k: u32| elements[k as usize];
+    let flag = |k: u32| edge_flags.get(at(k) as usize).copied().unwrap_or(true);
+    assemble_by(mode, elements.len(), flag, split, |p| emit(p.map(at)));
+}
+
+impl Primitive {
+    /// The same primitive with every vertex index passed through `f`.
+    #[inline(always)]
+    pub fn map(self, f: impl Fn(u32) -> u32) -> Primitive {
+        match self {
+            Primitive::Point(i) => Primitive::Point(f(i)),
+            Primitive::Line { a, b } => Primitive::Line { a: f(a), b: f(b) },
+            Primitive::Triangle {
+                v,
+                provoking,
+                edges,
+            } => Primitive::Triangle {
+                v: [f(v[0]), f(v[1]), f(v[2])],
+                provoking: f(provoking),
+                edges,
+            },
+        }
+    }
+}
+
+/// `assemble` with vertex k's edge flag given by `flag(k)`.
+#[inline(always)]
+fn assemble_by(
+    mode: PrimitiveMode,
+    count: usize,
+    flag: impl Fn(u32) -> bool,
+    split: QuadSplit,
     mut emit: impl FnMut(Primitive),
 ) {
     let n = count as u32;
-    let flag = |i: u32| edge_flags.get(i as usize).copied().unwrap_or(true);
     match mode {
         PrimitiveMode::Points => (0..n).for_each(|i| emit(Primitive::Point(i))),
         PrimitiveMode::Lines => {
@@ -67,7 +113,7 @@ pub fn assemble(
                 emit(Primitive::Triangle {
                     v,
                     provoking: i + 2,
-                    edges: v.map(flag),
+                    edges: v.map(&flag),
                 });
             }
         }
@@ -220,6 +266,28 @@ mod tests {
         ));
         let lp = collect(PrimitiveMode::LineLoop, 3);
         assert_eq!(lp[2], Primitive::Line { a: 2, b: 0 });
+    }
+
+    #[test]
+    fn an_indexed_sequence_assembles_as_its_expansion() {
+        let elements = [3, 0, 1, 1, 0, 2, 2, 3, 0];
+        let flags = [true, false, true, false];
+        let expanded: Vec<bool> = elements.iter().map(|&e| flags[e as usize]).collect();
+        for mode in [
+            PrimitiveMode::Triangles,
+            PrimitiveMode::Polygon,
+            PrimitiveMode::Quads,
+        ] {
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            assemble_indexed(mode, &elements, &flags, QuadSplit::PairOnLast, |p| {
+                a.push(p)
+            });
+            assemble(mode, 9, &expanded, QuadSplit::PairOnLast, |p| {
+                b.push(p.map(|k| elements[k as usize]))
+            });
+            assert_eq!(a, b);
+            assert!(!a.is_empty());
+        }
     }
 
     #[test]

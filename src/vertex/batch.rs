@@ -17,6 +17,9 @@ pub struct VertexBatch {
     pub color: Vec<Vec4>,
     /// Edge flags, for GL_LINE / GL_POINT polygon modes.
     pub edge: Vec<bool>,
+    /// The draw's vertex sequence as indices into the columns (an indexed draw lists each
+    /// distinct vertex once); empty: the columns are the sequence.
+    pub elements: Vec<u32>,
     /// The texture coordinates of every unit, as given: empty unless a unit textures
     /// (recorded only then, so untextured draws pay nothing).
     pub tex: Vec<TexCoords>,
@@ -40,6 +43,7 @@ impl VertexBatch {
         self.normal.clear();
         self.color.clear();
         self.edge.clear();
+        self.elements.clear();
         self.tex.clear();
     }
 

@@ -62,7 +62,47 @@ impl<'a> ArrayView<'a> {
     /// Element `i`'s components (unused ones 0). `normalized`: integers mapped to [−1, 1] /
     /// [0, 1] by table 2.9 (normals, colours), otherwise converted as they are. An element
     /// outside the view (which the boundary never asks for) reads as zeros.
+    #[inline]
     fn components(&self, i: usize, normalized: bool) -> [f32; 4] {
+        if self.ty == DataType::Float {
+            if let Some(c) = self.floats(i) {
+                return c;
+            }
+        }
+        self.decoded(i, normalized)
+    }
+
+    /// `components` of a float array (the common layout), read whole: None where the element
+    /// does not lie wholly inside the view (then `decoded` reads what there is).
+    #[inline(always)]
+    fn floats(&self, i: usize) -> Option<[f32; 4]> {
+        let base = i.wrapping_sub(self.first).wrapping_mul(self.step);
+        // Fixed-size reads (no per-element copy loop): one bounds check an element.
+        let at = |b: &[u8], k: usize| f32::from_ne_bytes([b[k], b[k + 1], b[k + 2], b[k + 3]]);
+        let whole = |n: usize| self.bytes.get(base..base.checked_add(n)?);
+        Some(match self.size {
+            3 => {
+                let b: &[u8; 12] = whole(12)?.try_into().ok()?;
+                [at(b, 0), at(b, 4), at(b, 8), 0.0]
+            }
+            4 => {
+                let b: &[u8; 16] = whole(16)?.try_into().ok()?;
+                [at(b, 0), at(b, 4), at(b, 8), at(b, 12)]
+            }
+            2 => {
+                let b: &[u8; 8] = whole(8)?.try_into().ok()?;
+                [at(b, 0), at(b, 4), 0.0, 0.0]
+            }
+            1 => {
+                let b: &[u8; 4] = whole(4)?.try_into().ok()?;
+                [at(b, 0), 0.0, 0.0, 0.0]
+            }
+            _ => return None,
+        })
+    }
+
+    /// `components`, one component at a time through `decode` (any type).
+    fn decoded(&self, i: usize, normalized: bool) -> [f32; 4] {
         let mut out = [0.0; 4];
         let n = self.ty.size();
         let base = i.wrapping_sub(self.first).wrapping_mul(self.step);
@@ -76,6 +116,7 @@ impl<'a> ArrayView<'a> {
     }
 
     /// A position or texture coordinate: missing y and z are 0, missing w is 1.
+    #[inline]
     fn coords(&self, i: usize) -> Vec4 {
         let c = self.components(i, false);
         match self.size {
@@ -86,12 +127,14 @@ impl<'a> ArrayView<'a> {
         }
     }
 
+    #[inline]
     fn normal(&self, i: usize) -> Vec3 {
         let c = self.components(i, true);
         Vec3::new(c[0], c[1], c[2])
     }
 
     /// A colour as glColor would store it: missing alpha 1, clamped, NaN made 0.
+    #[inline]
     fn color(&self, i: usize) -> Vec4 {
         let mut c = Vec4::from_array(self.components(i, true));
         if self.size == 3 {
@@ -148,9 +191,12 @@ pub struct ArraySources<'a> {
     pub index: Option<ArrayView<'a>>,
 }
 
-/// What a draw dereferenced, vertex by vertex; `None` for a disabled array.
+/// What a draw dereferenced; `None` for a disabled array. The columns hold each element the
+/// draw names once, in the order of first use; `elements` is the draw's vertex sequence as
+/// indices into them (None: the columns are the sequence, as for glDrawArrays).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FetchedVertices {
+    pub elements: Option<Vec<u32>>,
     /// None: the vertex array is disabled, so nothing is drawn.
     pub position: Option<Vec<Vec4>>,
     pub normal: Option<Vec<Vec3>>,
@@ -161,8 +207,12 @@ pub struct FetchedVertices {
 }
 
 impl FetchedVertices {
+    /// The number of vertices the draw specifies (repeats counted).
     pub fn len(&self) -> usize {
-        self.position.as_ref().map_or(0, Vec::len)
+        match &self.elements {
+            Some(e) if self.position.is_some() => e.len(),
+            _ => self.position.as_ref().map_or(0, Vec::len),
+        }
     }
 
     pub fn is_empty(&self) -> bool {
@@ -170,23 +220,59 @@ impl FetchedVertices {
     }
 }
 
-/// Fetches the elements `indices` (in order, repeats allowed) from the arrays a draw uses.
-/// Colour indices are not fetched: softgl does not draw them.
+/// Fetches the elements `indices` (in order, repeats allowed) from the arrays a draw uses,
+/// each distinct element once (so that it is transformed and lit once: `elements` repeats
+/// it). Colour indices are not fetched: softgl does not draw them.
 pub fn fetch(src: &ArraySources, indices: &[usize]) -> FetchedVertices {
+    let (unique, elements) = match distinct(indices) {
+        Some((unique, elements)) => (unique, Some(elements)),
+        None => (Vec::new(), None),
+    };
+    let used = if elements.is_some() { &unique } else { indices };
     FetchedVertices {
-        position: column(&src.position, indices, ArrayView::coords),
-        normal: column(&src.normal, indices, ArrayView::normal),
-        color: column(&src.color, indices, ArrayView::color),
-        edge: column(&src.edge, indices, ArrayView::edge),
-        tex_coord: column(&src.tex_coord, indices, ArrayView::coords),
+        elements,
+        position: column(&src.position, used, ArrayView::coords),
+        normal: column(&src.normal, used, ArrayView::normal),
+        color: column(&src.color, used, ArrayView::color),
+        edge: column(&src.edge, used, ArrayView::edge),
+        tex_coord: column(&src.tex_coord, used, ArrayView::coords),
     }
 }
 
+/// The distinct values of `indices` in order of first use, and `indices` as positions in
+/// that list; None when there is nothing to share (no value repeats, as in glDrawArrays'
+/// ascending run) or the values are too spread out for a table.
+fn distinct(indices: &[usize]) -> Option<(Vec<usize>, Vec<u32>)> {
+    if indices.windows(2).all(|w| w[1] > w[0]) {
+        return None;
+    }
+    let lo = *indices.iter().min()?;
+    let span = indices.iter().max()? - lo + 1;
+    if span > 4 * indices.len() + 1024 || indices.len() > u32::MAX as usize {
+        return None;
+    }
+    let mut slot = vec![u32::MAX; span];
+    let mut unique = Vec::new();
+    let elements = indices
+        .iter()
+        .map(|&i| {
+            let s = &mut slot[i - lo];
+            if *s == u32::MAX {
+                *s = unique.len() as u32;
+                unique.push(i);
+            }
+            *s
+        })
+        .collect();
+    (unique.len() < indices.len()).then_some((unique, elements))
+}
+
 /// `f` of every element in `indices`, if the array is enabled.
+#[inline(always)]
 fn column<'a, T>(
     v: &Option<ArrayView<'a>>,
     indices: &[usize],
-    f: fn(&ArrayView<'a>, usize) -> T,
+    f: impl Fn(&ArrayView<'a>, usize) -> T,
 ) -> Option<Vec<T>> {
     v.as_ref()
         .map(|v| indices.iter().map(|&i| f(v, i)).collect())

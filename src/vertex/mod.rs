@@ -1,5 +1,7 @@
-//! Vertices before transformation: the batch format, vertex-array fetch, primitive assembly.
+//! Vertices before transformation: the batch format, vertex-array fetch, primitive assembly, the
+//! index remap of indexed draws.
 
 pub mod assemble;
 pub mod batch;
 pub mod fetch;
+pub mod remap;
