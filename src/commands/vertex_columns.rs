@@ -5,7 +5,6 @@
 
 use crate::context::Context;
 use crate::vertex::batch::OptionalColumns;
-use crate::vertex::fetch::FetchedVertices;
 
 impl Context {
     /// The columns a draw begun now records (the state cannot change until it ends).
@@ -24,25 +23,6 @@ impl Context {
         }
         if c.secondary {
             self.draw.batch.secondary.push(self.current.secondary_color);
-        }
-    }
-
-    /// The optional columns of fetched vertices: each array's values, or the current value
-    /// for a disabled array.
-    pub(crate) fn push_fetched_columns(&mut self, v: &FetchedVertices) {
-        let (c, n) = (self.draw.columns, v.len());
-        let batch = &mut self.draw.batch;
-        if c.fog_coord {
-            match &v.fog_coord {
-                Some(f) => batch.fog_coord.extend_from_slice(f),
-                None => batch.fog_coord.resize(n, self.current.fog_coord),
-            }
-        }
-        if c.secondary {
-            match &v.secondary {
-                Some(s) => batch.secondary.extend_from_slice(s),
-                None => batch.secondary.resize(n, self.current.secondary_color),
-            }
         }
     }
 }

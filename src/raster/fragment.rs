@@ -200,8 +200,8 @@ impl MemoryOrder {
 /// the blend of colours in memory order is the memory order of `fragment_at`'s blend.
 #[derive(Clone, Copy, Debug)]
 pub struct SpanBlend {
-    pub src: BlendFactor,
-    pub dst: BlendFactor,
+    /// Source and destination factors for RGB, then for alpha (glBlendFuncSeparate).
+    pub factors: [BlendFactor; 4],
     pub equation: BlendEquation,
     /// GL_BLEND_COLOR in memory order.
     pub constant: Vec4,
@@ -244,21 +244,16 @@ impl BlendOp for SpanBlend {
     const BLENDS: bool = true;
     #[inline(always)]
     fn blend(self, src: Vec4, dst: Vec4) -> Vec4 {
-        blend((self.src, self.dst, self.equation, self.constant), src, dst)
+        blend((self.factors, self.equation, self.constant), src, dst)
     }
 }
 
 impl SpanBlend {
     /// Whether this is `BlendOver`'s blend.
     pub fn is_over(&self) -> bool {
-        matches!(
-            (self.src, self.dst, self.equation),
-            (
-                BlendFactor::SrcAlpha,
-                BlendFactor::OneMinusSrcAlpha,
-                BlendEquation::Add
-            )
-        )
+        use BlendFactor::{OneMinusSrcAlpha, SrcAlpha};
+        self.factors == [SrcAlpha, OneMinusSrcAlpha, SrcAlpha, OneMinusSrcAlpha]
+            && self.equation == BlendEquation::Add
     }
 }
 
@@ -499,9 +494,8 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
                     Some(_) if !matches!(order, MemoryOrder::Rgba | MemoryOrder::Bgra) => {
                         return None
                     }
-                    Some((src, dst, equation, k)) => Some(SpanBlend {
-                        src,
-                        dst,
+                    Some((factors, equation, k)) => Some(SpanBlend {
+                        factors,
                         equation,
                         constant: order.apply(k),
                     }),
