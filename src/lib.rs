@@ -79,6 +79,7 @@ pub mod ffi;
 pub mod framebuffer;
 pub mod glu;
 pub mod glut;
+pub mod glx;
 pub mod lighting;
 pub mod lists;
 pub mod occlusion;

@@ -177,10 +177,12 @@ pub extern "C" fn glFinish() {
         super::softgl_ext::write_frame_if_requested(ctx);
         Ok(())
     });
+    super::glx_context::after_flush("glFinish");
 }
 
 /// glFlush: softgl has no asynchronous device, so flushing is finishing.
 #[no_mangle]
 pub extern "C" fn glFlush() {
     gl_command("glFlush", Inside::Forbidden, |ctx| ok!(ctx.flush_raster()));
+    super::glx_context::after_flush("glFlush");
 }

@@ -266,7 +266,12 @@ pub extern "C" fn glutDestroyWindow(id: c_int) {
         else {
             return;
         };
-        if slot.take().is_some() && g.current == id {
+        let Some(mut window) = slot.take() else {
+            return;
+        };
+        // Its adopted handle (OSMesaGetCurrentContext's answer) goes with its context.
+        super::context_handle::forget_adopted(&mut *window.ctx);
+        if g.current == id {
             g.current = 0;
             clear_current();
         }

@@ -36,7 +36,14 @@ pub mod glu;
 pub mod glu_tess;
 pub mod glut;
 pub mod glut_text;
+pub mod glx_config;
+pub mod glx_context;
+pub mod glx_procs;
 pub mod osmesa;
+pub mod xlib;
+
+// Not exported: its functions take handles the registry has checked (no raw dereference).
+pub(crate) mod context_handle;
 pub mod softgl_ext;
 
 pub mod proc_table;
@@ -63,5 +70,8 @@ pub use glu::*;
 pub use glu_tess::*;
 pub use glut::*;
 pub use glut_text::*;
+pub use glx_config::*;
+pub use glx_context::*;
+pub use glx_procs::*;
 pub use osmesa::*;
 pub use softgl_ext::*;

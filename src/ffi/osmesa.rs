@@ -2,66 +2,17 @@
 //! buffer the application owns.
 #![allow(non_snake_case)]
 
-use std::cell::Cell;
-use std::collections::HashSet;
-use std::sync::Mutex;
-
-use super::boundary::{
-    c_slice_mut, c_str, clear_current, guard, read_array, set_current, write_out,
+use super::boundary::{c_slice_mut, c_str, guard, read_array, write_out};
+/// The `OSMesaContext` handle type (shared with GLX).
+pub use super::context_handle::OsMesaContext;
+use super::context_handle::{
+    self, current_handle, current_handle_ref, debug, live_context, release_current,
 };
 use super::types::*;
 use super::types::{GL_FALSE, GL_TRUE};
-use crate::context::Context;
 use crate::framebuffer::{ColorBuffer, ColorStorage, PixelFormat};
 use crate::gl::*;
 use crate::state::MAX_VIEWPORT;
-
-/// What an `OSMesaContext` handle points to: the GL context plus its OSMesa binding.
-pub struct OsMesaContext {
-    ctx: Context,
-    format: PixelFormat,
-    format_enum: GLenum,
-    depth_bits: u32,
-    /// Stencil bits the context was asked for (0–8; 0: no stencil buffer).
-    stencil_bits: u32,
-    /// The bound buffer: pointer, width, height.
-    buffer: Option<(*mut u8, usize, usize)>,
-    row_length: usize,
-    y_up: bool,
-}
-
-thread_local! {
-    static CURRENT_HANDLE: Cell<*mut OsMesaContext> = const { Cell::new(std::ptr::null_mut()) };
-}
-
-/// The handles OSMesaCreateContext* returned and OSMesaDestroyContext has not destroyed:
-/// any other handle (a second destroy, a stale or made-up pointer) is refused, not used.
-static LIVE: Mutex<Option<HashSet<usize>>> = Mutex::new(None);
-
-fn live_handles<R>(f: impl FnOnce(&mut HashSet<usize>) -> R) -> R {
-    let mut live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
-    f(live.get_or_insert_with(HashSet::new))
-}
-
-/// The context behind `handle` if it is live; None (with a debug note) otherwise.
-fn live_context<'a>(name: &str, handle: *mut OsMesaContext) -> Option<&'a mut OsMesaContext> {
-    if !live_handles(|live| live.contains(&(handle as usize))) {
-        if !handle.is_null() {
-            debug(&format!(
-                "{name}: {handle:?} is not a live context (destroyed, or never created)"
-            ));
-        }
-        return None;
-    }
-    // SAFETY: a live handle: from Box::into_raw in `create`, not yet destroyed.
-    Some(unsafe { &mut *handle })
-}
-
-fn debug(msg: &str) {
-    if crate::error::debug_enabled() {
-        eprintln!("softgl: {msg}");
-    }
-}
 
 fn pixel_format(format: GLenum) -> Option<PixelFormat> {
     Some(match format {
@@ -91,20 +42,7 @@ fn create(format: GLenum, depth_bits: GLint, accum_bits: GLint) -> *mut OsMesaCo
         debug(&format!("OSMesaCreateContext: format {format:#x} is not supported (RGBA, BGRA, ARGB, RGB, BGR are)"));
         return std::ptr::null_mut();
     };
-    let mut ctx = Context::new();
-    ctx.framebuffer.accum_wanted = accum_bits > 0;
-    let handle = Box::into_raw(Box::new(OsMesaContext {
-        ctx,
-        format: pf,
-        format_enum: format,
-        depth_bits: depth_format_bits(depth_bits),
-        stencil_bits: 0,
-        buffer: None,
-        row_length: 0,
-        y_up: true,
-    }));
-    live_handles(|live| live.insert(handle as usize));
-    handle
+    context_handle::create(pf, format, depth_format_bits(depth_bits), accum_bits > 0)
 }
 
 #[no_mangle]
@@ -182,7 +120,9 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                 }
             }
         }
-        if profile != OSMESA_COMPAT_PROFILE || (major, minor) > (1, 5) {
+        if profile != OSMESA_COMPAT_PROFILE
+            || (major, minor) > crate::glx::context_attribs::MAX_VERSION
+        {
             debug("OSMesaCreateContextAttribs: softgl offers a compatibility profile up to OpenGL 1.5");
             return std::ptr::null_mut();
         }
@@ -193,16 +133,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaDestroyContext(handle: *mut OsMesaContext) {
     guard("OSMesaDestroyContext", || {
-        if live_context("OSMesaDestroyContext", handle).is_none() {
-            return;
-        }
-        live_handles(|live| live.remove(&(handle as usize)));
-        if CURRENT_HANDLE.with(|c| c.get()) == handle {
-            CURRENT_HANDLE.with(|c| c.set(std::ptr::null_mut()));
-            clear_current();
-        }
-        // SAFETY: a live handle (checked above), now no longer in the registry: dropped once.
-        drop(unsafe { Box::from_raw(handle) });
+        context_handle::destroy("OSMesaDestroyContext", handle);
     })
 }
 
@@ -233,8 +164,10 @@ fn rebind(om: &mut OsMesaContext) -> bool {
         om.y_up,
     ) {
         Some(cb) => {
-            om.ctx.bind_drawable(cb, om.depth_bits);
-            om.ctx.bind_stencil(om.stencil_bits);
+            let (depth, stencil) = (om.depth_bits, om.stencil_bits);
+            om.ctx().bind_drawable(cb, depth);
+            om.ctx().bind_stencil(stencil);
+            om.owned_size = None;
             true
         }
         None => false,
@@ -252,9 +185,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     guard("OSMesaMakeCurrent", || {
         if handle.is_null() && buffer.is_null() {
             // Mesa's way to release the current context.
-            with_current_handle(|old| old.ctx.flush_raster());
-            CURRENT_HANDLE.with(|c| c.set(std::ptr::null_mut()));
-            clear_current();
+            release_current();
             return GL_TRUE;
         }
         if handle.is_null() || buffer.is_null() || ty != GL_UNSIGNED_BYTE {
@@ -271,28 +202,24 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             return GL_FALSE;
         };
         // What the previous context drew reaches its buffer before the switch (as in Mesa).
-        with_current_handle(|old| old.ctx.flush_raster());
+        release_current();
         om.buffer = Some((buffer as *mut u8, width as usize, height as usize));
         if !rebind(om) {
             return GL_FALSE;
         }
-        CURRENT_HANDLE.with(|c| c.set(handle));
-        set_current(&mut om.ctx);
+        context_handle::make_current(om);
         GL_TRUE
     })
 }
 
+/// The current context's handle: an OSMesa or GLX one, or a GLUT window's (adopted).
 #[no_mangle]
 pub extern "C" fn OSMesaGetCurrentContext() -> *mut OsMesaContext {
-    guard("OSMesaGetCurrentContext", || {
-        CURRENT_HANDLE.with(|c| c.get())
-    })
+    guard("OSMesaGetCurrentContext", current_handle)
 }
 
 fn with_current_handle<R>(f: impl FnOnce(&mut OsMesaContext) -> R) -> Option<R> {
-    let h = CURRENT_HANDLE.with(|c| c.get());
-    // SAFETY: the current handle is live until OSMesaDestroyContext clears it.
-    (!h.is_null()).then(|| f(unsafe { &mut *h }))
+    current_handle_ref().map(f)
 }
 
 #[no_mangle]
@@ -354,8 +281,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     guard("OSMesaGetDepthBuffer", || {
         let om = live_context("OSMesaGetDepthBuffer", handle);
         let depth = om.and_then(|om| {
-            om.ctx.flush_raster();
-            om.ctx.framebuffer.depth.as_mut()
+            om.ctx().flush_raster();
+            om.ctx().framebuffer.depth.as_mut()
         });
         // SAFETY: out-pointers from the application, or NULL.
         unsafe {
@@ -392,8 +319,13 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
         let Some(om) = live_context("OSMesaGetColorBuffer", handle) else {
             return GL_FALSE;
         };
-        om.ctx.flush_raster();
-        let (ptr, w, h) = om.buffer.unwrap_or((std::ptr::null_mut(), 0, 0));
+        om.ctx().flush_raster();
+        // A GLX or GLUT window's context: the colour buffer softgl owns for it (RGBA).
+        let owned = om.ctx().framebuffer.color.as_ref().map(|cb| {
+            let ptr = cb.bytes().as_ptr() as *mut u8;
+            (ptr, cb.width, cb.height)
+        });
+        let (ptr, w, h) = om.buffer.or(owned).unwrap_or((std::ptr::null_mut(), 0, 0));
         // SAFETY: out-pointers from the application, or NULL.
         unsafe {
             set(width, w as GLint);

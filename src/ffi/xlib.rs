@@ -1,0 +1,357 @@
+//! The few Xlib calls GLX needs, loaded at run time with dlopen("libX11.so.6"): softgl does
+//! not link libX11, so it loads (and works headless) where no X is installed. A program that
+//! uses GLX has libX11 loaded already; dlopen then returns that same library, and the calls
+//! go through the program's own Display connection.
+
+use std::sync::OnceLock;
+
+use libc::{c_char, c_int, c_long, c_uint, c_ulong, c_void};
+
+pub type Display = c_void;
+pub type Xid = c_ulong;
+
+/// Xlib's `Visual` (X11/Xlib.h).
+#[repr(C)]
+pub struct Visual {
+    ext_data: *mut c_void,
+    pub visualid: c_ulong,
+    pub class: c_int,
+    pub red_mask: c_ulong,
+    pub green_mask: c_ulong,
+    pub blue_mask: c_ulong,
+    pub bits_per_rgb: c_int,
+    pub map_entries: c_int,
+}
+
+/// Xlib's `XVisualInfo` (X11/Xutil.h).
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct XVisualInfo {
+    pub visual: *mut Visual,
+    pub visualid: c_ulong,
+    pub screen: c_int,
+    pub depth: c_int,
+    pub class: c_int,
+    pub red_mask: c_ulong,
+    pub green_mask: c_ulong,
+    pub blue_mask: c_ulong,
+    pub colormap_size: c_int,
+    pub bits_per_rgb: c_int,
+}
+
+/// Xlib's `XWindowAttributes` (X11/Xlib.h).
+#[repr(C)]
+pub struct XWindowAttributes {
+    pub x: c_int,
+    pub y: c_int,
+    pub width: c_int,
+    pub height: c_int,
+    pub border_width: c_int,
+    pub depth: c_int,
+    pub visual: *mut Visual,
+    pub root: Xid,
+    pub class: c_int,
+    pub bit_gravity: c_int,
+    pub win_gravity: c_int,
+    pub backing_store: c_int,
+    pub backing_planes: c_ulong,
+    pub backing_pixel: c_ulong,
+    pub save_under: c_int,
+    pub colormap: Xid,
+    pub map_installed: c_int,
+    pub map_state: c_int,
+    pub all_event_masks: c_long,
+    pub your_event_mask: c_long,
+    pub do_not_propagate_mask: c_long,
+    pub override_redirect: c_int,
+    pub screen: *mut c_void,
+}
+
+/// Xlib's `XImage` (X11/Xlib.h); XInitImage fills in `funcs`.
+#[repr(C)]
+pub struct XImage {
+    pub width: c_int,
+    pub height: c_int,
+    pub xoffset: c_int,
+    pub format: c_int,
+    pub data: *mut c_char,
+    pub byte_order: c_int,
+    pub bitmap_unit: c_int,
+    pub bitmap_bit_order: c_int,
+    pub bitmap_pad: c_int,
+    pub depth: c_int,
+    pub bytes_per_line: c_int,
+    pub bits_per_pixel: c_int,
+    pub red_mask: c_ulong,
+    pub green_mask: c_ulong,
+    pub blue_mask: c_ulong,
+    pub obdata: *mut c_char,
+    pub funcs: [*mut c_void; 6],
+}
+
+pub const TRUE_COLOR: c_int = 4;
+pub const VISUAL_ID_MASK: c_long = 0x1;
+pub const VISUAL_SCREEN_MASK: c_long = 0x2;
+pub const VISUAL_CLASS_MASK: c_long = 0x8;
+const Z_PIXMAP: c_int = 2;
+const LSB_FIRST: c_int = 0;
+const MSB_FIRST: c_int = 1;
+
+/// The loaded functions.
+pub struct Xlib {
+    pub default_screen: unsafe extern "C" fn(*mut Display) -> c_int,
+    pub screen_count: unsafe extern "C" fn(*mut Display) -> c_int,
+    pub default_visual: unsafe extern "C" fn(*mut Display, c_int) -> *mut Visual,
+    pub get_visual_info: unsafe extern "C" fn(
+        *mut Display,
+        c_long,
+        *mut XVisualInfo,
+        *mut c_int,
+    ) -> *mut XVisualInfo,
+    pub free: unsafe extern "C" fn(*mut c_void) -> c_int,
+    pub get_window_attributes:
+        unsafe extern "C" fn(*mut Display, Xid, *mut XWindowAttributes) -> c_int,
+    pub create_gc: unsafe extern "C" fn(*mut Display, Xid, c_ulong, *mut c_void) -> *mut c_void,
+    pub free_gc: unsafe extern "C" fn(*mut Display, *mut c_void) -> c_int,
+    pub init_image: unsafe extern "C" fn(*mut XImage) -> c_int,
+    #[allow(clippy::type_complexity)]
+    pub put_image: unsafe extern "C" fn(
+        *mut Display,
+        Xid,
+        *mut c_void,
+        *mut XImage,
+        c_int,
+        c_int,
+        c_int,
+        c_int,
+        c_uint,
+        c_uint,
+    ) -> c_int,
+    pub flush: unsafe extern "C" fn(*mut Display) -> c_int,
+    pub sync: unsafe extern "C" fn(*mut Display, c_int) -> c_int,
+    pub query_extension: unsafe extern "C" fn(
+        *mut Display,
+        *const c_char,
+        *mut c_int,
+        *mut c_int,
+        *mut c_int,
+    ) -> c_int,
+}
+
+/// libX11's functions, or None (said once with SOFTGL_DEBUG) when it cannot be loaded.
+pub fn xlib() -> Option<&'static Xlib> {
+    static XLIB: OnceLock<Option<Xlib>> = OnceLock::new();
+    XLIB.get_or_init(|| {
+        let loaded = load();
+        if loaded.is_none() {
+            super::context_handle::debug(
+                "GLX: libX11.so.6 cannot be loaded: no X display can be used",
+            );
+        }
+        loaded
+    })
+    .as_ref()
+}
+
+// Each field's type says what the transmuted symbol is (one macro for all of them).
+#[allow(clippy::missing_transmute_annotations)]
+fn load() -> Option<Xlib> {
+    // SAFETY: dlopen/dlsym with NUL-terminated names; each symbol is cast to the type
+    // X11/Xlib.h declares for it.
+    unsafe {
+        let lib = libc::dlopen(c"libX11.so.6".as_ptr(), libc::RTLD_NOW | libc::RTLD_GLOBAL);
+        if lib.is_null() {
+            return None;
+        }
+        macro_rules! sym {
+            ($name:literal) => {{
+                let p = libc::dlsym(lib, concat!($name, "\0").as_ptr() as *const c_char);
+                if p.is_null() {
+                    return None;
+                }
+                std::mem::transmute::<*mut c_void, _>(p)
+            }};
+        }
+        Some(Xlib {
+            default_screen: sym!("XDefaultScreen"),
+            screen_count: sym!("XScreenCount"),
+            default_visual: sym!("XDefaultVisual"),
+            get_visual_info: sym!("XGetVisualInfo"),
+            free: sym!("XFree"),
+            get_window_attributes: sym!("XGetWindowAttributes"),
+            create_gc: sym!("XCreateGC"),
+            free_gc: sym!("XFreeGC"),
+            init_image: sym!("XInitImage"),
+            put_image: sym!("XPutImage"),
+            flush: sym!("XFlush"),
+            sync: sym!("XSync"),
+            query_extension: sym!("XQueryExtension"),
+        })
+    }
+}
+
+/// A TrueColor visual softgl can present through: 24 or 32 bits deep, 8 bits per channel.
+fn usable(v: &XVisualInfo) -> bool {
+    v.class == TRUE_COLOR
+        && (v.depth == 24 || v.depth == 32)
+        && crate::glx::present::shifts([v.red_mask, v.green_mask, v.blue_mask]).is_some()
+}
+
+impl Xlib {
+    /// The visual GLX's configurations are shown with on `screen`: the screen's default
+    /// visual if usable, else its first usable depth-24 (then 32) TrueColor visual.
+    ///
+    /// # Safety
+    /// `dpy` is an open Display.
+    pub unsafe fn find_visual(&self, dpy: *mut Display, screen: c_int) -> Option<XVisualInfo> {
+        // SAFETY: the caller's Display; the list is XFree'd after copying one entry.
+        unsafe {
+            if screen < 0 || screen >= (self.screen_count)(dpy) {
+                return None;
+            }
+            let default_id = (*(self.default_visual)(dpy, screen)).visualid;
+            let mut template: XVisualInfo = std::mem::zeroed();
+            template.screen = screen;
+            template.class = TRUE_COLOR;
+            let mut n = 0;
+            let list = (self.get_visual_info)(
+                dpy,
+                VISUAL_SCREEN_MASK | VISUAL_CLASS_MASK,
+                &mut template,
+                &mut n,
+            );
+            if list.is_null() {
+                return None;
+            }
+            let all = super::boundary::c_slice(list, n.max(0) as usize).unwrap_or(&[]);
+            let found = all
+                .iter()
+                .filter(|v| usable(v))
+                .min_by_key(|v| (v.visualid != default_id, v.depth != 24, v.visualid))
+                .copied();
+            (self.free)(list as *mut c_void);
+            found
+        }
+    }
+
+    /// An XVisualInfo for visual `id` allocated by Xlib (the caller XFree's it), or null.
+    ///
+    /// # Safety
+    /// `dpy` is an open Display.
+    pub unsafe fn visual_info(
+        &self,
+        dpy: *mut Display,
+        screen: c_int,
+        id: c_ulong,
+    ) -> *mut XVisualInfo {
+        // SAFETY: the caller's Display and a local template.
+        unsafe {
+            let mut template: XVisualInfo = std::mem::zeroed();
+            template.visualid = id;
+            template.screen = screen;
+            let mut n = 0;
+            (self.get_visual_info)(
+                dpy,
+                VISUAL_ID_MASK | VISUAL_SCREEN_MASK,
+                &mut template,
+                &mut n,
+            )
+        }
+    }
+
+    /// A window's size, depth and channel masks; None for a drawable that is not a window.
+    ///
+    /// # Safety
+    /// `dpy` is an open Display (a bad XID is an X protocol error, as with any GLX).
+    pub unsafe fn window_geometry(&self, dpy: *mut Display, window: Xid) -> Option<WindowGeometry> {
+        // SAFETY: the caller's Display; the attributes are written by Xlib.
+        unsafe {
+            let mut attrs: XWindowAttributes = std::mem::zeroed();
+            if (self.get_window_attributes)(dpy, window, &mut attrs) == 0 || attrs.visual.is_null()
+            {
+                return None;
+            }
+            let v = &*attrs.visual;
+            Some(WindowGeometry {
+                width: attrs.width.max(1) as usize,
+                height: attrs.height.max(1) as usize,
+                depth: attrs.depth,
+                masks: [v.red_mask, v.green_mask, v.blue_mask],
+            })
+        }
+    }
+
+    /// Puts `pixels` (one 32-bit word per pixel, rows top first) into `window` at (0, 0).
+    ///
+    /// # Safety
+    /// `dpy` is an open Display, `pixels` holds `width`×`height` words.
+    pub unsafe fn put_pixels(
+        &self,
+        dpy: *mut Display,
+        window: Xid,
+        geometry: &WindowGeometry,
+        pixels: &mut [u32],
+        width: usize,
+        height: usize,
+    ) -> bool {
+        let masks = geometry.masks;
+        let mut image = XImage {
+            width: width as c_int,
+            height: height as c_int,
+            xoffset: 0,
+            format: Z_PIXMAP,
+            data: pixels.as_mut_ptr() as *mut c_char,
+            byte_order: if cfg!(target_endian = "little") {
+                LSB_FIRST
+            } else {
+                MSB_FIRST
+            },
+            bitmap_unit: 32,
+            bitmap_bit_order: LSB_FIRST,
+            bitmap_pad: 32,
+            depth: geometry.depth,
+            bytes_per_line: (width * 4) as c_int,
+            bits_per_pixel: 32,
+            red_mask: masks[0] as c_ulong,
+            green_mask: masks[1] as c_ulong,
+            blue_mask: masks[2] as c_ulong,
+            obdata: std::ptr::null_mut(),
+            funcs: [std::ptr::null_mut(); 6],
+        };
+        // SAFETY: an image over the caller's pixels, used only during this call; the GC is
+        // freed before returning.
+        unsafe {
+            if (self.init_image)(&mut image) == 0 {
+                return false;
+            }
+            let gc = (self.create_gc)(dpy, window, 0, std::ptr::null_mut());
+            if gc.is_null() {
+                return false;
+            }
+            (self.put_image)(
+                dpy,
+                window,
+                gc,
+                &mut image,
+                0,
+                0,
+                0,
+                0,
+                width as c_uint,
+                height as c_uint,
+            );
+            (self.free_gc)(dpy, gc);
+            (self.flush)(dpy);
+        }
+        true
+    }
+}
+
+/// What presenting into a window needs to know about it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WindowGeometry {
+    pub width: usize,
+    pub height: usize,
+    pub depth: c_int,
+    pub masks: [u64; 3],
+}
