@@ -2,9 +2,10 @@
 # Installs what softgl's tests need on Debian: a C and C++ compiler, Mesa's OSMesa (the
 # reference renderer the tests compare against, and the library a "drop-in" test links
 # against), GLU, and freeglut + Xvfb for the GLUT reference images. Python 3 (stdlib only)
-# runs the reference scripts. Already-installed packages are left alone.
+# runs the reference scripts. libx11-dev: the GLX tests (tests/glx.rs) build X programs and run
+# them under Xvfb. Already-installed packages are left alone.
 set -euo pipefail
-packages=(gcc g++ make python3 libosmesa6-dev libglu1-mesa-dev freeglut3-dev xvfb xauth)
+packages=(gcc g++ make python3 libosmesa6-dev libglu1-mesa-dev freeglut3-dev libx11-dev xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -61,6 +61,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "glx_window: the current context/drawable/display are wrong\n");
         return 1;
     }
+    printf("%s\n", (const char *)glGetString(GL_VENDOR)); /* which libGL drew it */
     scene_draw(SCENE_W, SCENE_H);
     if (single)
         glFlush();

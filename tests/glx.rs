@@ -1,0 +1,196 @@
+//! GLX on softgl, under Xvfb: course-style X programs (c_tests/glx/) built against the
+//! *system's* headers and libraries (`cc prog.c -lX11 -lGL -lm`, no softgl headers) and run
+//! with softgl's library directory first on LD_LIBRARY_PATH. Each draws c_tests/glx/scene.h
+//! into a window, swaps (or glFlush-es a single-buffered one), reads the window back with
+//! XGetImage and writes a PPM; the window must hold exactly what softgl renders headless
+//! through OSMesa for the same drawing code, and not be blank.
+//!
+//! Also: GLX with no X server fails cleanly and glXGetProcAddressARB answers; a GLUT window's
+//! context is what OSMesaGetCurrentContext and glXGetCurrentContext return.
+//!
+//! Needs gcc, libx11-dev, Mesa's GL/OSMesa/GLUT development files and xvfb + xauth
+//! (scripts/install-deps.sh installs them all); a missing one fails with how to install it.
+
+#[path = "common/c_harness.rs"]
+mod c_harness;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::{Mutex, OnceLock};
+
+use c_harness::{compare, harness, read_ppm, Rgb};
+
+const INSTALL: &str = "run scripts/install-deps.sh (apt-get install gcc libx11-dev libosmesa6-dev freeglut3-dev xvfb xauth)";
+
+fn glx_sources() -> PathBuf {
+    harness().repo.join("c_tests/glx")
+}
+
+fn lib_dir() -> &'static Path {
+    harness()
+        .softgl_lib_dir
+        .as_deref()
+        .expect("the softgl library directory")
+}
+
+/// Builds c_tests/glx/`name`.c against the system's headers with `libs`.
+fn build(name: &str, libs: &[&str]) -> PathBuf {
+    let src = glx_sources().join(format!("{name}.c"));
+    let exe = harness().scratch.join(format!("glx-{name}"));
+    let out = Command::new("cc")
+        .args(["-O1", "-Wall", "-I"])
+        .arg(glx_sources())
+        .arg(&src)
+        .arg("-o")
+        .arg(&exe)
+        .args(libs)
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run cc: {e}; {INSTALL}"));
+    assert!(
+        out.status.success(),
+        "compiling {} failed (missing X11/GL development files? {INSTALL}):\n{}",
+        src.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    exe
+}
+
+fn text(out: &Output) -> String {
+    format!(
+        "status {}\nstdout:\n{}\nstderr:\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    )
+}
+
+/// Runs `exe args` with softgl first on LD_LIBRARY_PATH (and nothing else of the caller's
+/// library path), killed after a minute.
+fn softgl_command(exe: &Path, args: &[&Path]) -> Command {
+    let mut cmd = Command::new("timeout");
+    cmd.arg("60").arg(exe).args(args);
+    cmd.env("LD_LIBRARY_PATH", lib_dir())
+        .env_remove("LD_PRELOAD");
+    cmd
+}
+
+/// Runs `exe args` on a fresh Xvfb (xvfb-run -a; one at a time: two `-a` searches can pick the
+/// same display). Only the program gets softgl's libraries: Xvfb keeps the system's.
+fn under_xvfb(exe: &Path, args: &[&Path]) -> Output {
+    static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let which = Command::new("sh")
+        .args(["-c", "command -v xvfb-run && command -v xauth"])
+        .output();
+    assert!(
+        which.is_ok_and(|o| o.status.success()),
+        "xvfb-run or xauth is missing: {INSTALL}"
+    );
+    let mut cmd = Command::new("timeout");
+    cmd.args(["120", "xvfb-run", "-a", "-s", "-screen 0 640x480x24", "env"])
+        .arg(format!("LD_LIBRARY_PATH={}", lib_dir().display()))
+        .arg(exe)
+        .args(args)
+        .env_remove("LD_PRELOAD");
+    cmd.output().expect("running xvfb-run")
+}
+
+/// softgl's headless (OSMesa) picture of scene.h, made once.
+fn headless_scene() -> &'static Rgb {
+    static SCENE: OnceLock<Rgb> = OnceLock::new();
+    SCENE.get_or_init(|| {
+        let exe = build("scene_osmesa", &["-lOSMesa", "-lm"]);
+        let ppm = harness().scratch.join("glx-scene-osmesa.ppm");
+        let out = softgl_command(&exe, &[&ppm]).output().unwrap();
+        assert!(out.status.success(), "scene_osmesa: {}", text(&out));
+        read_ppm(&ppm).unwrap()
+    })
+}
+
+/// Not blank: many colours, and at least a tenth of the picture is not the clear colour
+/// (the scene covers about a fifth).
+fn assert_not_blank(img: &Rgb) {
+    let background = img.pixel(0, 0);
+    let pixels: Vec<&[u8]> = img.data.chunks(3).collect();
+    let drawn = pixels.iter().filter(|p| **p != background).count();
+    let colours: std::collections::HashSet<&[u8]> = pixels.iter().copied().collect();
+    assert!(
+        drawn * 10 > pixels.len() && colours.len() > 200,
+        "the picture looks blank: {drawn} of {} pixels drawn, {} colours",
+        pixels.len(),
+        colours.len()
+    );
+}
+
+/// The window read back equals the headless render exactly.
+fn assert_window_matches(name: &str, ppm: &Path) {
+    let got = read_ppm(ppm).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let want = headless_scene();
+    assert_not_blank(want);
+    let m = compare(&got, want, 0);
+    assert!(
+        m.max == 0,
+        "{name}: the window differs from softgl's headless render: max {} levels, {:.2} % of pixels off by more than 1 ({})",
+        m.max,
+        100.0 * m.over1,
+        ppm.display()
+    );
+}
+
+fn window_program(mode: Option<&str>) {
+    let exe = build("glx_window", &["-lX11", "-lGL", "-lm"]);
+    let tag = mode.unwrap_or("double");
+    let ppm = harness().scratch.join(format!("glx-window-{tag}.ppm"));
+    let mode_arg = mode.map(PathBuf::from);
+    let mut args: Vec<&Path> = vec![&ppm];
+    args.extend(mode_arg.as_deref());
+    let out = under_xvfb(&exe, &args);
+    assert!(out.status.success(), "glx_window {tag}: {}", text(&out));
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains("softgl"),
+        "glx_window {tag} did not draw with softgl's libGL: {}",
+        text(&out)
+    );
+    assert_window_matches(&format!("glx_window {tag}"), &ppm);
+}
+
+#[test]
+fn a_double_buffered_glx_window_shows_softgls_picture_at_swap() {
+    window_program(None);
+}
+
+#[test]
+fn a_single_buffered_glx_window_shows_softgls_picture_at_glflush() {
+    window_program(Some("single"));
+}
+
+#[test]
+fn the_fbconfig_path_draws_the_same_picture() {
+    let exe = build("glx_fbconfig", &["-lX11", "-lGL", "-lm"]);
+    let ppm = harness().scratch.join("glx-fbconfig.ppm");
+    let out = under_xvfb(&exe, &[&ppm]);
+    assert!(out.status.success(), "glx_fbconfig: {}", text(&out));
+    assert_window_matches("glx_fbconfig", &ppm);
+}
+
+#[test]
+fn glx_without_an_x_server_fails_cleanly_and_proc_addresses_resolve() {
+    let exe = build("glx_no_display", &["-lX11", "-lGL", "-ldl"]);
+    let out = softgl_command(&exe, &[])
+        .env_remove("DISPLAY")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "glx_no_display: {}", text(&out));
+    assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "ok");
+}
+
+#[test]
+fn a_glut_windows_context_is_the_current_osmesa_and_glx_context() {
+    let exe = build("glut_current", &["-lglut", "-lOSMesa", "-lGL"]);
+    let out = softgl_command(&exe, &[])
+        .env_remove("DISPLAY")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "glut_current: {}", text(&out));
+    assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "ok");
+}
