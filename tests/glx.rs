@@ -5,6 +5,9 @@
 //! XGetImage and writes a PPM; the window must hold exactly what softgl renders headless
 //! through OSMesa for the same drawing code, and not be blank.
 //!
+//! The system's freeglut (which reaches OpenGL through GLX) runs a program the same way with
+//! only softgl's libGL.so.1 put first.
+//!
 //! Also: GLX with no X server fails cleanly and glXGetProcAddressARB answers; a GLUT window's
 //! context is what OSMesaGetCurrentContext and glXGetCurrentContext return.
 //!
@@ -77,6 +80,11 @@ fn softgl_command(exe: &Path, args: &[&Path]) -> Command {
 /// Runs `exe args` on a fresh Xvfb (xvfb-run -a; one at a time: two `-a` searches can pick the
 /// same display). Only the program gets softgl's libraries: Xvfb keeps the system's.
 fn under_xvfb(exe: &Path, args: &[&Path]) -> Output {
+    under_xvfb_with(exe, args, lib_dir())
+}
+
+/// [`under_xvfb`] with `libs` as the program's LD_LIBRARY_PATH.
+fn under_xvfb_with(exe: &Path, args: &[&Path], libs: &Path) -> Output {
     static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let which = Command::new("sh")
@@ -88,7 +96,7 @@ fn under_xvfb(exe: &Path, args: &[&Path]) -> Output {
     );
     let mut cmd = Command::new("timeout");
     cmd.args(["120", "xvfb-run", "-a", "-s", "-screen 0 640x480x24", "env"])
-        .arg(format!("LD_LIBRARY_PATH={}", lib_dir().display()))
+        .arg(format!("LD_LIBRARY_PATH={}", libs.display()))
         .arg(exe)
         .args(args)
         .env_remove("LD_PRELOAD");
@@ -193,4 +201,35 @@ fn a_glut_windows_context_is_the_current_osmesa_and_glx_context() {
         .unwrap();
     assert!(out.status.success(), "glut_current: {}", text(&out));
     assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "ok");
+}
+
+/// A directory holding only softgl's libGL.so.1, so that the system's freeglut (softgl's
+/// library directory also offers libglut.so.3.12, its own headless GLUT) loads and reaches
+/// OpenGL through softgl's GLX.
+fn gl_only_dir() -> PathBuf {
+    let dir = harness().scratch.join("gl-only");
+    std::fs::create_dir_all(&dir).unwrap();
+    let link = dir.join("libGL.so.1");
+    let _ = std::fs::remove_file(&link);
+    let target = std::fs::canonicalize(lib_dir().join("libGL.so.1")).unwrap();
+    std::os::unix::fs::symlink(target, &link).unwrap();
+    dir
+}
+
+#[test]
+fn the_systems_freeglut_runs_on_softgls_glx() {
+    assert!(
+        Path::new("/usr/include/GL/glut.h").exists(),
+        "the system's freeglut headers are missing: {INSTALL}"
+    );
+    let exe = build("glut_system", &["-lglut", "-lX11", "-lGL", "-lm"]);
+    let ppm = harness().scratch.join("glx-glut-system.ppm");
+    let out = under_xvfb_with(&exe, &[&ppm], &gl_only_dir());
+    assert!(out.status.success(), "glut_system: {}", text(&out));
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains("softgl"),
+        "glut_system did not draw with softgl's libGL: {}",
+        text(&out)
+    );
+    assert_window_matches("glut_system (system freeglut)", &ppm);
 }
