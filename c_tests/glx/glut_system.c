@@ -11,6 +11,7 @@
 #include <GL/glx.h>
 #include <X11/Xutil.h>
 #include "scene.h"
+#include "window_ppm.h"
 
 static const char *out_path;
 
@@ -30,20 +31,10 @@ static void display(void)
         glutPostRedisplay(); /* not mapped yet: read it back at a later frame */
         return;
     }
-    XImage *img = XGetImage(dpy, win, 0, 0, SCENE_W, SCENE_H, AllPlanes, ZPixmap);
-    FILE *f = img ? fopen(out_path, "wb") : NULL;
-    if (!f) {
+    if (write_window_ppm(dpy, win, SCENE_W, SCENE_H, out_path)) {
         fprintf(stderr, "glut_system: cannot read the window back\n");
         exit(1);
     }
-    fprintf(f, "P6\n%d %d\n255\n", SCENE_W, SCENE_H);
-    for (int y = 0; y < SCENE_H; y++)
-        for (int x = 0; x < SCENE_W; x++) {
-            unsigned long p = XGetPixel(img, x, y);
-            unsigned char rgb[3] = {(unsigned char)(p >> 16), (unsigned char)(p >> 8), (unsigned char)p};
-            fwrite(rgb, 1, 3, f);
-        }
-    fclose(f);
     printf("%s\n", (const char *)glGetString(GL_VENDOR));
     exit(0);
 }

@@ -13,6 +13,7 @@
 #include <GL/glx.h>
 #include <GL/glxext.h>
 #include "scene.h"
+#include "window_ppm.h"
 
 #define CHECK(cond)                                                          \
     do {                                                                     \
@@ -85,21 +86,7 @@ int main(int argc, char **argv)
 
     scene_draw(SCENE_W, SCENE_H);
     glXSwapBuffers(dpy, gwin);
-    XSync(dpy, False);
-
-    XImage *img = XGetImage(dpy, win, 0, 0, SCENE_W, SCENE_H, AllPlanes, ZPixmap);
-    CHECK(img);
-    FILE *f = fopen(argv[1], "wb");
-    CHECK(f);
-    fprintf(f, "P6\n%d %d\n255\n", SCENE_W, SCENE_H);
-    for (int y = 0; y < SCENE_H; y++)
-        for (int x = 0; x < SCENE_W; x++) {
-            unsigned long p = XGetPixel(img, x, y);
-            unsigned char rgb[3] = {(unsigned char)(p >> 16), (unsigned char)(p >> 8), (unsigned char)p};
-            fwrite(rgb, 1, 3, f);
-        }
-    fclose(f);
-    XDestroyImage(img);
+    CHECK(write_window_ppm(dpy, win, SCENE_W, SCENE_H, argv[1]) == 0);
     CHECK(glXMakeContextCurrent(dpy, None, None, NULL));
     CHECK(glXGetCurrentContext() == NULL);
     glXDestroyWindow(dpy, gwin);

@@ -12,6 +12,7 @@
 #include <X11/Xutil.h>
 #include <GL/glx.h>
 #include "scene.h"
+#include "window_ppm.h"
 
 int main(int argc, char **argv)
 {
@@ -67,27 +68,10 @@ int main(int argc, char **argv)
         glFlush();
     else
         glXSwapBuffers(dpy, win);
-    XSync(dpy, False);
-
-    XImage *img = XGetImage(dpy, win, 0, 0, SCENE_W, SCENE_H, AllPlanes, ZPixmap);
-    if (!img) {
-        fprintf(stderr, "glx_window: XGetImage failed\n");
+    if (write_window_ppm(dpy, win, SCENE_W, SCENE_H, argv[1])) {
+        fprintf(stderr, "glx_window: cannot read the window back\n");
         return 1;
     }
-    FILE *f = fopen(argv[1], "wb");
-    if (!f)
-        return 1;
-    fprintf(f, "P6\n%d %d\n255\n", SCENE_W, SCENE_H);
-    for (int y = 0; y < SCENE_H; y++)
-        for (int x = 0; x < SCENE_W; x++) {
-            unsigned long p = XGetPixel(img, x, y);
-            unsigned char rgb[3] = {(unsigned char)((p & img->red_mask) >> 16),
-                                    (unsigned char)((p & img->green_mask) >> 8),
-                                    (unsigned char)(p & img->blue_mask)};
-            fwrite(rgb, 1, 3, f);
-        }
-    fclose(f);
-    XDestroyImage(img);
     glXMakeCurrent(dpy, None, NULL);
     glXDestroyContext(dpy, ctx);
     XFree(vi);
