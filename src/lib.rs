@@ -88,6 +88,7 @@ pub mod framebuffer;
 pub mod gl_enum;
 pub mod glu;
 pub mod glut;
+pub mod glx;
 pub mod lighting;
 pub mod lists;
 pub mod occlusion;
