@@ -175,7 +175,9 @@ fn gather(
     if cols.secondary {
         match &v.secondary {
             Some(col) => b.secondary.extend(ids.clone().map(|i| col[i])),
-            None => b.secondary.extend(std::iter::repeat_n(c.secondary_color, n)),
+            None => b
+                .secondary
+                .extend(std::iter::repeat_n(c.secondary_color, n)),
         }
     }
     if let Some(current) = tex {

@@ -320,6 +320,11 @@ impl Context {
     /// as that triangle strip — the same triangles Mesa draws, the same facing — and
     /// otherwise as the spec's quad strip, whose outlines have no diagonals.
     pub fn eval_mesh2(&mut self, mode: MeshMode, i1: i32, i2: i32, j1: i32, j2: i32) -> GlResult {
+        // An empty range in either direction draws nothing (every strip would be empty):
+        // return before looping over the other one, which may be 2^32 long.
+        if i1 > i2 || j1 > j2 {
+            return Ok(());
+        }
         match mode {
             MeshMode::Fill => {
                 let r = &self.raster;

@@ -966,10 +966,31 @@ fn span(lo: f32, hi: f32, pad: f32) -> (i32, i32) {
     (floor_i32(lo), ceil_i32(hi))
 }
 
+/// A coordinate as the rasterizers place it: NaN at 0 (`triangle::to_fixed`). `f32::min`
+/// and `max` skip a NaN operand, so without this a NaN vertex would leave the box spanned by
+/// the others while the rasterizer draws to the origin: the banded (threaded) flush clipped
+/// what the one-band flush drew (found by the fuzzer).
+#[inline]
+fn placed(c: f32) -> f32 {
+    if c.is_nan() {
+        0.0
+    } else {
+        c
+    }
+}
+
 /// The pixels a triangle with these vertex coordinates (along one axis) may touch.
 #[inline]
 fn triangle_span(c: [f32; 3]) -> (i32, i32) {
+    let c = c.map(placed);
     span(c[0].min(c[1]).min(c[2]), c[0].max(c[1]).max(c[2]), 1.0)
+}
+
+/// The pixels a line from `a` to `b` (along one axis) of width `width` may touch.
+#[inline]
+fn line_span(a: f32, b: f32, width: f32) -> (i32, i32) {
+    let (a, b) = (placed(a), placed(b));
+    span(a.min(b), a.max(b), width / 2.0 + 1.0)
 }
 
 /// `x.floor()` as an i32, saturating (x not NaN) — `f32::floor` is a libm call on baseline
@@ -1000,8 +1021,8 @@ fn ceil_i32(x: f32) -> i32 {
 fn cols_of(p: &RasterPrim) -> (i32, i32) {
     match p {
         RasterPrim::Triangle { v, .. } => triangle_span([v[0].x, v[1].x, v[2].x]),
-        RasterPrim::Line { a, b, width, .. } => span(a.x.min(b.x), a.x.max(b.x), width / 2.0 + 1.0),
-        RasterPrim::Point { x, size, .. } => span(*x, *x, size / 2.0 + 1.0),
+        RasterPrim::Line { a, b, width, .. } => line_span(a.x, b.x, *width),
+        RasterPrim::Point { x, size, .. } => span(placed(*x), placed(*x), size / 2.0 + 1.0),
         RasterPrim::Bitmap(b) => (b.x, b.x.saturating_add(b.width as i32 - 1)),
         RasterPrim::Pixels(p) => (p.cover.x0, p.cover.x1.saturating_sub(1)),
         RasterPrim::Clear { rect, .. } | RasterPrim::ClearStencil { rect, .. } => {
@@ -1014,8 +1035,8 @@ fn cols_of(p: &RasterPrim) -> (i32, i32) {
 fn rows_of(p: &RasterPrim) -> (i32, i32) {
     match p {
         RasterPrim::Triangle { v, .. } => triangle_span([v[0].y, v[1].y, v[2].y]),
-        RasterPrim::Line { a, b, width, .. } => span(a.y.min(b.y), a.y.max(b.y), width / 2.0 + 1.0),
-        RasterPrim::Point { y, size, .. } => span(*y, *y, size / 2.0 + 1.0),
+        RasterPrim::Line { a, b, width, .. } => line_span(a.y, b.y, *width),
+        RasterPrim::Point { y, size, .. } => span(placed(*y), placed(*y), size / 2.0 + 1.0),
         RasterPrim::Bitmap(b) => (b.y, b.y.saturating_add(b.height as i32 - 1)),
         RasterPrim::Pixels(p) => (p.cover.y0, p.cover.y1.saturating_sub(1)),
         RasterPrim::Clear { rect, .. } | RasterPrim::ClearStencil { rect, .. } => {
@@ -1027,6 +1048,16 @@ fn rows_of(p: &RasterPrim) -> (i32, i32) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A NaN coordinate is placed at 0, as the rasterizers place it, so the bins of a
+    /// threaded flush cover what a one-band flush draws (a fuzzer find).
+    #[test]
+    fn nan_coordinates_are_binned_where_they_are_drawn() {
+        assert_eq!(triangle_span([f32::NAN, 30.0, 40.0]), (-1, 41));
+        assert_eq!(triangle_span([20.0, 30.0, 40.0]), (19, 41));
+        assert_eq!(line_span(f32::NAN, 12.0, 1.0), (-2, 14));
+        assert_eq!(span(placed(f32::NAN), placed(f32::NAN), 1.5), (-2, 2));
+    }
 
     /// `floor_i32`/`ceil_i32` are `floor`/`ceil` with the saturating cast, on integers,
     /// halves, neighbours of both, huge values and infinities.

@@ -1,7 +1,9 @@
 //! The call table: for each entry point, its weight, how its arguments are drawn (`gen`)
 //! and how it is called with them resolved to values (`run`, which returns what the call
 //! returned, folded into the sequence's hash where it is deterministic).
-#![allow(unused_unsafe)]
+// `void(call())` is how a table entry says "this call returns nothing"; every run fn is wrapped
+// in `unsafe` alike, whether or not its entry point is an unsafe fn.
+#![allow(unused_unsafe, clippy::unit_arg)]
 
 use std::ffi::c_void;
 
@@ -1331,24 +1333,18 @@ pub static SPECS: &[Spec] = &[
         },
         |v| void(glMapGrid2f(v.i(0), v.f(1), v.f(2), v.i(3), v.f(4), v.f(5))),
     ),
+    // Mesh ranges are grid indices (negative ones too); a range of 2^31 is a real request for
+    // 2^31 points, so the fuzzer keeps them small.
     s(
         "glEvalMesh1",
         1,
-        |g| vec![g.e(&[GL_POINT, GL_LINE]), g.count(32), g.count(32)],
+        |g| vec![g.e(&[GL_POINT, GL_LINE]), mesh(g), mesh(g)],
         |v| void(glEvalMesh1(v.u(0), v.i(1), v.i(2))),
     ),
     s(
         "glEvalMesh2",
         1,
-        |g| {
-            vec![
-                g.e(POLY_MODES),
-                g.count(16),
-                g.count(16),
-                g.count(16),
-                g.count(16),
-            ]
-        },
+        |g| vec![g.e(POLY_MODES), mesh(g), mesh(g), mesh(g), mesh(g)],
         |v| void(glEvalMesh2(v.u(0), v.i(1), v.i(2), v.i(3), v.i(4))),
     ),
     s(
@@ -1852,6 +1848,10 @@ pub static SPECS: &[Spec] = &[
         |v| unsafe { OSMesaMakeCurrent(v.ctx, v.p(0), GL_UNSIGNED_BYTE, v.i(1), v.i(2)) as u64 },
     ),
 ];
+
+fn mesh(g: &mut Gen) -> Arg {
+    Arg::Int(g.rng.range(-4, 24))
+}
 
 fn font_of(v: &V, k: usize) -> *mut c_void {
     v.p(k)

@@ -6,7 +6,8 @@
 //! sequence is minimized (delta debugging over its calls) and written out as a C reproducer
 //! under target/fuzz/.
 //!
-//! `cargo test --release --test fuzz` runs the short campaign CI runs. A long one:
+//! `cargo test --release --test fuzz` runs the short campaign CI runs (3000 sequences of 1000
+//! calls, under a minute on two cores). A long one:
 //! `FUZZ_SEQUENCES=100000 FUZZ_SEED=7 cargo test --release --test fuzz` (see docs/fuzzing.md).
 
 mod calls;
@@ -141,7 +142,8 @@ fn run_child(
 
 /// How one sequence fails (None: it doesn't), judged by running it alone in both modes.
 fn failure_of(seed: u64, len: u64, index: u64, skip: &str) -> Option<String> {
-    let timeout = Duration::from_secs(20);
+    // One sequence takes milliseconds; a hang is judged after a few seconds.
+    let timeout = Duration::from_secs(5);
     let one = run_child(
         &Job {
             seed,
@@ -203,7 +205,6 @@ fn minimize(seed: u64, len: u64, index: u64, kind: &str) -> Vec<usize> {
             budget -= 1;
             if rest.len() < keep.len() && same(&rest) {
                 keep = rest;
-                chunks = (chunks - 1).max(2);
                 reduced = true;
                 break;
             }
@@ -211,7 +212,9 @@ fn minimize(seed: u64, len: u64, index: u64, kind: &str) -> Vec<usize> {
                 break;
             }
         }
-        if !reduced {
+        if reduced {
+            chunks = (chunks - 1).max(2);
+        } else {
             if size == 1 {
                 break;
             }
@@ -232,7 +235,7 @@ fn main() {
         return;
     }
     let seed = env_u64("FUZZ_SEED", 1);
-    let sequences = env_u64("FUZZ_SEQUENCES", 400);
+    let sequences = env_u64("FUZZ_SEQUENCES", 3000);
     let len = env_u64("FUZZ_CALLS", 1000);
     let batch = env_u64("FUZZ_BATCH", 50).max(1);
     let start = Instant::now();

@@ -99,7 +99,9 @@ pub fn generate(seed: u64, index: u64, len: usize) -> Sequence {
 }
 
 thread_local! {
-    /// Vertices the tessellator's combine callback made: kept until the sequence ends.
+    /// Vertices the tessellator's combine callback made: kept until the sequence ends. Boxed:
+    /// GLU holds their addresses while the vector grows.
+    #[allow(clippy::vec_box)]
     static COMBINED: RefCell<Vec<Box<[f64; 3]>>> = const { RefCell::new(Vec::new()) };
 }
 
