@@ -470,14 +470,14 @@ fn a_missing_gl_function_gets_a_hint() {
     let src = write(
         &dir,
         "vbo.c",
-        "#include <GL/gl.h>\nint main(void) { unsigned b; glGenBuffers(1, &b); return 0; }\n",
+        "#include <GL/gl.h>\nint main(void) { glCompressedTexImage2D(GL_TEXTURE_2D, 0, 0, 4, 4, 0, 16, 0); return 0; }\n",
     );
     let o = softgl(&["run", &src, "-o", dir.join("x.png").to_str().unwrap()]);
     let t = text(&o);
     assert_eq!(o.status.code(), Some(1), "{t}");
     assert!(
         t.contains(
-            "glGenBuffers is part of buffer objects (OpenGL 1.5), which softgl does not implement"
+            "glCompressedTexImage2D is part of compressed textures (OpenGL 1.3), which softgl does not implement"
         ),
         "{t}"
     );

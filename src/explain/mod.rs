@@ -399,19 +399,11 @@ impl Explainer {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::framebuffer::{ColorBuffer, DepthBuffer};
     use crate::raster::queue::RasterPrim;
+    use crate::raster::test_framebuffer as framebuffer;
     use crate::raster::triangle::TriangleShading;
     use crate::raster::WinVertex;
     use crate::state::FragmentState;
-
-    fn framebuffer(w: usize, h: usize) -> Framebuffer {
-        Framebuffer {
-            color: Some(ColorBuffer::owned(w, h)),
-            depth: Some(DepthBuffer::new(24, w, h)),
-            ..Default::default()
-        }
-    }
 
     /// Many overlapping flat triangles, each with its index as its colour: the probed flush
     /// draws the same picture as a plain one (on several threads too), and names as the

@@ -73,6 +73,18 @@ pub(crate) fn test_vertex(x: f32, y: f32) -> WinVertex {
     }
 }
 
+/// A `w` × `h` owned colour buffer with a 24-bit depth buffer: what the rasterizers' and
+/// explain mode's unit tests draw into.
+#[cfg(test)]
+pub(crate) fn test_framebuffer(w: usize, h: usize) -> crate::framebuffer::Framebuffer {
+    use crate::framebuffer::{ColorBuffer, DepthBuffer, Framebuffer};
+    Framebuffer {
+        color: Some(ColorBuffer::owned(w, h)),
+        depth: Some(DepthBuffer::new(24, w, h)),
+        ..Default::default()
+    }
+}
+
 /// The viewport transformation (section 2.11.1), with f32 → window coordinates.
 #[derive(Clone, Copy, Debug)]
 pub struct ViewportTransform {

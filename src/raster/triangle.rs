@@ -827,17 +827,10 @@ pub fn depth_offset(a: &WinVertex, b: &WinVertex, c: &WinVertex, o: DepthOffset,
 mod tests {
     use super::*;
     use crate::framebuffer::{ColorBuffer, DepthBuffer, Framebuffer};
+    use crate::raster::test_framebuffer as framebuffer;
     use crate::state::FragmentState;
 
     use crate::raster::test_vertex as v;
-
-    fn framebuffer(w: usize, h: usize) -> Framebuffer {
-        Framebuffer {
-            color: Some(ColorBuffer::owned(w, h)),
-            depth: Some(DepthBuffer::new(24, w, h)),
-            ..Default::default()
-        }
-    }
 
     /// Counts how often each pixel is written, by additive blending of 1/255 per fragment.
     fn coverage(tris: &[[WinVertex; 3]], w: usize, h: usize) -> Vec<u8> {

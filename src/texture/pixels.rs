@@ -271,13 +271,23 @@ impl ImageLayout {
         } else {
             (pixel_size * l).div_ceil(a) * a
         };
-        let rows = if st.image_height > 0 {
+        // IMAGE_HEIGHT and SKIP_IMAGES belong to three-dimensional images (section 3.8.1):
+        // a 1D or 2D image (depth 1) ignores them — applied there, a SKIP_IMAGES left set
+        // for a 3D upload sent glDrawPixels and gluBuild2DMipmaps reading far past the image
+        // (found by the fuzzer). softgl's deviation: a 3D image of depth 1 ignores them too.
+        let three_d = d > 1;
+        let rows = if st.image_height > 0 && three_d {
             st.image_height as usize
         } else {
             h
         };
         let image_stride = row_stride * rows;
-        let skip = st.skip_images.max(0) as usize * image_stride
+        let skip_images = if three_d {
+            st.skip_images.max(0) as usize
+        } else {
+            0
+        };
+        let skip = skip_images * image_stride
             + st.skip_rows.max(0) as usize * row_stride
             + st.skip_pixels.max(0) as usize * pixel_size;
         let total = if w == 0 || h == 0 || d == 0 {

@@ -125,6 +125,10 @@ fn unpack_layout_follows_alignment_row_length_and_skips() {
     assert_eq!(l.image_stride, 60);
     assert_eq!(l.skip, 60 + 30 + 3);
     assert_eq!(l.total, l.skip + 60 + 2 * 15 + 6);
+    // A 2D image (depth 1) ignores the image height and image skips.
+    let l = ImageLayout::new(2, 3, 1, s, &st);
+    assert_eq!((l.image_stride, l.skip), (45, 30 + 3));
+    assert_eq!(l.total, l.skip + 2 * 15 + 6);
     // Elements at least as big as the alignment: no padding.
     let f = src(GL_RGB, GL_FLOAT);
     let l = ImageLayout::new(

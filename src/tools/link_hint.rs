@@ -4,24 +4,8 @@
 /// Function-name prefixes (or whole names) and the feature they belong to, most specific
 /// first.
 const FEATURES: &[(&str, &str)] = &[
-    ("glGenBuffers", "buffer objects (OpenGL 1.5)"),
-    ("glBindBuffer", "buffer objects (OpenGL 1.5)"),
-    ("glBufferData", "buffer objects (OpenGL 1.5)"),
-    ("glBufferSubData", "buffer objects (OpenGL 1.5)"),
-    ("glMapBuffer", "buffer objects (OpenGL 1.5)"),
-    ("glUnmapBuffer", "buffer objects (OpenGL 1.5)"),
-    ("glDeleteBuffers", "buffer objects (OpenGL 1.5)"),
-    ("glIsBuffer", "buffer objects (OpenGL 1.5)"),
-    ("glGetBuffer", "buffer objects (OpenGL 1.5)"),
-    ("glFogCoord", "fog coordinates (OpenGL 1.4)"),
-    (
-        "glSecondaryColorPointer",
-        "secondary colour arrays (OpenGL 1.4)",
-    ),
-    ("glBlendFuncSeparate", "separate blend factors (OpenGL 1.4)"),
     ("glCompressedTex", "compressed textures (OpenGL 1.3)"),
     ("glGetCompressedTex", "compressed textures (OpenGL 1.3)"),
-    ("glSampleCoverage", "multisampling (OpenGL 1.3)"),
     ("glColorTable", "the imaging subset (ARB_imaging)"),
     ("glColorSubTable", "the imaging subset (ARB_imaging)"),
     ("glCopyColor", "the imaging subset (ARB_imaging)"),
@@ -84,23 +68,6 @@ const FEATURES: &[(&str, &str)] = &[
     ("glFramebuffer", "framebuffer objects (OpenGL 3.0)"),
     ("glGenRenderbuffers", "framebuffer objects (OpenGL 3.0)"),
     ("glRenderbuffer", "framebuffer objects (OpenGL 3.0)"),
-    ("gluNurbs", "GLU NURBS (gluNewNurbsRenderer and its family)"),
-    (
-        "gluNewNurbs",
-        "GLU NURBS (gluNewNurbsRenderer and its family)",
-    ),
-    (
-        "gluBeginSurface",
-        "GLU NURBS (gluNewNurbsRenderer and its family)",
-    ),
-    (
-        "gluBeginCurve",
-        "GLU NURBS (gluNewNurbsRenderer and its family)",
-    ),
-    (
-        "gluBeginTrim",
-        "GLU NURBS (gluNewNurbsRenderer and its family)",
-    ),
 ];
 
 /// The feature a missing function belongs to, if it is one softgl leaves out as a whole.
@@ -119,7 +86,7 @@ pub fn describe(function: &str) -> String {
     let family = [
         (
             "glX",
-            "a GLX function: softgl has no GLX (it runs headless: use GLUT or OSMesa)",
+            "a GLX function softgl's GLX 1.4 does not have (docs/glx.md: no pixmaps, pbuffers or shared contexts)",
         ),
         (
             "glut",
@@ -187,30 +154,26 @@ mod tests {
     fn linker_and_compiler_messages_name_the_feature() {
         let messages = "\
 /usr/bin/ld: /tmp/a.o: in function `main':
-a.c:(.text+0x1d): undefined reference to `glGenBuffers'
-a.c:(.text+0x2d): undefined reference to `glGenBuffers'
-b.c:3:5: warning: implicit declaration of function 'glXChooseVisual' [-Wimplicit-function-declaration]
+a.c:(.text+0x1d): undefined reference to `glCompressedTexImage2D'
+a.c:(.text+0x2d): undefined reference to `glCompressedTexImage2D'
+b.c:3:5: warning: implicit declaration of function 'glXCreatePbuffer' [-Wimplicit-function-declaration]
 c.cpp:4:5: error: 'glutFooBar' was not declared in this scope
 d.c:1:1: error: expected ';' before 'glClear'
 x.c:(.text+0x9): undefined reference to `sqrt'";
         assert_eq!(
             missing_functions(messages),
-            ["glGenBuffers", "glXChooseVisual", "glutFooBar"]
+            ["glCompressedTexImage2D", "glXCreatePbuffer", "glutFooBar"]
         );
         let h = hints(messages);
         assert!(
-            h[0].contains("part of buffer objects (OpenGL 1.5)"),
+            h[0].contains("part of compressed textures (OpenGL 1.3)"),
             "{h:?}"
         );
-        assert!(h[1].contains("no GLX"), "{h:?}");
+        assert!(h[1].contains("GLX 1.4 does not have"), "{h:?}");
         assert!(h[2].contains("a GLUT function"), "{h:?}");
         assert_eq!(
             feature_of("glCompressedTexImage2D"),
             Some("compressed textures (OpenGL 1.3)")
-        );
-        assert_eq!(
-            feature_of("gluNurbsCurve"),
-            feature_of("gluNewNurbsRenderer")
         );
     }
 }

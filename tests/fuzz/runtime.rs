@@ -142,6 +142,17 @@ pub fn glut_init_once() {
     });
 }
 
+/// Whether a display list may be being compiled now (asked of softgl itself: a glEndList
+/// inside glBegin/glEnd, or a list that left a glBegin open, keeps a list compiling where the
+/// generator thought it closed). A list call recorded into a list that calls lists twice is a
+/// 2^64-call program on any GL, so the fuzzer makes no list call then.
+fn compiling_a_list() -> bool {
+    let mut index: i32 = -1;
+    // SAFETY: GL_LIST_INDEX has one value.
+    unsafe { glGetIntegerv(GL_LIST_INDEX, &mut index) };
+    index != 0
+}
+
 pub struct Outcome {
     pub hash: u64,
     /// (call index, entry point) of the first call after which a guard was overwritten.
@@ -235,6 +246,9 @@ pub fn execute(seq: &Sequence, skip: &HashSet<usize>) -> Outcome {
     let mut guard_hit = None;
     for (i, (spec, args)) in seq.calls.iter().enumerate() {
         if skip.contains(&i) {
+            continue;
+        }
+        if matches!(SPECS[*spec].name, "glCallList" | "glCallLists") && compiling_a_list() {
             continue;
         }
         let before = fresh.len();
