@@ -116,6 +116,21 @@ pub fn guard<R: Fallback>(name: &str, f: impl FnOnce() -> R) -> R {
     guard_or(name, R::fallback, f)
 }
 
+/// Runs `f` on the object behind a C handle inside the panic boundary; a NULL handle does
+/// nothing (GLU's objects: tessellators, NURBS renderers).
+///
+/// # Safety
+/// `handle` is NULL or a live handle this library gave out (the C API's contract).
+pub unsafe fn with_handle<T>(name: &str, handle: *mut T, f: impl FnOnce(&mut T)) {
+    guard(name, || {
+        if handle.is_null() {
+            return;
+        }
+        // SAFETY: as the caller promises.
+        f(unsafe { &mut *handle })
+    })
+}
+
 /// Runs `f`; after a panic, reports it and returns `fallback()`.
 pub fn guard_or<R>(name: &str, fallback: impl FnOnce() -> R, f: impl FnOnce() -> R) -> R {
     match run_caught(name, f) {

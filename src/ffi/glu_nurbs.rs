@@ -7,7 +7,7 @@
 
 use libc::c_void;
 
-use super::boundary::{c_slice, guard, read_array, write_out};
+use super::boundary::{c_slice, guard, read_array, with_handle, write_out};
 use super::glu_tess::cast;
 use super::types::*;
 use crate::gl::*;
@@ -176,20 +176,18 @@ unsafe fn with_nurbs(
     nurb: *mut GLUnurbs,
     f: impl FnOnce(&mut NurbsRenderer, &mut Sink),
 ) {
-    guard(name, || {
-        if nurb.is_null() {
-            return;
-        }
-        // SAFETY: a handle from gluNewNurbsRenderer, not yet deleted (the C API's contract).
-        let n = unsafe { &mut *nurb };
-        let mut sink = Sink {
-            cb: n.callbacks,
-            data: n.user_data,
-            tessellator: n.renderer.properties.tessellator_mode,
-            maps: Vec::new(),
-        };
-        f(&mut n.renderer, &mut sink);
-    })
+    // SAFETY: a handle from gluNewNurbsRenderer, not yet deleted (the caller's contract).
+    unsafe {
+        with_handle(name, nurb, |n| {
+            let mut sink = Sink {
+                cb: n.callbacks,
+                data: n.user_data,
+                tessellator: n.renderer.properties.tessellator_mode,
+                maps: Vec::new(),
+            };
+            f(&mut n.renderer, &mut sink);
+        })
+    }
 }
 
 /// The current GL matrices and viewport, for GLU_AUTO_LOAD_MATRIX.

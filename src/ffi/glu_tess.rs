@@ -6,7 +6,7 @@
 
 use libc::c_void;
 
-use super::boundary::{guard, read_array, write_out};
+use super::boundary::{guard, read_array, with_handle, write_out};
 use super::types::*;
 use crate::gl::*;
 use crate::glu::tess::{TessSink, Tessellator};
@@ -123,18 +123,16 @@ unsafe fn with_tess(
     tess: *mut GLUtesselator,
     f: impl FnOnce(&mut GLUtesselator, &mut CallbackSink),
 ) {
-    guard(name, || {
-        if tess.is_null() {
-            return;
-        }
-        // SAFETY: a handle from gluNewTess, not yet deleted (the C API's contract).
-        let t = unsafe { &mut *tess };
-        let mut sink = CallbackSink {
-            cb: t.callbacks,
-            polygon_data: t.tess.polygon_data as *mut c_void,
-        };
-        f(t, &mut sink);
-    })
+    // SAFETY: a handle from gluNewTess, not yet deleted (the caller's contract).
+    unsafe {
+        with_handle(name, tess, |t| {
+            let mut sink = CallbackSink {
+                cb: t.callbacks,
+                polygon_data: t.tess.polygon_data as *mut c_void,
+            };
+            f(t, &mut sink);
+        })
+    }
 }
 
 #[no_mangle]
