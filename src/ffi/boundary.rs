@@ -352,6 +352,13 @@ pub unsafe fn c_text(s: *const c_char) -> Option<String> {
     unsafe { c_str(s) }.map(|s| s.to_string_lossy().into_owned())
 }
 
+/// A one-line note on stderr when SOFTGL_DEBUG is on.
+pub fn debug(msg: &str) {
+    if crate::error::debug_enabled() {
+        eprintln!("softgl: {msg}");
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

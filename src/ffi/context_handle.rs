@@ -11,8 +11,9 @@ use std::cell::Cell;
 use std::collections::{HashMap, HashSet};
 use std::sync::Mutex;
 
+pub use super::boundary::debug;
 use super::boundary::{clear_current, current_ptr, set_current};
-use super::glx_context::GlxBinding;
+use super::glx_binding::GlxBinding;
 use super::types::GLenum;
 use crate::context::Context;
 use crate::framebuffer::{ColorBuffer, ColorStorage, PixelFormat};
@@ -65,12 +66,6 @@ fn registry<R>(f: impl FnOnce(&mut Registry) -> R) -> R {
         live: HashSet::new(),
         adopted: HashMap::new(),
     }))
-}
-
-pub fn debug(msg: &str) {
-    if crate::error::debug_enabled() {
-        eprintln!("softgl: {msg}");
-    }
 }
 
 /// The context behind `handle` if it is live; None (with a debug note) otherwise.

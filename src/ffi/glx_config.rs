@@ -8,8 +8,8 @@ use std::sync::Mutex;
 
 use libc::{c_char, c_int, c_ulong};
 
+use super::boundary::debug;
 use super::boundary::{guard, read_array, write_out};
-use super::context_handle::debug;
 use super::xlib::{xlib, Display, XVisualInfo, Xid, Xlib};
 use crate::glx::choose::{self, ListKind};
 use crate::glx::configs::{self, Config, XVisual, CONFIGS};

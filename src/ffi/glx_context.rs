@@ -12,25 +12,14 @@ use super::context_handle::{
     self, bind_owned_buffer, current_handle, debug, explicit_current, live_context,
     release_current, OsMesaContext,
 };
+use super::glx_binding::GlxBinding;
 use super::glx_config::{config_for_visual, config_of, x_for, FbConfig};
-use super::xlib::{xlib, Display, WindowGeometry, XVisualInfo, Xid};
+use super::xlib::{xlib, Display, XVisualInfo, Xid};
 use crate::framebuffer::PixelFormat;
 use crate::gl::OSMESA_RGBA;
 use crate::glx::configs::Config;
 use crate::glx::consts::*;
 use crate::glx::{context_attribs, present};
-
-/// GLX's part of a context: its configuration and, while bound, where it draws.
-pub struct GlxBinding {
-    pub config: &'static Config,
-    pub display: *mut Display,
-    pub draw: Xid,
-    pub read: Xid,
-    pub window: Option<WindowGeometry>,
-    pub swap_interval: c_int,
-    /// The packed frame, kept between swaps to reuse its allocation.
-    scratch: Vec<u32>,
-}
 
 pub type GlxContext = *mut OsMesaContext;
 

@@ -38,6 +38,7 @@ pub mod glu_nurbs;
 pub mod glu_tess;
 pub mod glut;
 pub mod glut_text;
+mod glx_binding;
 pub mod glx_config;
 pub mod glx_context;
 pub mod glx_procs;

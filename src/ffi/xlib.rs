@@ -144,9 +144,7 @@ pub fn xlib() -> Option<&'static Xlib> {
     XLIB.get_or_init(|| {
         let loaded = load();
         if loaded.is_none() {
-            super::context_handle::debug(
-                "GLX: libX11.so.6 cannot be loaded: no X display can be used",
-            );
+            super::boundary::debug("GLX: libX11.so.6 cannot be loaded: no X display can be used");
         }
         loaded
     })

@@ -11,6 +11,9 @@
 
 use std::path::{Path, PathBuf};
 
+/// The library's own file name in `DIR/lib`; the names of [`LIBRARY_NAMES`] link to it.
+pub const LIBRARY_FILE: &str = "libsoftgl.so";
+
 use super::libdir::{built_library_near, lay_out, LIBRARY_NAMES};
 
 pub const HOME_VAR: &str = "SOFTGL_HOME";
@@ -27,10 +30,7 @@ pub fn installed_prefix() -> Option<PathBuf> {
     let prefix = bin.parent()?;
     let installed = bin.file_name()? == "bin"
         && prefix.join("include/GL/gl.h").is_file()
-        && prefix
-            .join("lib")
-            .join(super::install::LIBRARY_FILE)
-            .is_file();
+        && prefix.join("lib").join(LIBRARY_FILE).is_file();
     installed.then(|| prefix.to_path_buf())
 }
 
@@ -61,7 +61,7 @@ pub fn include_dir() -> Result<PathBuf, String> {
 /// The built `libsoftgl.so`.
 pub fn built_library() -> Result<PathBuf, String> {
     if let Some(prefix) = installed_prefix() {
-        return Ok(prefix.join("lib").join(super::install::LIBRARY_FILE));
+        return Ok(prefix.join("lib").join(LIBRARY_FILE));
     }
     let exe = std::env::current_exe().map_err(|e| format!("cannot find this executable: {e}"))?;
     if let Some(found) = built_library_near(&exe) {

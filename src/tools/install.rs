@@ -8,8 +8,7 @@ use std::path::{Path, PathBuf};
 use super::home;
 use super::libdir::LIBRARY_NAMES;
 
-/// The library's own file name in `DIR/lib`; the names of [`LIBRARY_NAMES`] link to it.
-pub const LIBRARY_FILE: &str = "libsoftgl.so";
+pub use super::home::LIBRARY_FILE;
 
 /// A pkg-config module: its name, what it describes, and the library it links.
 struct PkgConfig {
