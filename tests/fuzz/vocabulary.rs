@@ -120,6 +120,15 @@ impl Gen<'_> {
         }
         Arg::Int(self.rng.pick(from))
     }
+    /// An image width, height or depth from `from`; hostile: negative or beyond
+    /// GL_MAX_TEXTURE_SIZE (an enum's value of, say, 3056 is a valid size the fuzzer's buffers
+    /// do not hold).
+    pub fn size(&mut self, from: &[i64]) -> Arg {
+        if self.hostile() {
+            return Arg::Int(self.rng.pick(&[-1, 1 << 20]));
+        }
+        Arg::Int(self.rng.pick(from))
+    }
     pub fn boolean(&mut self) -> Arg {
         if self.hostile() {
             return Arg::Int(self.rng.range(2, 255));
