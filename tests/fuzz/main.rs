@@ -26,6 +26,12 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+/// FUZZ_TIMEOUT_SCALE multiplies every time limit: a long campaign run at a low priority
+/// beside other work must not take a starved batch for a hang.
+fn timeout_scale() -> u64 {
+    env_u64("FUZZ_TIMEOUT_SCALE", 1).max(1)
+}
+
 fn env_u64(name: &str, default: u64) -> u64 {
     std::env::var(name)
         .ok()
@@ -185,7 +191,7 @@ fn failure_of(seed: u64, len: u64, index: u64, skip: &str) -> Option<String> {
 /// thread with its own context (`count` = 1: the sequence alone).
 fn failure_of_group(seed: u64, len: u64, first: u64, count: u64, skip: &str) -> Option<String> {
     // One sequence takes milliseconds; a hang is judged after a few seconds.
-    let timeout = Duration::from_secs(5 * count);
+    let timeout = Duration::from_secs(5 * count * timeout_scale());
     let one = run_child(
         &Job {
             seed,
@@ -297,7 +303,7 @@ fn main() {
     let mut batch_number = 0u64;
     while first < sequences && failures.len() < 5 {
         let count = batch.min(sequences - first);
-        let timeout = Duration::from_secs(30 + count * len / 2000);
+        let timeout = Duration::from_secs((30 + count * len / 2000) * timeout_scale());
         let threaded = threaded_every > 0 && batch_number % threaded_every == threaded_every - 1;
         let app_threads = if threaded {
             2 + (batch_number / threaded_every) % 3
