@@ -653,17 +653,43 @@ fn several_frames_into_apng_make_one_animated_png() {
     assert_eq!(frames[2].buffer(), &expected[2]);
 }
 
-/// SIGKILL reaches no handler: the program still goes with softgl run (PR_SET_PDEATHSIG).
-/// What the program forked and the scratch directory stay (nothing runs to remove them).
+/// SIGKILL reaches no handler: the program still goes with softgl run (PR_SET_PDEATHSIG),
+/// and the run's warden, which sees the run's pipe close, kills what the program forked and
+/// removes the scratch directory.
 #[test]
-fn sigkill_to_softgl_run_takes_the_program_with_it() {
-    let (mut run, _tmp, p, c) = run_forking_program("sigkill");
+fn sigkill_to_softgl_run_takes_the_program_its_child_and_the_scratch_dir() {
+    let (mut run, tmp, p, c) = run_forking_program("sigkill");
+    let scratch: Vec<_> = std::fs::read_dir(&tmp).unwrap().collect();
+    assert_eq!(
+        scratch.len(),
+        1,
+        "the scratch directory while the program runs"
+    );
     run.kill().unwrap();
     run.wait().unwrap();
-    let gone = !running(p);
-    // The forked child is reparented and keeps sleeping: end it here.
-    let _ = Command::new("kill")
-        .args(["-KILL", &c.to_string()])
-        .status();
-    assert!(gone, "the program {p} outlived a SIGKILLed softgl run");
+    let program_gone = !running(p);
+    let child_gone = !running(c);
+    if !child_gone {
+        let _ = Command::new("kill")
+            .args(["-KILL", &c.to_string()])
+            .status();
+    }
+    assert!(
+        program_gone,
+        "the program {p} outlived a SIGKILLed softgl run"
+    );
+    assert!(
+        child_gone,
+        "the program's child {c} outlived a SIGKILLed softgl run"
+    );
+    // The warden removes the directory after the kill: give it a moment.
+    let mut left = Vec::new();
+    for _ in 0..200 {
+        left = std::fs::read_dir(&tmp).unwrap().collect::<Vec<_>>();
+        if left.is_empty() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    assert!(left.is_empty(), "left in the temp folder: {left:?}");
 }

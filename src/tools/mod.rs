@@ -10,3 +10,4 @@ pub mod libdir;
 pub mod link_hint;
 pub mod picture_format;
 pub mod run;
+pub mod warden;

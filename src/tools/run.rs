@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
+use super::warden::Warden;
 use super::{build, contact_sheet, picture_format};
 use crate::explain::{Target, EXPLAIN_OUT_VAR, EXPLAIN_VAR};
 use crate::ffi::process;
@@ -226,8 +227,12 @@ pub fn existing_frames(pattern: &str) -> Vec<PathBuf> {
 
 /// A scratch directory for one build, removed when dropped. Its name is random and it is
 /// made with create_dir (never create_dir_all), mode 0700, so it is never one that existed
-/// before — a directory planted under a guessed name is not used (mkdtemp's rules).
-struct Scratch(PathBuf);
+/// before — a directory planted under a guessed name is not used (mkdtemp's rules). Its
+/// warden removes it (and kills the program's group) if softgl run is SIGKILLed.
+struct Scratch {
+    dir: PathBuf,
+    warden: Option<Warden>,
+}
 
 /// Names tried before giving up (each collision is 1 in 2^64).
 const SCRATCH_ATTEMPTS: usize = 16;
@@ -255,7 +260,9 @@ fn random_name_bits() -> u64 {
 
 impl Scratch {
     fn new() -> Result<Scratch, String> {
-        Scratch::new_in(&std::env::temp_dir())
+        let mut s = Scratch::new_in(&std::env::temp_dir())?;
+        s.warden = Warden::start(&s.dir);
+        Ok(s)
     }
 
     fn new_in(parent: &Path) -> Result<Scratch, String> {
@@ -264,7 +271,7 @@ impl Scratch {
         for _ in 0..SCRATCH_ATTEMPTS {
             let dir = parent.join(format!("softgl-run-{:016x}", random_name_bits()));
             match std::fs::DirBuilder::new().mode(0o700).create(&dir) {
-                Ok(()) => return Ok(Scratch(dir)),
+                Ok(()) => return Ok(Scratch { dir, warden: None }),
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => last_error = Some(e),
                 Err(e) => return Err(format!("cannot create {}: {e}", dir.display())),
             }
@@ -279,7 +286,9 @@ impl Scratch {
 
 impl Drop for Scratch {
     fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
+        let _ = std::fs::remove_dir_all(&self.dir);
+        // Then the warden goes (its own Drop), with nothing left to do.
+        self.warden.take();
     }
 }
 
@@ -340,15 +349,15 @@ pub fn run(opts: &Options) -> Result<Written, Failure> {
     // A SIGTERM/SIGINT from here on is noted, not fatal: the wait below kills the program's
     // group, and returning drops (removes) the scratch directory.
     process::catch_stop_signals();
-    let scratch = Scratch::new().map_err(Failure::Setup)?;
+    let mut scratch = Scratch::new().map_err(Failure::Setup)?;
     let mut log = open_log(&opts.log)?;
-    let exe = scratch.0.join(first.file_stem().unwrap_or_default());
+    let exe = scratch.dir.join(first.file_stem().unwrap_or_default());
     let mut stderr = std::io::stderr();
     let sink: &mut dyn std::io::Write = match log.as_mut() {
         Some(f) => f,
         None => &mut stderr,
     };
-    build::build(&opts.sources, &opts.compiler_args, &scratch.0, &exe, sink).map_err(
+    build::build(&opts.sources, &opts.compiler_args, &scratch.dir, &exe, sink).map_err(
         |e| match e {
             build::BuildError::NoCompiler(m) => Failure::Setup(m),
             build::BuildError::Failed {
@@ -382,7 +391,7 @@ pub fn run(opts: &Options) -> Result<Written, Failure> {
         pattern.clone()
     } else {
         scratch
-            .0
+            .dir
             .join("frame-%03d.png")
             .to_string_lossy()
             .into_owned()
@@ -415,7 +424,7 @@ pub fn run(opts: &Options) -> Result<Written, Failure> {
             cmd.stdin(Stdio::inherit());
         }
     }
-    let explanation = scratch.0.join("explain.txt");
+    let explanation = scratch.dir.join("explain.txt");
     for (var, value) in [
         (EXPLAIN_VAR, opts.explain.map(|t| t.spec())),
         (
@@ -441,7 +450,11 @@ pub fn run(opts: &Options) -> Result<Written, Failure> {
         cmd.process_group(0);
         process::die_with_parent(&mut cmd);
     }
-    let status = wait_with_timeout(&mut cmd, timeout)?;
+    let status = wait_with_timeout(&mut cmd, timeout, |group| {
+        if let Some(w) = scratch.warden.as_mut() {
+            w.watch_group(group);
+        }
+    })?;
     if opts.explain.is_some() {
         // The program replaced the file at every frame: it holds the last frame's explanation.
         match std::fs::read_to_string(&explanation) {
@@ -526,7 +539,12 @@ pub fn run(opts: &Options) -> Result<Written, Failure> {
 /// Runs `cmd` (the leader of its own process group) to the end, or kills its group after
 /// `timeout` (None then) or when this process is told to stop (`Failure::Stopped`). The
 /// group is killed when the program ends too, so nothing it forked outlives the run.
-fn wait_with_timeout(cmd: &mut Command, timeout: Duration) -> Result<Option<ExitStatus>, Failure> {
+/// `started` is told the group as soon as the program runs.
+fn wait_with_timeout(
+    cmd: &mut Command,
+    timeout: Duration,
+    started: impl FnOnce(u32),
+) -> Result<Option<ExitStatus>, Failure> {
     if let Some(signal) = process::stop_signal() {
         return Err(Failure::Stopped { signal });
     }
@@ -534,6 +552,7 @@ fn wait_with_timeout(cmd: &mut Command, timeout: Duration) -> Result<Option<Exit
         .spawn()
         .map_err(|e| Failure::Setup(format!("cannot start the program: {e}")))?;
     let group = child.id();
+    started(group);
     let end = |child: &mut std::process::Child| {
         process::kill_group(group, libc::SIGKILL);
         let _ = child.wait();
@@ -578,15 +597,15 @@ mod scratch_tests {
         std::fs::create_dir_all(&parent).unwrap();
         let a = Scratch::new_in(&parent).unwrap();
         let b = Scratch::new_in(&parent).unwrap();
-        assert_ne!(a.0, b.0);
+        assert_ne!(a.dir, b.dir);
         for s in [&a, &b] {
-            let name = s.0.file_name().unwrap().to_string_lossy().into_owned();
+            let name = s.dir.file_name().unwrap().to_string_lossy().into_owned();
             assert!(!name.contains(&std::process::id().to_string()), "{name}");
             assert_eq!(name.len(), "softgl-run-".len() + 16, "{name}");
-            let mode = std::fs::metadata(&s.0).unwrap().permissions().mode();
+            let mode = std::fs::metadata(&s.dir).unwrap().permissions().mode();
             assert_eq!(mode & 0o777, 0o700, "{name}: {mode:o}");
         }
-        let kept = a.0.clone();
+        let kept = a.dir.clone();
         drop(a);
         assert!(!kept.exists());
         drop(b);
