@@ -1134,8 +1134,10 @@ pub static SPECS: &[Spec] = &[
                 g.e(INTERNAL),
                 g.int(-4, 40),
                 g.int(-4, 40),
-                g.e(&[1, 2, 8, 16, 5]),
-                g.e(&[1, 4, 16, 3]),
+                // Sizes drawn apart from enums: an enum's value as a width (2915) makes a
+                // texture that glGetTexImage would then write past the fuzzer's buffers.
+                g.size(&[1, 2, 8, 16, 5]),
+                g.size(&[1, 4, 16, 3]),
                 g.e(&[0, 0, 1]),
             ]
         },
