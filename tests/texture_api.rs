@@ -547,6 +547,82 @@ fn proxies_record_what_fits() {
     assert_eq!(error(), GL_NO_ERROR);
 }
 
+/// The per-level limit: a level holds at most GL_MAX_TEXTURE_SIZE >> level texels a side
+/// (GL_MAX_3D_TEXTURE_SIZE >> level for 3D), border aside. Through the proxy a larger level
+/// reads zeros with no error; on the real target it is GL_INVALID_VALUE and leaves the level
+/// as it was — the proxy answers what the real target does.
+#[test]
+fn proxies_and_targets_share_the_per_level_size_limit() {
+    let _o = Offscreen::new(8, 8);
+    let mut max = 0;
+    unsafe { glGetIntegerv(GL_MAX_TEXTURE_SIZE, &mut max) };
+    let image2d = |target: u32, level: i32, w: i32, h: i32, border: i32| unsafe {
+        glTexImage2D(
+            target,
+            level,
+            GL_RGBA as i32,
+            w,
+            h,
+            border,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null(),
+        )
+    };
+    // (level, width, height, border, fits)
+    let cases = [
+        (3, max >> 3, 4, 0, true),
+        (3, (max >> 3) + 1, 4, 0, false),
+        (3, (max >> 3) + 2, 4, 1, true),
+        (3, 4, (max >> 3) + 1, 0, false),
+        (12, 1, 1, 0, true),
+        (12, 2, 1, 0, false),
+        (1, max >> 1, max >> 1, 0, true),
+    ];
+    for (level, w, h, border, fits) in cases {
+        image2d(GL_PROXY_TEXTURE_2D, level, w, h, border);
+        assert_eq!(error(), GL_NO_ERROR, "proxy level {level} {w}x{h}");
+        let width = level_int(GL_PROXY_TEXTURE_2D, level, GL_TEXTURE_WIDTH);
+        assert_eq!(
+            width,
+            if fits { w } else { 0 },
+            "proxy level {level} {w}x{h}"
+        );
+        // The real target: a 1×1 level first (it fits at every level), then the size.
+        image2d(GL_TEXTURE_2D, level, 1, 1, 0);
+        assert_eq!(error(), GL_NO_ERROR);
+        image2d(GL_TEXTURE_2D, level, w, h, border);
+        let e = error();
+        let width = level_int(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH);
+        if fits {
+            assert_eq!((e, width), (GL_NO_ERROR, w), "level {level} {w}x{h}");
+        } else {
+            assert_eq!((e, width), (GL_INVALID_VALUE, 1), "level {level} {w}x{h}");
+        }
+    }
+    let mut max3d = 0;
+    unsafe { glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &mut max3d) };
+    for (depth, fits) in [(max3d >> 2, true), ((max3d >> 2) + 1, false)] {
+        unsafe {
+            glTexImage3D(
+                GL_PROXY_TEXTURE_3D,
+                2,
+                GL_RGBA as i32,
+                2,
+                2,
+                depth,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                null(),
+            )
+        };
+        assert_eq!(error(), GL_NO_ERROR);
+        let d = level_int(GL_PROXY_TEXTURE_3D, 2, GL_TEXTURE_DEPTH);
+        assert_eq!(d, if fits { depth } else { 0 }, "3D level 2 depth {depth}");
+    }
+}
+
 #[test]
 fn objects_names_and_binding() {
     let _o = Offscreen::new(8, 8);

@@ -71,17 +71,19 @@ pub fn check_image_spec(
                 "texture size {s} is smaller than twice the border"
             )));
         }
+        // A level holds at most GL_MAX_TEXTURE_SIZE >> level texels a side (section
+        // 3.8.1 lets the maximum fall with the level; Mesa's rule too): larger cannot be
+        // stored at that level, an error on the real target, zeros through the proxy.
         let inner = s as usize - 2 * b;
-        if inner > target.target.max_size() {
+        if inner > max.max(1) {
             if !target.proxy {
                 return Err(GlError::invalid_value(format!(
-                    "texture size {inner} (without border) exceeds the maximum {}",
-                    target.target.max_size()
+                    "texture size {inner} (without border) exceeds the maximum {} of level {level}",
+                    max.max(1)
                 )));
             }
             fits = false;
         }
-        fits &= inner <= max.max(1);
     }
     if target.target == Target::CubeMap && sizes[0] != sizes[1] {
         return Err(GlError::invalid_value(
