@@ -374,8 +374,16 @@ pub unsafe extern "C" fn glXCreateWindow(
     .unwrap_or(0)
 }
 
+/// The window's MIT-SHM segment (if softgl made one) goes with it.
 #[no_mangle]
-pub extern "C" fn glXDestroyWindow(_dpy: *mut Display, _window: Xid) {}
+pub unsafe extern "C" fn glXDestroyWindow(dpy: *mut Display, window: Xid) {
+    guard("glXDestroyWindow", || {
+        if let Some(x) = x_for("glXDestroyWindow", dpy) {
+            // SAFETY: the program's open Display.
+            unsafe { super::xshm::forget_window(x, dpy, window) };
+        }
+    })
+}
 
 fn refuse_pixmap(name: &str) -> Xid {
     debug(&format!("{name}: softgl renders to windows only (no GLX pixmaps); use OSMesa for offscreen pictures"));

@@ -2,7 +2,7 @@
 //! glXCreateContextAttribsARB), make-current, swap and presentation, and the "current"
 //! queries. A GLX context is a context handle (context_handle.rs) with a softgl-owned colour
 //! buffer sized to its window; presenting packs that buffer into the window's pixel format
-//! and puts it with XPutImage on the program's Display.
+//! and puts it on the program's Display, through MIT-SHM or with XPutImage (xshm.rs).
 #![allow(non_snake_case)]
 
 use libc::{c_int, c_uint};
@@ -15,6 +15,7 @@ use super::context_handle::{
 use super::glx_binding::GlxBinding;
 use super::glx_config::{config_for_visual, config_of, x_for, FbConfig};
 use super::xlib::{xlib, Display, XVisualInfo, Xid};
+use super::xshm;
 use crate::framebuffer::PixelFormat;
 use crate::gl::OSMESA_RGBA;
 use crate::glx::configs::Config;
@@ -124,6 +125,16 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
 #[no_mangle]
 pub unsafe extern "C" fn glXDestroyContext(_dpy: *mut Display, ctx: GlxContext) {
     guard("glXDestroyContext", || {
+        let bound = live_context("glXDestroyContext", ctx)
+            .and_then(|om| om.glx.as_ref())
+            .map(|g| (g.display, g.draw));
+        if let (Some(x), Some((dpy, draw))) = (xlib(), bound) {
+            if !dpy.is_null() && draw != 0 {
+                // SAFETY: the Display the context was made current with (its segments are
+                // already gone if it was closed).
+                unsafe { xshm::forget_window(x, dpy, draw) };
+            }
+        }
         context_handle::destroy("glXDestroyContext", ctx);
     })
 }
@@ -151,10 +162,20 @@ fn present(om: &mut OsMesaContext) {
         return;
     };
     let (w, h) = (cb.width, cb.height);
-    if let Some(shifts) = window.and_then(|g| present::shifts(g.masks)) {
-        present::pack(&cb.bytes()[..w * h * 4], shifts, &mut pixels);
-        // SAFETY: the program's open Display and its window; w×h packed words.
-        unsafe { x.put_pixels(dpy, draw, &window.unwrap(), &mut pixels, w, h) };
+    if let Some((geometry, shifts)) = window.and_then(|g| Some((g, present::shifts(g.masks)?))) {
+        // SAFETY: the program's open Display and its window; w×h RGBA pixels.
+        unsafe {
+            xshm::put_frame(
+                x,
+                dpy,
+                draw,
+                &geometry,
+                shifts,
+                &cb.bytes()[..w * h * 4],
+                (w, h),
+                &mut pixels,
+            )
+        };
     }
     // SAFETY: as above.
     let now = unsafe { x.window_geometry(dpy, draw) };

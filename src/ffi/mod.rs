@@ -51,6 +51,7 @@ pub mod glx_procs;
 pub mod osmesa;
 pub mod process;
 pub mod xlib;
+pub mod xshm;
 
 // Not exported: its functions take handles the registry has checked (no raw dereference).
 pub(crate) mod context_handle;

@@ -89,13 +89,43 @@ pub struct XImage {
     pub funcs: [*mut c_void; 6],
 }
 
+/// Xlib's `XErrorEvent` (X11/Xlib.h).
+#[repr(C)]
+pub struct XErrorEvent {
+    pub kind: c_int,
+    pub display: *mut Display,
+    pub resourceid: Xid,
+    pub serial: c_ulong,
+    pub error_code: u8,
+    pub request_code: u8,
+    pub minor_code: u8,
+}
+
+/// Xlib's `XExtCodes` (X11/Xlib.h): what XAddExtension hands back.
+#[repr(C)]
+pub struct XExtCodes {
+    pub extension: c_int,
+    pub major_opcode: c_int,
+    pub first_event: c_int,
+    pub first_error: c_int,
+}
+
+pub type ErrorHandler = unsafe extern "C" fn(*mut Display, *mut XErrorEvent) -> c_int;
+pub type CloseDisplayHook = unsafe extern "C" fn(*mut Display, *mut XExtCodes) -> c_int;
+
 pub const TRUE_COLOR: c_int = 4;
 pub const VISUAL_ID_MASK: c_long = 0x1;
 pub const VISUAL_SCREEN_MASK: c_long = 0x2;
 pub const VISUAL_CLASS_MASK: c_long = 0x8;
-const Z_PIXMAP: c_int = 2;
+pub const Z_PIXMAP: c_int = 2;
 const LSB_FIRST: c_int = 0;
 const MSB_FIRST: c_int = 1;
+/// How this machine orders a pixel word's bytes, in XImage's terms.
+pub const NATIVE_BYTE_ORDER: c_int = if cfg!(target_endian = "little") {
+    LSB_FIRST
+} else {
+    MSB_FIRST
+};
 
 /// The loaded functions.
 pub struct Xlib {
@@ -136,6 +166,13 @@ pub struct Xlib {
         *mut c_int,
         *mut c_int,
     ) -> c_int,
+    pub set_error_handler: unsafe extern "C" fn(Option<ErrorHandler>) -> Option<ErrorHandler>,
+    pub add_extension: unsafe extern "C" fn(*mut Display) -> *mut XExtCodes,
+    pub set_close_display: unsafe extern "C" fn(
+        *mut Display,
+        c_int,
+        Option<CloseDisplayHook>,
+    ) -> Option<CloseDisplayHook>,
 }
 
 /// libX11's functions, or None (said once with SOFTGL_DEBUG) when it cannot be loaded.
@@ -151,41 +188,62 @@ pub fn xlib() -> Option<&'static Xlib> {
     .as_ref()
 }
 
-// Each field's type says what the transmuted symbol is (one macro for all of them).
-#[allow(clippy::missing_transmute_annotations)]
+/// Opens a library with dlopen and fills a table of its functions by their C names (None if
+/// the library or any name is missing): `load_table!(c"libX.so.6", flags, Table { field:
+/// "CName", … })`. Each field's type says what its symbol is cast to.
+macro_rules! load_table {
+    ($lib:expr, $flags:expr, $table:ident { $($field:ident: $name:literal),* $(,)? }) => {{
+        // SAFETY: dlopen/dlsym with NUL-terminated names; each symbol is cast to the type its
+        // header declares (the table's field type).
+        #[allow(clippy::missing_transmute_annotations)]
+        unsafe {
+            let lib = libc::dlopen($lib.as_ptr(), $flags);
+            if lib.is_null() {
+                None
+            } else {
+                (|| {
+                    Some($table {
+                        $($field: {
+                            let p = libc::dlsym(
+                                lib,
+                                concat!($name, "\0").as_ptr() as *const libc::c_char,
+                            );
+                            if p.is_null() {
+                                return None;
+                            }
+                            std::mem::transmute::<*mut libc::c_void, _>(p)
+                        },)*
+                    })
+                })()
+            }
+        }
+    }};
+}
+pub(super) use load_table;
+
 fn load() -> Option<Xlib> {
-    // SAFETY: dlopen/dlsym with NUL-terminated names; each symbol is cast to the type
-    // X11/Xlib.h declares for it.
-    unsafe {
-        let lib = libc::dlopen(c"libX11.so.6".as_ptr(), libc::RTLD_NOW | libc::RTLD_GLOBAL);
-        if lib.is_null() {
-            return None;
+    load_table!(
+        c"libX11.so.6",
+        libc::RTLD_NOW | libc::RTLD_GLOBAL,
+        Xlib {
+            default_screen: "XDefaultScreen",
+            screen_count: "XScreenCount",
+            default_visual: "XDefaultVisual",
+            get_visual_info: "XGetVisualInfo",
+            free: "XFree",
+            get_window_attributes: "XGetWindowAttributes",
+            create_gc: "XCreateGC",
+            free_gc: "XFreeGC",
+            init_image: "XInitImage",
+            put_image: "XPutImage",
+            flush: "XFlush",
+            sync: "XSync",
+            query_extension: "XQueryExtension",
+            set_error_handler: "XSetErrorHandler",
+            add_extension: "XAddExtension",
+            set_close_display: "XESetCloseDisplay",
         }
-        macro_rules! sym {
-            ($name:literal) => {{
-                let p = libc::dlsym(lib, concat!($name, "\0").as_ptr() as *const c_char);
-                if p.is_null() {
-                    return None;
-                }
-                std::mem::transmute::<*mut c_void, _>(p)
-            }};
-        }
-        Some(Xlib {
-            default_screen: sym!("XDefaultScreen"),
-            screen_count: sym!("XScreenCount"),
-            default_visual: sym!("XDefaultVisual"),
-            get_visual_info: sym!("XGetVisualInfo"),
-            free: sym!("XFree"),
-            get_window_attributes: sym!("XGetWindowAttributes"),
-            create_gc: sym!("XCreateGC"),
-            free_gc: sym!("XFreeGC"),
-            init_image: sym!("XInitImage"),
-            put_image: sym!("XPutImage"),
-            flush: sym!("XFlush"),
-            sync: sym!("XSync"),
-            query_extension: sym!("XQueryExtension"),
-        })
-    }
+    )
 }
 
 /// A TrueColor visual softgl can present through: 24 or 32 bits deep, 8 bits per channel.
@@ -275,6 +333,7 @@ impl Xlib {
                 height: attrs.height.max(1) as usize,
                 depth: attrs.depth,
                 masks: [v.red_mask, v.green_mask, v.blue_mask],
+                visual: attrs.visual,
             })
         }
     }
@@ -299,11 +358,7 @@ impl Xlib {
             xoffset: 0,
             format: Z_PIXMAP,
             data: pixels.as_mut_ptr() as *mut c_char,
-            byte_order: if cfg!(target_endian = "little") {
-                LSB_FIRST
-            } else {
-                MSB_FIRST
-            },
+            byte_order: NATIVE_BYTE_ORDER,
             bitmap_unit: 32,
             bitmap_bit_order: LSB_FIRST,
             bitmap_pad: 32,
@@ -322,22 +377,40 @@ impl Xlib {
             if (self.init_image)(&mut image) == 0 {
                 return false;
             }
+            self.with_gc(dpy, window, |gc| {
+                (self.put_image)(
+                    dpy,
+                    window,
+                    gc,
+                    &mut image,
+                    0,
+                    0,
+                    0,
+                    0,
+                    width as c_uint,
+                    height as c_uint,
+                );
+            })
+        }
+    }
+
+    /// Runs `put` with a fresh GC of `window`, frees the GC and flushes: false if no GC.
+    ///
+    /// # Safety
+    /// `dpy` is an open Display.
+    pub unsafe fn with_gc(
+        &self,
+        dpy: *mut Display,
+        window: Xid,
+        put: impl FnOnce(*mut c_void),
+    ) -> bool {
+        // SAFETY: the caller's Display; the GC lives only through `put`.
+        unsafe {
             let gc = (self.create_gc)(dpy, window, 0, std::ptr::null_mut());
             if gc.is_null() {
                 return false;
             }
-            (self.put_image)(
-                dpy,
-                window,
-                gc,
-                &mut image,
-                0,
-                0,
-                0,
-                0,
-                width as c_uint,
-                height as c_uint,
-            );
+            put(gc);
             (self.free_gc)(dpy, gc);
             (self.flush)(dpy);
         }
@@ -352,4 +425,6 @@ pub struct WindowGeometry {
     pub height: usize,
     pub depth: c_int,
     pub masks: [u64; 3],
+    /// The window's visual (Xlib's, live while the Display is): MIT-SHM images need it.
+    pub visual: *mut Visual,
 }
