@@ -8,6 +8,11 @@
 //! The system's freeglut (which reaches OpenGL through GLX) runs a program the same way with
 //! only softgl's libGL.so.1 put first.
 //!
+//! Frames reach the window through MIT-SHM when the server is local and offers it, else with
+//! XPutImage: both must show the same picture, SOFTGL_DEBUG says which was used, and a
+//! program's System V segments are marked for removal while in use and gone once its
+//! context is (c_tests/glx/glx_resize.c reports them from /proc/sysvipc/shm).
+//!
 //! Also: GLX with no X server fails cleanly and glXGetProcAddressARB answers; a GLUT window's
 //! context is what OSMesaGetCurrentContext and glXGetCurrentContext return.
 //!
@@ -36,16 +41,27 @@ fn lib_dir() -> &'static Path {
         .expect("the softgl library directory")
 }
 
-/// Builds c_tests/glx/`name`.c against the system's headers with `libs`.
+/// Builds c_tests/glx/`name`.c against the system's headers with `libs`, once per test
+/// binary (tests run in parallel: two compiles into one path would clobber each other).
 fn build(name: &str, libs: &[&str]) -> PathBuf {
-    let src = glx_sources().join(format!("{name}.c"));
+    static BUILT: Mutex<Vec<String>> = Mutex::new(Vec::new());
+    let mut built = BUILT.lock().unwrap_or_else(|e| e.into_inner());
     let exe = harness().scratch.join(format!("glx-{name}"));
+    if !built.iter().any(|b| b == name) {
+        compile(name, libs, &exe);
+        built.push(name.to_string());
+    }
+    exe
+}
+
+fn compile(name: &str, libs: &[&str], exe: &Path) {
+    let src = glx_sources().join(format!("{name}.c"));
     let out = Command::new("cc")
         .args(["-O1", "-Wall", "-I"])
         .arg(glx_sources())
         .arg(&src)
         .arg("-o")
-        .arg(&exe)
+        .arg(exe)
         .args(libs)
         .output()
         .unwrap_or_else(|e| panic!("cannot run cc: {e}; {INSTALL}"));
@@ -55,7 +71,6 @@ fn build(name: &str, libs: &[&str]) -> PathBuf {
         src.display(),
         String::from_utf8_lossy(&out.stderr)
     );
-    exe
 }
 
 fn text(out: &Output) -> String {
@@ -101,6 +116,73 @@ fn under_xvfb_with(exe: &Path, args: &[&Path], libs: &Path) -> Output {
         .args(args)
         .env_remove("LD_PRELOAD");
     cmd.output().expect("running xvfb-run")
+}
+
+/// An Xvfb of the test's own, started as `prefix Xvfb -displayfd 1 args` (the server picks a
+/// free display and says which), stopped when dropped.
+struct OwnXvfb {
+    server: std::process::Child,
+    display: String,
+}
+
+impl OwnXvfb {
+    fn start(prefix: &[&str], args: &[&str]) -> OwnXvfb {
+        use std::io::BufRead;
+        let (program, before) = match prefix.split_first() {
+            Some((p, rest)) => (*p, rest.to_vec()),
+            None => ("Xvfb", vec![]),
+        };
+        let mut cmd = Command::new(program);
+        cmd.args(before);
+        if !prefix.is_empty() {
+            cmd.arg("Xvfb");
+        }
+        let mut server = cmd
+            .args([
+                "-displayfd",
+                "1",
+                "-nolisten",
+                "tcp",
+                "-screen",
+                "0",
+                "640x480x24",
+            ])
+            .args(args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start Xvfb: {e}; {INSTALL}"));
+        let mut line = String::new();
+        let stdout = server.stdout.take().expect("Xvfb's stdout");
+        let _ = std::io::BufReader::new(stdout).read_line(&mut line);
+        let number = line.trim().to_string();
+        if number.is_empty() {
+            let _ = server.kill();
+            panic!("Xvfb ({prefix:?}, {args:?}) did not start (unshare --ipc needs root or CAP_SYS_ADMIN): {INSTALL}");
+        }
+        OwnXvfb {
+            server,
+            display: format!(":{number}"),
+        }
+    }
+
+    /// Runs `exe args` on this server with softgl's libraries, SOFTGL_DEBUG on and `env`.
+    fn run(&self, exe: &Path, args: &[&Path], env: &[(&str, &str)]) -> Output {
+        let mut cmd = softgl_command(exe, args);
+        cmd.env("DISPLAY", &self.display)
+            .env("SOFTGL_DEBUG", "1")
+            .env_remove("SOFTGL_NO_SHM")
+            .env_remove("XAUTHORITY")
+            .envs(env.iter().copied());
+        cmd.output().expect("running a program on Xvfb")
+    }
+}
+
+impl Drop for OwnXvfb {
+    fn drop(&mut self) {
+        let _ = self.server.kill();
+        let _ = self.server.wait();
+    }
 }
 
 /// softgl's headless (OSMesa) picture of scene.h, made once.
@@ -170,6 +252,106 @@ fn a_double_buffered_glx_window_shows_softgls_picture_at_swap() {
 #[test]
 fn a_single_buffered_glx_window_shows_softgls_picture_at_glflush() {
     window_program(Some("single"));
+}
+
+const SHM_LINE: &str = "softgl: GLX: presenting with MIT-SHM";
+const PUT_IMAGE_LINE: &str = "softgl: GLX: presenting with XPutImage: ";
+
+/// Runs glx_window (`mode`: None double-buffered, "single") on `server` with `env`, checks
+/// the picture and that stderr says `line` (and no other method), and returns stderr.
+fn presented(server: &OwnXvfb, mode: Option<&str>, env: &[(&str, &str)], line: &str) -> String {
+    let exe = build("glx_window", &["-lX11", "-lGL", "-lm"]);
+    let tag = format!("{}-{}", mode.unwrap_or("double"), env.len());
+    let ppm = harness().scratch.join(format!("glx-present-{tag}.ppm"));
+    let mode_arg = mode.map(PathBuf::from);
+    let mut args: Vec<&Path> = vec![&ppm];
+    args.extend(mode_arg.as_deref());
+    let out = server.run(&exe, &args, env);
+    assert!(out.status.success(), "glx_window {tag}: {}", text(&out));
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    let other = if line == SHM_LINE {
+        PUT_IMAGE_LINE
+    } else {
+        SHM_LINE
+    };
+    assert!(
+        stderr.contains(line) && !stderr.contains(other),
+        "glx_window {tag} should say {line:?} only: {}",
+        text(&out)
+    );
+    assert_window_matches(&format!("glx_window {tag}"), &ppm);
+    stderr
+}
+
+#[test]
+fn frames_go_through_mit_shm_on_a_local_server_and_with_xputimage_under_softgl_no_shm() {
+    let server = OwnXvfb::start(&[], &[]);
+    presented(&server, None, &[], SHM_LINE);
+    presented(&server, Some("single"), &[], SHM_LINE);
+    let stderr = presented(&server, None, &[("SOFTGL_NO_SHM", "1")], PUT_IMAGE_LINE);
+    assert!(stderr.contains("SOFTGL_NO_SHM is set"), "{stderr}");
+}
+
+/// glx_resize's report: (segments after the swaps, of them marked for removal, segments
+/// after glXDestroyContext, errors the program's own handler saw).
+fn resize_program(server: &OwnXvfb, tag: &str) -> (String, [i64; 4]) {
+    let exe = build("glx_resize", &["-lX11", "-lGL", "-lm"]);
+    let ppm = harness().scratch.join(format!("glx-resize-{tag}.ppm"));
+    let out = server.run(&exe, &[&ppm], &[]);
+    assert!(out.status.success(), "glx_resize {tag}: {}", text(&out));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let numbers: Vec<i64> = stdout
+        .lines()
+        .flat_map(|l| l.split(|c: char| !c.is_ascii_digit()))
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    assert!(
+        stdout.starts_with("softgl") && numbers.len() == 4,
+        "glx_resize {tag}: {}",
+        text(&out)
+    );
+    assert_window_matches(&format!("glx_resize {tag}"), &ppm);
+    let report = [numbers[0], numbers[1], numbers[2], numbers[3]];
+    (String::from_utf8_lossy(&out.stderr).into_owned(), report)
+}
+
+#[test]
+fn a_window_resized_between_swaps_matches_and_its_segment_is_marked_and_freed() {
+    let server = OwnXvfb::start(&[], &[]);
+    let (stderr, report) = resize_program(&server, "shm");
+    assert!(stderr.contains(SHM_LINE), "{stderr}");
+    // One segment (the first one was freed when the window grew), already IPC_RMID'd, gone
+    // after glXDestroyContext; the program's handler saw only its own error.
+    assert_eq!(report, [1, 1, 0, 1], "{stderr}");
+}
+
+#[test]
+fn a_server_without_mit_shm_falls_back_to_xputimage() {
+    let server = OwnXvfb::start(&[], &["-extension", "MIT-SHM"]);
+    let (stderr, report) = resize_program(&server, "no-extension");
+    assert!(
+        stderr.contains(&format!(
+            "{PUT_IMAGE_LINE}the X server does not offer MIT-SHM"
+        )) && !stderr.contains(SHM_LINE),
+        "{stderr}"
+    );
+    assert_eq!(report, [0, 0, 0, 1], "{stderr}");
+}
+
+/// A server in another System V IPC namespace (unshare --ipc) cannot attach softgl's
+/// segment, as a remote one cannot: the attach's X error is trapped (the program's handler
+/// does not see it and is put back) and frames go with XPutImage.
+#[test]
+fn a_server_that_cannot_attach_the_segment_falls_back_without_an_x_error() {
+    let server = OwnXvfb::start(&["unshare", "--ipc"], &[]);
+    let (stderr, report) = resize_program(&server, "remote");
+    assert!(
+        stderr.contains(&format!(
+            "{PUT_IMAGE_LINE}the X server could not attach the shared segment"
+        )) && !stderr.contains(SHM_LINE),
+        "{stderr}"
+    );
+    assert_eq!(report, [0, 0, 0, 1], "{stderr}");
 }
 
 #[test]

@@ -4,7 +4,9 @@
  * read back with XGetImage and written as a PPM. It also reports the System V shared memory
  * segments this process created (/proc/sysvipc/shm): how many there are after the swaps and
  * how many of them are already marked for removal, and how many are left once the context is
- * destroyed. Built against the system's headers and libraries only:
+ * destroyed. Its own X error handler must see exactly the one error it provokes at the end
+ * (softgl traps a refused MIT-SHM attach and puts the program's handler back). Built against
+ * the system's headers and libraries only:
  * cc glx_resize.c -lX11 -lGL -lm
  *
  * usage: glx_resize OUT.ppm
@@ -45,6 +47,16 @@ static int own_segments(int *marked)
     return n;
 }
 
+static int errors_seen;
+
+static int count_error(Display *dpy, XErrorEvent *e)
+{
+    (void)dpy;
+    (void)e;
+    errors_seen++;
+    return 0;
+}
+
 static void wait_for(Display *dpy, int type, int w, int h)
 {
     for (XEvent ev;;) {
@@ -63,6 +75,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "glx_resize: usage: glx_resize OUT.ppm (needs DISPLAY)\n");
         return 1;
     }
+    XSetErrorHandler(count_error);
     XVisualInfo *vi = glXChooseVisual(dpy, DefaultScreen(dpy), attrs);
     if (!vi) {
         fprintf(stderr, "glx_resize: glXChooseVisual found nothing\n");
@@ -102,6 +115,9 @@ int main(int argc, char **argv)
     glXDestroyContext(dpy, ctx);
     XSync(dpy, False);
     printf("segments after glXDestroyContext: %d\n", own_segments(&marked));
+    XMapWindow(dpy, (Window)0x7ffffff0); /* no such window: one BadWindow */
+    XSync(dpy, False);
+    printf("errors the program's handler saw: %d\n", errors_seen);
     XFree(vi);
     XDestroyWindow(dpy, win);
     XCloseDisplay(dpy);
