@@ -7,7 +7,9 @@
 //! attached it, so the kernel frees it when both sides let go, even after a crash; softgl
 //! detaches it when the window (glXDestroyWindow) or a context drawing to it goes, and when
 //! the Display closes (an XESetCloseDisplay hook, which also forgets the display's verdict:
-//! a new Display may get the same address). At exit the kernel detaches what is left.
+//! a new Display may get the same address). A window destroyed with XDestroyWindow goes
+//! unseen, so a Display keeps at most `shm::MAX_SEGMENTS_PER_DISPLAY` segments, the least
+//! recently used freed first. At exit the kernel detaches what is left.
 //!
 //! A frame is never torn: XShmPutImage is sent without a completion event, and XSync waits
 //! for the server to have read it before the next frame is written into the segment.
@@ -102,6 +104,8 @@ struct Segment {
     size: (usize, usize),
     /// An XShmPutImage the server may not have read yet.
     in_flight: bool,
+    /// The Display's frame count at this window's last frame.
+    last_frame: u64,
 }
 
 /// How a Display presents, and its windows' segments.
@@ -110,6 +114,8 @@ struct DisplayState {
     segments: HashMap<Xid, Segment>,
     /// "presenting with MIT-SHM" was said (once, at the first attached segment).
     announced: bool,
+    /// Frames presented through segments (to find the least recently used one).
+    frames: u64,
 }
 
 /// By Display address. Raw pointers inside: used only under the lock, on the Display they
@@ -226,6 +232,7 @@ unsafe fn first_state(x: &Xlib, dpy: *mut Display) -> DisplayState {
         verdict,
         segments: HashMap::new(),
         announced: false,
+        frames: 0,
     }
 }
 
@@ -245,9 +252,13 @@ unsafe fn shared_frame<'a>(
     let xe = xext().ok_or(Refusal::NoLibXext)?;
     let current = state.segments.get(&window).map(|s| s.size);
     if shm::plan(current, size) == SegmentPlan::Make {
-        if let Some(old) = state.segments.remove(&window) {
-            // SAFETY: the Display's own segment.
-            unsafe { free(x, dpy, old) };
+        let held = state.segments.iter().map(|(w, s)| (*w, s.last_frame));
+        let unused = shm::to_evict(held).filter(|w| *w != window);
+        for gone in [Some(window), unused].into_iter().flatten() {
+            if let Some(old) = state.segments.remove(&gone) {
+                // SAFETY: the Display's own segment.
+                unsafe { free(x, dpy, old) };
+            }
         }
         // SAFETY: the caller's Display.
         let seg = unsafe { make(x, xe, dpy, geometry, size)? };
@@ -256,7 +267,9 @@ unsafe fn shared_frame<'a>(
         }
         state.segments.insert(window, seg);
     }
+    state.frames += 1;
     let seg = state.segments.get_mut(&window).ok_or(Refusal::NoSegment)?;
+    seg.last_frame = state.frames;
     if seg.in_flight {
         // SAFETY: the caller's Display.
         unsafe { (x.sync)(dpy, 0) };
@@ -338,6 +351,7 @@ unsafe fn make(
             image,
             size: (width, height),
             in_flight: false,
+            last_frame: 0,
         })
     }
 }

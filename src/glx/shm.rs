@@ -92,6 +92,22 @@ pub fn plan(segment: Option<(usize, usize)>, frame: (usize, usize)) -> SegmentPl
     }
 }
 
+/// The most windows of one Display that keep a segment at once. softgl does not see a window
+/// destroyed with XDestroyWindow (only glXDestroyWindow, a context's destruction and the
+/// Display's closing), so a program that keeps making windows would otherwise keep a
+/// segment for each.
+pub const MAX_SEGMENTS_PER_DISPLAY: usize = 8;
+
+/// The window whose segment is freed to make room for a new one: the least recently
+/// presented, when [`MAX_SEGMENTS_PER_DISPLAY`] are held; `held` pairs each window with the
+/// number of its last frame.
+pub fn to_evict<K: Copy>(held: impl ExactSizeIterator<Item = (K, u64)>) -> Option<K> {
+    if held.len() < MAX_SEGMENTS_PER_DISPLAY {
+        return None;
+    }
+    held.min_by_key(|&(_, last)| last).map(|(k, _)| k)
+}
+
 /// The bytes a segment for a `width`×`height` image of `bytes_per_line` rows needs, None if
 /// the rows are not the frame's packed 32-bit rows (then the frame cannot be written as-is).
 pub fn segment_bytes(
@@ -143,6 +159,19 @@ mod tests {
         assert_eq!(plan(Some((4, 3)), (5, 3)), SegmentPlan::Make);
         assert_eq!(plan(Some((4, 3)), (4, 2)), SegmentPlan::Make);
         assert_eq!(plan(Some((8, 8)), (4, 4)), SegmentPlan::Make);
+    }
+
+    #[test]
+    fn the_least_recently_presented_window_loses_its_segment_only_at_the_limit() {
+        let held: Vec<(u32, u64)> = (0..MAX_SEGMENTS_PER_DISPLAY as u32 - 1)
+            .map(|w| (w, 10 + w as u64))
+            .collect();
+        assert_eq!(to_evict(held.iter().copied()), None);
+        let mut full = held.clone();
+        full.push((99, 3));
+        assert_eq!(to_evict(full.iter().copied()), Some(99));
+        full[0].1 = 1;
+        assert_eq!(to_evict(full.iter().copied()), Some(0));
     }
 
     #[test]
