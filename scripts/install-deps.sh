@@ -6,10 +6,12 @@
 # (tests/glx.rs build X programs and run them under Xvfb), valgrind for the memcheck runs
 # of tests/memcheck.rs. Python 3 (stdlib only) runs the reference scripts; binutils' nm
 # lists the system freeglut's exports for tests/header_exports.rs.
-# python3-opengl (PyOpenGL) runs the PyOpenGL GLUT test of tests/glx.rs.
+# python3-opengl (PyOpenGL) runs the PyOpenGL GLUT test of tests/glx.rs; libxext6 is the
+# libXext softgl's GLX loads for MIT-SHM, util-linux's unshare gives tests/glx.rs an Xvfb
+# that cannot attach a segment.
 # Already-installed packages are left alone.
 set -euo pipefail
-packages=(gcc g++ binutils make cmake pkg-config python3 python3-opengl libosmesa6-dev libglu1-mesa-dev freeglut3-dev libx11-dev xvfb xauth valgrind)
+packages=(gcc g++ binutils make cmake pkg-config python3 python3-opengl libosmesa6-dev libglu1-mesa-dev freeglut3-dev libx11-dev libxext6 util-linux xvfb xauth valgrind)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,7 +16,8 @@
 //! Also: GLX with no X server fails cleanly and glXGetProcAddressARB answers; a GLUT window's
 //! context is what OSMesaGetCurrentContext and glXGetCurrentContext return.
 //!
-//! Needs gcc, libx11-dev, Mesa's GL/OSMesa/GLUT development files and xvfb + xauth
+//! Needs gcc, libx11-dev, libxext6, Mesa's GL/OSMesa/GLUT development files, xvfb + xauth
+//! and unshare (util-linux; the no-attach test needs root or CAP_SYS_ADMIN)
 //! (scripts/install-deps.sh installs them all); a missing one fails with how to install it.
 
 #[path = "common/c_harness.rs"]
@@ -28,7 +29,7 @@ use std::sync::{Mutex, OnceLock};
 
 use c_harness::{compare, harness, read_ppm, Rgb};
 
-const INSTALL: &str = "run scripts/install-deps.sh (apt-get install gcc libx11-dev libosmesa6-dev freeglut3-dev xvfb xauth)";
+const INSTALL: &str = "run scripts/install-deps.sh (apt-get install gcc libx11-dev libxext6 libosmesa6-dev freeglut3-dev xvfb xauth util-linux)";
 
 fn glx_sources() -> PathBuf {
     harness().repo.join("c_tests/glx")
