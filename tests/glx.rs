@@ -159,7 +159,7 @@ impl OwnXvfb {
         let number = line.trim().to_string();
         if number.is_empty() {
             let _ = server.kill();
-            panic!("Xvfb ({prefix:?}, {args:?}) did not start (unshare --ipc needs root or CAP_SYS_ADMIN): {INSTALL}");
+            panic!("Xvfb ({prefix:?}, {args:?}) did not start (unshare --ipc needs root, CAP_SYS_ADMIN or user namespaces): {INSTALL}");
         }
         OwnXvfb {
             server,
@@ -344,7 +344,19 @@ fn a_server_without_mit_shm_falls_back_to_xputimage() {
 /// does not see it and is put back) and frames go with XPutImage.
 #[test]
 fn a_server_that_cannot_attach_the_segment_falls_back_without_an_x_error() {
-    let server = OwnXvfb::start(&["unshare", "--ipc"], &[]);
+    // A new IPC namespace needs CAP_SYS_ADMIN; without it (not root), inside a new user
+    // namespace, which Debian lets any user make (GLX_TEST_USERNS=1 tries that form as root).
+    let plain = std::env::var_os("GLX_TEST_USERNS").is_none()
+        && Command::new("unshare")
+            .args(["--ipc", "true"])
+            .status()
+            .is_ok_and(|s| s.success());
+    let prefix: &[&str] = if plain {
+        &["unshare", "--ipc"]
+    } else {
+        &["unshare", "--user", "--map-root-user", "--ipc"]
+    };
+    let server = OwnXvfb::start(prefix, &[]);
     let (stderr, report) = resize_program(&server, "remote");
     assert!(
         stderr.contains(&format!(
