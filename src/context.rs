@@ -1,22 +1,31 @@
 //! `Context`: all GL state of one OSMesa context (the per-thread "current" pointer is the C
 //! boundary's: `ffi::boundary`).
 
+use std::sync::Arc;
+
 use crate::attrib::AttribStacks;
 use crate::error::{debug_enabled, ErrorKind, GlError};
 use crate::framebuffer::Framebuffer;
 use crate::lighting::LightingState;
+use crate::lighting::LitState;
 use crate::lists::DisplayLists;
+use crate::pipeline::draw::StippleLink;
 use crate::pipeline::path::DrawPath;
 use crate::quality::Quality;
 use crate::state::arrays::ClientArrays;
 use crate::state::enums::PrimitiveMode;
 use crate::state::pixel_transfer::{PixelMaps, PixelTransfer};
 use crate::state::{CurrentAttribs, FragmentState, Hints, PixelStore, RasterState, TransformState};
+use crate::vertex::batch::VertexBatch;
 
 /// The glBegin/glEnd recording in progress (its vertices are in `DrawPath::batch`).
-#[derive(Debug)]
 pub struct Immediate {
     pub mode: PrimitiveMode,
+    /// A line loop cut into parts (`Context::cut_immediate`): its vertex 0, drawn again at
+    /// glEnd to close the loop, and the lighting it was given with (None: lighting off).
+    pub first: Option<(VertexBatch, Option<Arc<LitState>>)>,
+    /// The stipple chain of a draw cut into parts whose line stipple counter runs on.
+    pub stipple: Option<StippleLink>,
 }
 
 pub struct Context {

@@ -2,11 +2,14 @@
 //! go through the glBegin/glEnd path (`draw_batch`), and glArrayElement issues one element's
 //! values as the immediate-mode commands would.
 
+use std::cell::Cell;
 use std::ops::Range;
+use std::sync::Arc;
 
 use crate::context::Context;
 use crate::error::GlResult;
 use crate::lighting::kernel::LANES;
+use crate::pipeline::draw::StippleLink;
 use crate::quality::Quality;
 use crate::state::enums::PrimitiveMode;
 use crate::state::CurrentAttribs;
@@ -26,45 +29,165 @@ const CUT_ALIGN: usize = 24;
 const _: () = assert!(CUT_ALIGN.is_multiple_of(12) && CUT_ALIGN.is_multiple_of(LANES));
 const _: () = assert!(CHUNK.is_multiple_of(CUT_ALIGN));
 
-/// The ranges of a draw's vertex sequence drawn one after the other: `CHUNK` vertices at
-/// most, consecutive ones sharing `overlap` vertices (the whole draw once when None).
-struct Chunks {
-    next: Option<usize>,
-    n: usize,
-    overlap: Option<usize>,
+thread_local! {
+    /// The vertices a part of a line strip, line loop, fan or polygon holds at most (cut
+    /// anywhere outside `fast`, they need no alignment); `usize::MAX`: no draw is cut.
+    static PART_SIZE: Cell<usize> = const { Cell::new(CHUNK) };
 }
 
-impl Iterator for Chunks {
-    type Item = Range<usize>;
+/// Tests: sets `PART_SIZE` on the calling thread (at least 3: a fan's part after the first
+/// holds vertex 0 and two more), so that a test draws a long draw cut at other places than
+/// `CHUNK`, or uncut (`usize::MAX`) as the reference its parts must match.
+#[doc(hidden)]
+pub fn set_part_size_for_tests(n: usize) {
+    PART_SIZE.set(n.max(3));
+}
 
-    fn next(&mut self) -> Option<Range<usize>> {
-        let start = self.next?;
-        let end = match self.overlap {
-            Some(_) => (start + CHUNK).min(self.n),
-            None => self.n,
-        };
-        self.next = match self.overlap {
-            Some(o) if end < self.n => Some(end - o),
-            _ => None,
-        };
-        Some(start..end)
+/// How a draw of some mode may be cut into parts, each a draw of its own that draws what
+/// the uncut draw draws there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cut {
+    /// Consecutive parts share their last `n` vertices: 0 for points, lines, triangles and
+    /// quads (whole primitives), 2 for triangle and quad strips, 1 for line strips.
+    Overlap(usize),
+    /// A fan or polygon: parts share their last vertex, and every part after the first
+    /// starts with vertex 0 again (the fan's centre, the polygon's first vertex, whose
+    /// colour flat-shades it).
+    Pivot,
+    /// A line loop: line strip parts sharing their last vertex, the last one closed by
+    /// vertex 0 (the loop's last segment, drawn last as uncut).
+    Loop,
+}
+
+impl Cut {
+    /// The vertices of a part the next one starts with (vertex 0 of `Pivot` aside).
+    pub fn overlap(self) -> usize {
+        match self {
+            Cut::Overlap(n) => n,
+            Cut::Pivot | Cut::Loop => 1,
+        }
+    }
+
+    /// The vertices a part holds at most.
+    fn size(self) -> usize {
+        match self {
+            Cut::Overlap(0 | 2) => CHUNK,
+            _ => PART_SIZE.get(),
+        }
     }
 }
 
-/// How a draw of `mode` may be cut into chunks: the vertices two consecutive chunks share
-/// (strips go on from the last two), or None where a primitive or the line stipple spans the
-/// whole draw (fans, polygons, line strips and loops).
-fn chunk_overlap(mode: PrimitiveMode) -> Option<usize> {
+/// How a draw of `mode` may be cut into parts.
+fn cut_of(mode: PrimitiveMode) -> Cut {
     match mode {
         PrimitiveMode::Points
         | PrimitiveMode::Lines
         | PrimitiveMode::Triangles
-        | PrimitiveMode::Quads => Some(0),
-        PrimitiveMode::TriangleStrip | PrimitiveMode::QuadStrip => Some(2),
-        PrimitiveMode::LineStrip
-        | PrimitiveMode::LineLoop
-        | PrimitiveMode::TriangleFan
-        | PrimitiveMode::Polygon => None,
+        | PrimitiveMode::Quads => Cut::Overlap(0),
+        PrimitiveMode::TriangleStrip | PrimitiveMode::QuadStrip => Cut::Overlap(2),
+        PrimitiveMode::LineStrip => Cut::Overlap(1),
+        PrimitiveMode::LineLoop => Cut::Loop,
+        PrimitiveMode::TriangleFan | PrimitiveMode::Polygon => Cut::Pivot,
+    }
+}
+
+/// One part of a draw: the draw's vertices `seq`, after vertex 0 when `lead` (`Cut::Pivot`)
+/// and before it when `close` (`Cut::Loop`), drawn as `mode`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Part {
+    mode: PrimitiveMode,
+    lead: bool,
+    seq: Range<usize>,
+    close: bool,
+    /// Whether this is the draw's first part, and its last.
+    first: bool,
+    last: bool,
+}
+
+impl Part {
+    /// The positions in the draw's vertex sequence of the part's vertices, in order.
+    fn positions(&self) -> impl Iterator<Item = usize> + Clone {
+        let zero = |on: bool| on.then_some(0).into_iter();
+        zero(self.lead)
+            .chain(self.seq.clone())
+            .chain(zero(self.close))
+    }
+
+    /// The same, as ranges.
+    fn ranges(&self) -> Vec<Range<usize>> {
+        let zero = |on: bool| on.then_some(0..1).into_iter();
+        zero(self.lead)
+            .chain(std::iter::once(self.seq.clone()))
+            .chain(zero(self.close))
+            .collect()
+    }
+
+    /// Whether it is the whole draw.
+    fn whole(&self) -> bool {
+        self.first && self.last
+    }
+}
+
+/// The parts of an `n`-vertex draw of `mode` drawn one after the other: `CHUNK` vertices
+/// at most each, cut as `cut` says (the whole draw once when None).
+struct Parts {
+    next: Option<usize>,
+    n: usize,
+    mode: PrimitiveMode,
+    cut: Option<Cut>,
+}
+
+impl Iterator for Parts {
+    type Item = Part;
+
+    fn next(&mut self) -> Option<Part> {
+        let start = self.next?;
+        let Some(cut) = self.cut else {
+            self.next = None;
+            return Some(Part {
+                mode: self.mode,
+                lead: false,
+                seq: start..self.n,
+                close: false,
+                first: true,
+                last: true,
+            });
+        };
+        let lead = cut == Cut::Pivot && start > 0;
+        let end = (start + cut.size() - usize::from(lead)).min(self.n);
+        let (first, last) = (start == 0, end >= self.n);
+        self.next = (!last).then(|| end - cut.overlap());
+        let looped = cut == Cut::Loop && !(first && last);
+        Some(Part {
+            mode: if looped {
+                PrimitiveMode::LineStrip
+            } else {
+                self.mode
+            },
+            lead,
+            seq: start..end,
+            close: looped && last,
+            first,
+            last,
+        })
+    }
+}
+
+/// A part of a polygon that is not the whole polygon: the edge from vertex 0 to the part's
+/// second vertex is the polygon's only in its first part, the edge from the part's last
+/// vertex back to vertex 0 only in its last; elsewhere they are diagonals inside it, not
+/// drawn by GL_LINE / GL_POINT polygon modes. (Edge flags are per vertex: the batch's.)
+pub fn polygon_part_edges(b: &mut VertexBatch, first: bool, last: bool) {
+    debug_assert!(b.elements.is_empty());
+    if !first {
+        if let Some(e) = b.edge.first_mut() {
+            *e = false;
+        }
+    }
+    if !last {
+        if let Some(e) = b.edge.last_mut() {
+            *e = false;
+        }
     }
 }
 
@@ -73,94 +196,136 @@ impl Context {
     /// arrays take the current values. The current values are left as they were: the spec
     /// makes them undefined after a draw, and Mesa leaves them unchanged, so softgl does too.
     ///
-    /// A large draw goes in chunks of at most `CHUNK` vertices (each a draw of its own, with
+    /// A large draw goes in parts of at most `CHUNK` vertices (each a draw of its own, with
     /// the same snapshot and the same primitives in the same order), so that its working
-    /// memory is bounded and its chunks spread over the worker threads; an indexed draw's
-    /// chunk holds each distinct element once (lit once) and its vertex sequence as indices.
+    /// memory is bounded and its parts spread over the worker threads; an indexed draw's
+    /// part holds each distinct element once (lit once) and its vertex sequence as indices.
     /// Explain and feedback/select modes see the draw whole, vertex by vertex, as before.
     pub fn draw_fetched(&mut self, mode: PrimitiveMode, v: &FetchedVertices) {
         if v.position.is_none() {
             return;
         }
-        let (chunks, shared) = self.chunks(mode, v.len());
-        for seq in chunks {
-            self.draw_chunk(mode, v, seq, shared);
+        let (parts, shared) = self.parts(mode, v.len());
+        let chain = self.stipple_chain(mode, &parts);
+        for part in parts {
+            let (ids, span) = (part.positions(), part.seq.clone());
+            self.draw_part(&part, v, (ids, span), shared, &chain);
         }
     }
 
     /// Draws an `n`-vertex draw of `mode` whose vertices `fetch` gives part by part: it is
-    /// asked for each chunk `draw_fetched` would cut the draw into (the whole draw where it
-    /// is not cut), as ranges of the draw's vertex sequence, so that only one chunk's
-    /// vertices are held at a time. Drawn as `draw_fetched` draws the whole; an error of
-    /// `fetch` ends the draw (the caller checks the draw whole before it starts).
+    /// asked for each part `draw_fetched` would cut the draw into (the whole draw where it
+    /// is not cut), as ranges of the draw's vertex sequence (in order), so that only one
+    /// part's vertices are held at a time. Drawn as `draw_fetched` draws the whole; an
+    /// error of `fetch` ends the draw (the caller checks the draw whole before it starts).
     pub fn draw_streamed(
         &mut self,
         mode: PrimitiveMode,
         n: usize,
-        mut fetch: impl FnMut(&Context, Range<usize>) -> GlResult<FetchedVertices>,
+        mut fetch: impl FnMut(&Context, &[Range<usize>]) -> GlResult<FetchedVertices>,
     ) -> GlResult {
-        let (chunks, shared) = self.chunks(mode, n);
-        for seq in chunks {
-            let v = fetch(self, seq)?;
+        let (parts, shared) = self.parts(mode, n);
+        let chain = self.stipple_chain(mode, &parts);
+        for part in parts {
+            let v = fetch(self, &part.ranges())?;
             if v.position.is_none() {
                 return Ok(());
             }
-            self.draw_chunk(mode, &v, 0..v.len(), shared);
+            self.draw_part(&part, &v, (0..v.len(), 0..v.len()), shared, &chain);
         }
         Ok(())
     }
 
-    /// The ranges of an `n`-vertex draw of `mode` drawn as draws of their own, and whether
-    /// an indexed chunk shares its repeated elements.
-    fn chunks(&self, mode: PrimitiveMode, n: usize) -> (Chunks, bool) {
+    /// The parts of an `n`-vertex draw of `mode` drawn as draws of their own, and whether
+    /// an indexed part shares its repeated elements.
+    fn parts(&self, mode: PrimitiveMode, n: usize) -> (Parts, bool) {
         let streamed =
             self.render.mode == crate::render_mode::RenderMode::Render && self.explain.is_none();
-        // `fast` decides some lighting terms per group of lanes: there, a strip is not cut
-        // (its chunks would start off the groups) and elements are not shared (a shared
-        // vertex would be lit beside other neighbours), so its pixels stay as they were.
+        // `fast` decides some lighting terms per group of lanes: there, a draw whose parts
+        // overlap is not cut (its parts would start off the groups) and elements are not
+        // shared (a shared vertex would be lit beside other neighbours), so its pixels stay
+        // as they were.
         let fast = self.quality == Quality::Fast;
-        let overlap = chunk_overlap(mode).filter(|&o| streamed && (o == 0 || !fast));
-        (
-            Chunks {
-                next: Some(0),
-                n,
-                overlap,
-            },
-            streamed && !fast,
-        )
+        let on = PART_SIZE.get() != usize::MAX;
+        let cut = Some(cut_of(mode)).filter(|&c| on && streamed && (c == Cut::Overlap(0) || !fast));
+        let parts = Parts {
+            next: Some(0),
+            n,
+            mode,
+            cut,
+        };
+        (parts, streamed && !fast)
     }
 
-    /// Inside glBegin/glEnd: the vertices `overlap` the recorded ones may be cut at (drawn as
-    /// a draw of their own, the last `overlap` kept to start the next), now that there are
-    /// `CHUNK` or more of them; None while they are to be drawn whole at glEnd. Every part
-    /// must draw what the uncut draw draws there:
-    /// * the next part starts on a whole primitive, at the strip's parity and on a group of
-    ///   lanes (`CUT_ALIGN`; a part's first vertex is the group's first);
+    /// The stipple chain of a draw cut into `parts` whose line stipple counter runs on from
+    /// part to part: a stippled line strip or loop, or a stippled polygon drawn as lines.
+    /// (Fans, strips and the rest restart it at every primitive.)
+    fn stipple_chain(&self, mode: PrimitiveMode, parts: &Parts) -> Option<StippleLink> {
+        let cut = parts.cut.is_some_and(|c| parts.n > c.size());
+        (cut && self.stipple_runs_on(mode)).then(|| StippleLink {
+            carry: Default::default(),
+            more: true,
+        })
+    }
+
+    /// Whether the line stipple counter of a draw of `mode` runs on over its primitives.
+    pub fn stipple_runs_on(&self, mode: PrimitiveMode) -> bool {
+        let outlined = |m| m == crate::state::enums::PolygonMode::Line;
+        self.misc.active_line_stipple().is_some()
+            && match mode {
+                PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => true,
+                PrimitiveMode::Polygon => {
+                    outlined(self.raster.polygon_mode_front)
+                        || outlined(self.raster.polygon_mode_back)
+                }
+                _ => false,
+            }
+    }
+
+    /// Inside glBegin/glEnd: how the vertices recorded may be cut now (`cut_immediate`:
+    /// drawn as a draw of their own, the next part started with what it keeps), now that
+    /// there are `CHUNK` or more of them; None while they are to be drawn whole at glEnd.
+    /// Every part must draw what the uncut draw draws there:
+    /// * the next part of whole primitives or strips starts on a whole primitive, at the
+    ///   strip's parity and on a group of lanes (`CUT_ALIGN`; a part's first vertex is the
+    ///   group's first); line strips, loops, fans and polygons are not cut in `fast`;
     /// * not before a glMaterial's segment has ended behind the kept vertices, and in `fast`
     ///   (which groups lanes from a segment's start) only on a group of the open segment;
     /// * never in `pixel` with lighting on: a draw is lit per fragment unless a glMaterial
     ///   came inside it, which a part drawn now cannot know of a glMaterial still to come.
-    pub fn immediate_cut(&self, mode: PrimitiveMode) -> Option<usize> {
+    pub fn immediate_cut(&self, mode: PrimitiveMode) -> Option<Cut> {
         let len = self.draw.batch.len();
-        if len < CHUNK || (self.quality == Quality::Pixel && self.lighting.enabled) {
+        if len < CHUNK.min(PART_SIZE.get())
+            || (self.quality == Quality::Pixel && self.lighting.enabled)
+        {
             return None;
         }
-        let (chunks, _) = self.chunks(mode, len);
-        let o = chunks.overlap?;
-        let start = len - o;
+        let (parts, _) = self.parts(mode, len);
+        let cut = parts.cut.filter(|c| len >= c.size())?;
+        let start = len - cut.overlap();
         let open_from = self.draw.segments.last().map_or(0, |s| s.end);
-        let grouped =
-            self.quality != Quality::Fast || start.wrapping_sub(open_from).is_multiple_of(LANES);
-        (start.is_multiple_of(CUT_ALIGN) && open_from <= start && grouped).then_some(o)
+        let aligned = match cut {
+            Cut::Overlap(0 | 2) => {
+                let grouped = self.quality != Quality::Fast
+                    || start.wrapping_sub(open_from).is_multiple_of(LANES);
+                start.is_multiple_of(CUT_ALIGN) && grouped
+            }
+            // (Only outside `fast`, which groups lanes: nothing else depends on where.)
+            _ => true,
+        };
+        (aligned && open_from <= start).then_some(cut)
     }
 
-    /// Draws vertices `seq` of the draw's vertex sequence as one draw of `mode`.
-    fn draw_chunk(
+    /// Draws `part` (the vertices of `v` at positions `ids`, which are `span` unless the
+    /// part has vertex 0 before or after its run) as one draw; `chain`: the draw's stipple
+    /// chain, if its counter runs on from part to part.
+    fn draw_part(
         &mut self,
-        mode: PrimitiveMode,
+        part: &Part,
         v: &FetchedVertices,
-        seq: Range<usize>,
+        (ids, span): (impl Iterator<Item = usize> + Clone, Range<usize>),
         shared: bool,
+        chain: &Option<StippleLink>,
     ) {
         let textured = self.records_tex_coords();
         self.draw.begin(textured);
@@ -168,23 +333,39 @@ impl Context {
         let cols = self.draw.columns;
         let c = self.current;
         let tex = textured.then(|| self.current_tex_coords());
+        // A polygon's part marks its edges per vertex: its vertices are not shared.
+        let polygon_part = part.mode == PrimitiveMode::Polygon && !part.whole();
         match &v.elements {
-            None => gather(&mut self.draw.batch, v, seq, &c, tex, cols),
-            Some(e) if !shared => gather(
+            None => gather(&mut self.draw.batch, v, ids, &c, tex, cols),
+            Some(e) if !shared || polygon_part => gather(
                 &mut self.draw.batch,
                 v,
-                e[seq].iter().map(|&i| i as usize),
+                ids.map(|k| e[k] as usize),
                 &c,
                 tex,
                 cols,
             ),
             Some(e) => {
                 let path = &mut self.draw;
-                let ids = path.remap.chunk(&e[seq], &mut path.batch.elements);
+                let seq: Vec<u32>;
+                let seq = if part.lead || part.close {
+                    seq = ids.map(|k| e[k]).collect();
+                    &seq[..]
+                } else {
+                    &e[span]
+                };
+                let ids = path.remap.chunk(seq, &mut path.batch.elements);
                 gather(&mut path.batch, v, ids.iter().copied(), &c, tex, cols);
             }
         }
-        self.draw_batch(mode);
+        if polygon_part {
+            polygon_part_edges(&mut self.draw.batch, part.first, part.last);
+        }
+        self.draw.stipple = chain.as_ref().map(|l| StippleLink {
+            carry: Arc::clone(&l.carry),
+            more: !part.last,
+        });
+        self.draw_batch(part.mode);
     }
 
     /// glArrayElement, as the spec defines it: the enabled arrays' values are given in the

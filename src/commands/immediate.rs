@@ -7,9 +7,11 @@ use std::sync::Arc;
 
 use glam::{Vec3, Vec4};
 
+use crate::commands::arrays::{polygon_part_edges, Cut};
 use crate::context::{Context, Immediate};
 use crate::error::{GlError, GlResult};
-use crate::pipeline::draw::{DrawSnapshot, SnapshotInputs};
+use crate::pipeline::draw::{DrawSnapshot, LitSegment, SnapshotInputs, StippleLink};
+use crate::pipeline::path::lit_now;
 use crate::state::enums::PrimitiveMode;
 use crate::vertex::batch::TexCoords;
 
@@ -27,7 +29,11 @@ impl Context {
         self.draw.begin(self.records_tex_coords());
         self.draw.joinable = true;
         self.draw.columns = self.optional_columns();
-        self.immediate = Some(Immediate { mode });
+        self.immediate = Some(Immediate {
+            mode,
+            first: None,
+            stipple: None,
+        });
         Ok(())
     }
 
@@ -37,7 +43,21 @@ impl Context {
                 "glEnd without a matching glBegin",
             ));
         };
-        self.draw_batch(imm.mode);
+        let mut mode = imm.mode;
+        if let Some((first, lighting)) = imm.first {
+            // A cut loop's last part: a line strip closed by vertex 0, lit as it was.
+            mode = PrimitiveMode::LineStrip;
+            if let Some(l) = lighting {
+                self.draw.end_segment(&self.lighting);
+                self.draw.batch.append(&first);
+                let end = self.draw.batch.len();
+                self.draw.segments.push(LitSegment { end, lighting: l });
+            } else {
+                self.draw.batch.append(&first);
+            }
+        }
+        self.draw.stipple = imm.stipple.map(|l| StippleLink { more: false, ..l });
+        self.draw_batch(mode);
         Ok(())
     }
 
@@ -47,6 +67,11 @@ impl Context {
             return;
         };
         let mode = imm.mode;
+        // Cut before the vertex is recorded: so a part drawn at a cut is never the draw's
+        // last (the part that closes a polygon is drawn at glEnd).
+        if let Some(cut) = self.immediate_cut(mode) {
+            self.cut_immediate(mode, cut);
+        }
         let c = &self.current;
         self.draw
             .batch
@@ -56,17 +81,56 @@ impl Context {
             self.draw.batch.tex.push(tex);
         }
         self.push_current_columns();
-        if let Some(kept) = self.immediate_cut(mode) {
-            self.cut_immediate(mode, kept);
-        }
     }
 
     /// Draws the vertices recorded so far as a draw of their own and starts the next part
-    /// with the last `kept` of them (a strip goes on from its last two), so that a long
-    /// glBegin/glEnd holds a chunk of vertices at a time, not all of them.
-    fn cut_immediate(&mut self, mode: PrimitiveMode, kept: usize) {
-        let tail = self.draw.batch.tail(kept);
-        self.draw_batch(mode);
+    /// as `cut` says (a strip goes on from its last vertices, a fan or polygon from vertex 0
+    /// and its last one), so that a long glBegin/glEnd holds a part of it at a time.
+    fn cut_immediate(&mut self, mode: PrimitiveMode, cut: Cut) {
+        let tail = self.draw.batch.tail(cut.overlap());
+        let runs_on = self.stipple_runs_on(mode);
+        let imm = self.immediate.as_mut().expect("inside glBegin/glEnd");
+        if runs_on && imm.stipple.is_none() {
+            imm.stipple = Some(StippleLink {
+                carry: Default::default(),
+                more: true,
+            });
+        }
+        self.draw.stipple = imm.stipple.clone();
+        // Vertex 0 (the batch's: every part of a fan or polygon starts with it) is given
+        // again, lit with the state of its time: its segment's, if a glMaterial came since
+        // (else the state it was given with lasts until the next glMaterial, whose segment
+        // will hold it). A polygon's edge from it is its first part's alone.
+        let mut v0 = self.draw.batch.range(0..1);
+        v0.edge.iter_mut().for_each(|e| *e = false);
+        let v0_lighting = self.draw.segments.first().map(|s| Arc::clone(&s.lighting));
+        let mut part = mode;
+        let mut lead = None;
+        match cut {
+            Cut::Overlap(_) => {}
+            Cut::Pivot => {
+                if mode == PrimitiveMode::Polygon {
+                    polygon_part_edges(&mut self.draw.batch, true, false);
+                }
+                lead = Some((v0, v0_lighting));
+            }
+            Cut::Loop => {
+                part = PrimitiveMode::LineStrip;
+                if imm.first.is_none() {
+                    // Kept for glEnd: the state now is its state if no glMaterial came.
+                    let lit = v0_lighting
+                        .or_else(|| self.lighting.enabled.then(|| lit_now(&self.lighting)));
+                    imm.first = Some((v0, lit));
+                }
+            }
+        }
+        self.draw_batch(part);
+        if let Some((v0, lighting)) = lead {
+            self.draw.batch.append(&v0);
+            if let Some(lighting) = lighting {
+                self.draw.segments.push(LitSegment { end: 1, lighting });
+            }
+        }
         self.draw.batch.append(&tail);
     }
 

@@ -192,6 +192,7 @@ impl Context {
             snapshot,
             segments: std::mem::take(&mut self.draw.segments),
             joinable: false,
+            stipple: None,
         };
         let r = &mut self.render;
         draw.shade(&mut r.shaded, None);

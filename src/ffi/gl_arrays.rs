@@ -548,10 +548,12 @@ unsafe fn draw_now(
         if b.is_none() {
             continue;
         }
-        ctx.draw_streamed(mode, s.len(), |ctx, seq| {
+        ctx.draw_streamed(mode, s.len(), |ctx, seqs| {
             indices.clear();
-            // SAFETY: as above; `seq` lies inside the sequence, its elements in `b`.
-            unsafe { s.elements(command, ctx, seq, &mut indices) }?;
+            for seq in seqs {
+                // SAFETY: as above; `seq` lies inside the sequence, its elements in `b`.
+                unsafe { s.elements(command, ctx, seq.clone(), &mut indices) }?;
+            }
             // SAFETY: as above.
             let src = unsafe { s.sources(ctx, b) }?;
             Ok(src.map_or_else(FetchedVertices::default, |src| fetch(&src, &indices)))

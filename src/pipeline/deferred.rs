@@ -131,7 +131,9 @@ impl Deferred {
     /// them while the application goes on recording.
     fn hand_off(&mut self) {
         let threads = configured_threads();
-        if threads == 1 {
+        // A stipple chain's parts run in order on one thread: while parts of it are still
+        // to come, its recorded ones wait here with it (`StippleLink`).
+        if threads == 1 || self.draws.last().is_some_and(Draw::chain_goes_on) {
             return;
         }
         let workers = self

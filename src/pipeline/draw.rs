@@ -5,7 +5,7 @@
 //! it (`pipeline::deferred` decides). Explain mode watches a draw through `DrawObserver`;
 //! pixel mode is a variant chosen from the snapshot's quality. Nothing else draws.
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use glam::DMat4;
 
@@ -21,7 +21,9 @@ use crate::vertex::batch::{ShadedVertices, VertexBatch};
 use super::draw_pool::SnapshotPool;
 use super::texcoords::DrawTexture;
 use super::transform::{transform_and_shade, DrawTransform};
-use super::{rasterize, ExplainSink, FragmentInputs, PixelInputs, Projected, RasterInputs};
+use super::{
+    rasterize, ExplainSink, FragmentInputs, PixelInputs, Projected, RasterInputs, StippleCarry,
+};
 
 /// Everything a draw reads of the GL state, immutable. One is built per state change and
 /// shared by `Arc` between all the draws recorded until the state changes again (the
@@ -190,9 +192,37 @@ pub struct Draw {
     pub segments: Vec<LitSegment>,
     /// From glBegin/glEnd (not vertex arrays or selection/feedback): `joins` may merge it.
     pub joinable: bool,
+    /// A part of a draw cut into parts whose line stipple counter runs on across the cuts.
+    pub stipple: Option<StippleLink>,
+}
+
+/// The parts of one cut line strip, line loop or outlined polygon share the stipple
+/// counter: each part starts it where the part before left it. Parts of one chain run one
+/// after the other (`Deferred` keeps an unfinished chain's parts together), so the lock is
+/// never contended; it only carries the counter across threads.
+#[derive(Clone)]
+pub struct StippleLink {
+    pub carry: Arc<Mutex<StippleCarry>>,
+    /// Whether parts of the chain follow this one.
+    pub more: bool,
+}
+
+impl StippleLink {
+    fn get(&self) -> StippleCarry {
+        *self.carry.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn set(&self, c: StippleCarry) {
+        *self.carry.lock().unwrap_or_else(|e| e.into_inner()) = c;
+    }
 }
 
 impl Draw {
+    /// Whether this is a part of a stipple chain whose later parts are still to come.
+    pub fn chain_goes_on(&self) -> bool {
+        self.stipple.as_ref().is_some_and(|l| l.more)
+    }
+
     /// Whether `next`, recorded right after this draw, may be drawn as part of it: both
     /// joinable GL_QUADS (from glBegin/glEnd) with the same state snapshot (nothing changed between
     /// them), neither indexed nor lit in segments, with the same optional columns. Mesa
@@ -311,7 +341,8 @@ impl Draw {
             texture: s.texture.as_ref().map(|t| &t.units),
         };
         let sink = observer.as_deref_mut().map(|o| o.sink());
-        rasterize(
+        let stipple = self.stipple.as_ref().map(StippleLink::get);
+        let carried = rasterize(
             self.mode,
             &self.batch,
             shaded,
@@ -321,7 +352,11 @@ impl Draw {
             s.depth_bits,
             sink,
             per_fragment,
+            stipple.unwrap_or_default(),
         );
+        if let Some(link) = &self.stipple {
+            link.set(carried);
+        }
         if let Some(o) = observer {
             o.drawn(DrawInfo {
                 mode: self.mode,

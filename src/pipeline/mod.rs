@@ -124,10 +124,11 @@ pub fn rasterize(
     depth_bits: u32,
     explain: Option<ExplainSink<'_>>,
     per_fragment: FragmentInputs<'_>,
-) {
+    stipple: StippleCarry,
+) -> StippleCarry {
     let n = sh.clip.len();
     if n == 0 {
-        return;
+        return stipple;
     }
     // Explain mode describes per-vertex shading: it keeps it.
     // Explain mode describes per-vertex shading (and untextured colours): it keeps them.
@@ -205,9 +206,9 @@ pub fn rasterize(
         projected,
         indexed,
         stipple: StippleCounter {
-            count: 0,
+            count: stipple.count,
             reset_each_line: mode == PrimitiveMode::Lines,
-            polygon: None,
+            polygon: stipple.polygon,
         },
         raster: inputs.raster,
         vt,
@@ -250,6 +251,21 @@ pub fn rasterize(
             prims.primitive(p)
         });
     }
+    StippleCarry {
+        count: prims.stipple.count,
+        polygon: prims.stipple.polygon,
+    }
+}
+
+/// The line stipple counter between the parts of a draw cut into parts
+/// (`commands::arrays`): where a line strip or loop, or a polygon's edges, left it at the
+/// end of one part, and so where the next part goes on (the default: a draw's start).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StippleCarry {
+    pub count: u32,
+    /// The provoking vertex of the polygon being outlined (`StippleCounter::polygon`): a
+    /// polygon's parts all start with its vertex 0, so its outline goes on unreset.
+    pub polygon: Option<u32>,
 }
 
 /// How this draw's GL_QUADS become triangles (the spec leaves it open; what llvmpipe does).

@@ -11,7 +11,7 @@ use crate::vertex::batch::VertexBatch;
 use crate::vertex::remap::ChunkRemap;
 
 use super::deferred::{Deferred, RUN_AT};
-use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs};
+use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs, StippleLink};
 
 #[derive(Default)]
 pub struct DrawPath {
@@ -35,6 +35,9 @@ pub struct DrawPath {
     /// Whether the draw being recorded comes from glBegin/glEnd (set by glBegin after
     /// `begin`): such a draw may join the one recorded just before it (`Draw::joins`).
     pub joinable: bool,
+    /// The stipple chain the draw being recorded is a part of (set by the cut that draws
+    /// it; taken by `submit`).
+    pub stipple: Option<StippleLink>,
 }
 
 impl DrawPath {
@@ -75,11 +78,9 @@ impl DrawPath {
     pub fn end_segment(&mut self, lighting: &LightingState) {
         let end = self.batch.len();
         if self.segments.last().map_or(0, |s| s.end) < end {
-            let lit = LitState::new(lighting.clone());
-            let _ = lit.setup();
             self.segments.push(LitSegment {
                 end,
-                lighting: Arc::new(lit),
+                lighting: lit_now(lighting),
             });
         }
     }
@@ -101,6 +102,7 @@ impl DrawPath {
             snapshot,
             segments: std::mem::take(&mut self.segments),
             joinable,
+            stipple: self.stipple.take(),
         };
         match observer {
             Some(o) => self.deferred.run_now(draw, &mut self.queue, o),
@@ -120,4 +122,11 @@ impl DrawPath {
     pub fn run_deferred(&mut self) {
         self.deferred.run(&mut self.queue);
     }
+}
+
+/// `lighting` with its set-up built, for vertices lit with it whatever comes after.
+pub fn lit_now(lighting: &LightingState) -> Arc<LitState> {
+    let lit = LitState::new(lighting.clone());
+    let _ = lit.setup();
+    Arc::new(lit)
 }

@@ -71,18 +71,25 @@ impl VertexBatch {
     /// The last `n` vertices (every column they have; not `elements`, which immediate mode,
     /// the only user, does not record).
     pub fn tail(&self, n: usize) -> VertexBatch {
-        fn last<T: Clone>(v: &[T], n: usize) -> Vec<T> {
-            v[v.len().saturating_sub(n)..].to_vec()
+        self.range(self.len().saturating_sub(n)..self.len())
+    }
+
+    /// Vertices `r` (every column they have; not `elements`, as `tail`).
+    pub fn range(&self, r: std::ops::Range<usize>) -> VertexBatch {
+        // (Columns not recorded are empty: they stay empty.)
+        let part = |len: usize| r.start.min(len)..r.end.min(len);
+        fn take<T: Clone>(v: &[T], r: std::ops::Range<usize>) -> Vec<T> {
+            v[r].to_vec()
         }
         VertexBatch {
-            position: last(&self.position, n),
-            normal: last(&self.normal, n),
-            color: last(&self.color, n),
-            edge: last(&self.edge, n),
+            position: take(&self.position, part(self.position.len())),
+            normal: take(&self.normal, part(self.normal.len())),
+            color: take(&self.color, part(self.color.len())),
+            edge: take(&self.edge, part(self.edge.len())),
             elements: Vec::new(),
-            tex: last(&self.tex, n),
-            fog_coord: last(&self.fog_coord, n),
-            secondary: last(&self.secondary, n),
+            tex: take(&self.tex, part(self.tex.len())),
+            fog_coord: take(&self.fog_coord, part(self.fog_coord.len())),
+            secondary: take(&self.secondary, part(self.secondary.len())),
         }
     }
 
