@@ -153,29 +153,25 @@ fn quad_blocks() -> Vec<u8> {
     o.image()
 }
 
-#[test]
-fn joined_quad_blocks_do_not_depend_on_the_thread_count() {
-    // The thread count is read once per process: the comparison runs this test again in
-    // child processes with SOFTGL_THREADS set, each writing its picture to a file.
-    const CHILD: &str = "SOFTGL_TEST_QUAD_BLOCKS_OUT";
-    if let Ok(out) = std::env::var(CHILD) {
-        std::fs::write(out, quad_blocks()).unwrap();
-        return;
+/// The pictures `draw` makes with SOFTGL_THREADS 1, 2 and 3. The thread count is read once
+/// per process: this runs `test` (the caller) again in child processes with SOFTGL_THREADS
+/// set, each writing its picture to the file `child` names; in such a child it writes the
+/// picture and returns None.
+fn by_thread_count(test: &str, child: &str, draw: fn() -> Vec<u8>) -> Option<Vec<Vec<u8>>> {
+    if let Ok(out) = std::env::var(child) {
+        std::fs::write(out, draw()).unwrap();
+        return None;
     }
-    let dir = std::env::temp_dir().join(format!("softgl-quad-blocks-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("softgl-{test}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let pictures: Vec<Vec<u8>> = ["1", "2", "3"]
+    let pictures = ["1", "2", "3"]
         .iter()
         .map(|threads| {
             let out = dir.join(format!("threads-{threads}.raw"));
             let status = std::process::Command::new(std::env::current_exe().unwrap())
-                .args([
-                    "--exact",
-                    "joined_quad_blocks_do_not_depend_on_the_thread_count",
-                    "--test-threads=1",
-                ])
+                .args(["--exact", test, "--test-threads=1"])
                 .env("SOFTGL_THREADS", threads)
-                .env(CHILD, &out)
+                .env(child, &out)
                 .status()
                 .unwrap();
             assert!(status.success(), "the child with {threads} threads failed");
@@ -183,12 +179,11 @@ fn joined_quad_blocks_do_not_depend_on_the_thread_count() {
         })
         .collect();
     let _ = std::fs::remove_dir_all(&dir);
-    assert_eq!(pictures[0].len(), (W * H * 4) as usize);
-    let lit = pictures[0]
-        .chunks(4)
-        .filter(|p| p[..3] != [0, 0, 0])
-        .count();
-    assert!(lit > 5000, "only {lit} pixels drawn");
+    Some(pictures)
+}
+
+/// Asserts that every picture is the first.
+fn all_alike(pictures: &[Vec<u8>]) {
     for (i, p) in pictures.iter().enumerate().skip(1) {
         let differ = p
             .chunks(4)
@@ -202,4 +197,75 @@ fn joined_quad_blocks_do_not_depend_on_the_thread_count() {
             i + 1
         );
     }
+}
+
+#[test]
+fn joined_quad_blocks_do_not_depend_on_the_thread_count() {
+    let Some(pictures) = by_thread_count(
+        "joined_quad_blocks_do_not_depend_on_the_thread_count",
+        "SOFTGL_TEST_QUAD_BLOCKS_OUT",
+        quad_blocks,
+    ) else {
+        return;
+    };
+    assert_eq!(pictures[0].len(), (W * H * 4) as usize);
+    let lit = pictures[0]
+        .chunks(4)
+        .filter(|p| p[..3] != [0, 0, 0])
+        .count();
+    assert!(lit > 5000, "only {lit} pixels drawn");
+    all_alike(&pictures);
+}
+
+/// A stippled line strip and an outlined stippled polygon of 3 × 2048 vertices each, drawn
+/// in parts of 37 (so their parts would straddle many worker jobs), between draws of
+/// their own, then again uncut: both pictures, one after the other.
+fn stippled_parts() -> Vec<u8> {
+    let picture = |part: usize| {
+        softgl::commands::arrays::set_part_size_for_tests(part);
+        let o = Offscreen::new(W, H);
+        glClearColor(0.0, 0.0, 0.0, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnable(GL_LINE_STIPPLE);
+        glLineStipple(2, 0x1f3d);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        sphere_strips(0, 20);
+        for mode in [GL_LINE_STRIP, GL_POLYGON] {
+            glColor3f(1.0, 0.8, 0.2);
+            glBegin(mode);
+            for k in 0..3 * 2048 {
+                let a = k as f32 * 0.37;
+                let r = 0.2 + 0.7 * ((k * 7919) % 1000) as f32 / 1000.0;
+                glVertex2f(r * a.cos(), r * a.sin());
+            }
+            glEnd();
+            sphere_strips(20, 40);
+        }
+        let image = o.image();
+        softgl::commands::arrays::set_part_size_for_tests(softgl::commands::arrays::CHUNK);
+        image
+    };
+    let mut both = picture(37);
+    both.extend(picture(usize::MAX));
+    both
+}
+
+#[test]
+fn stippled_strip_and_polygon_parts_do_not_depend_on_the_thread_count() {
+    let Some(pictures) = by_thread_count(
+        "stippled_strip_and_polygon_parts_do_not_depend_on_the_thread_count",
+        "SOFTGL_TEST_STIPPLED_PARTS_OUT",
+        stippled_parts,
+    ) else {
+        return;
+    };
+    let half = (W * H * 4) as usize;
+    assert_eq!(pictures[0].len(), 2 * half);
+    let (cut, uncut) = pictures[0].split_at(half);
+    assert!(
+        cut.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count() > 2000,
+        "the lines are drawn"
+    );
+    assert!(cut == uncut, "the parts draw what the uncut draws");
+    all_alike(&pictures);
 }

@@ -5,6 +5,11 @@
 //! * a glDrawArrays of 10^7 points holds a chunk of vertices at a time, not a copy of the
 //!   draw: the peak is the application's own array plus a bound (Mesa: array + 180 MB);
 //! * 10^7 glVertex in one glBegin/glEnd are drawn in chunks as they come (Mesa: 85 MB);
+//! * so are a 10^7-vertex glBegin(GL_LINE_STRIP) (a function plot; peak before: 4.0 GB,
+//!   Mesa: 145 MB, softgl: 29 MB) and glBegin(GL_POLYGON) (before: 2.4 GB, Mesa: 1.1 GB,
+//!   softgl: 16 MB), and glDrawArrays of 10^7 as GL_LINE_LOOP (the array + 4.2 GB before,
+//!   Mesa: + 144 MB, softgl: + 31 MB) and GL_TRIANGLE_FAN (+ 2.6 GB before, Mesa: + 1.1 GB,
+//!   softgl: + 16 MB), in parts that keep a loop's, fan's or polygon's vertex 0;
 //! * after either, the destroyed context's memory is given back to the system;
 //! * a display list stores glTranslatef in ~20 bytes (before: ~96; Mesa: ~16);
 //! * 1,000 contexts created, drawn with and destroyed leave the process where it was;
@@ -27,6 +32,11 @@ const MB: i64 = 1024;
 
 /// Runs the probe (built once per test process) in `mode` on `n`: its `key value` lines.
 fn probe(mode: &str, n: u64) -> HashMap<String, i64> {
+    probe_drawing(mode, n, None)
+}
+
+/// `probe` drawing primitive `prim` (memory_probe.c's name for it) instead of the default.
+fn probe_drawing(mode: &str, n: u64, prim: Option<&str>) -> HashMap<String, i64> {
     static EXE: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
     let h = harness();
     let exe = EXE.get_or_init(|| {
@@ -36,7 +46,9 @@ fn probe(mode: &str, n: u64) -> HashMap<String, i64> {
         exe
     });
     let n = n.to_string();
-    let out = run(exe, &[mode.as_ref(), n.as_ref()], None).unwrap_or_else(|e| panic!("{e}"));
+    let mut args: Vec<&std::path::Path> = vec![mode.as_ref(), n.as_ref()];
+    args.extend(prim.map(std::path::Path::new));
+    let out = run(exe, &args, None).unwrap_or_else(|e| panic!("{e}"));
     let figures: HashMap<String, i64> = out
         .stdout
         .lines()
@@ -49,7 +61,7 @@ fn probe(mode: &str, n: u64) -> HashMap<String, i64> {
             Some((k.to_string(), v))
         })
         .collect();
-    eprintln!("memory_probe {mode} {n}: {figures:?}");
+    eprintln!("memory_probe {mode} {n} {prim:?}: {figures:?}");
     figures
 }
 
@@ -82,6 +94,45 @@ fn ten_million_vertices_in_one_begin_end_are_drawn_as_they_come() {
         "{} kB kept after the context was destroyed",
         f["rss_kb"]
     );
+}
+
+/// 10^7 vertices of `prim` drawn by `mode` (immediate or arrays): the peak beyond the
+/// application's own array (none for immediate) stays under `bound` MB, the figure Mesa's
+/// is above (see the top), and the destroyed context's memory is given back.
+fn streamed(mode: &str, prim: &str, bound: i64) {
+    let f = probe_drawing(mode, 10_000_000, Some(prim));
+    assert_eq!(f["error"], 0);
+    let beyond = f["peak_kb"] - f.get("array_kb").copied().unwrap_or(0);
+    assert!(
+        beyond <= bound * MB,
+        "{mode} {prim}: peak {} kB, {beyond} kB beyond the application's array",
+        f["peak_kb"]
+    );
+    assert!(
+        f["rss_kb"] <= 48 * MB,
+        "{} kB kept after the context was destroyed",
+        f["rss_kb"]
+    );
+}
+
+#[test]
+fn a_ten_million_vertex_line_strip_in_one_begin_end_is_drawn_as_it_comes() {
+    streamed("immediate", "line_strip", 64);
+}
+
+#[test]
+fn a_ten_million_vertex_polygon_in_one_begin_end_is_drawn_as_it_comes() {
+    streamed("immediate", "polygon", 64);
+}
+
+#[test]
+fn draw_arrays_of_a_ten_million_vertex_line_loop_holds_a_part_not_the_draw() {
+    streamed("arrays", "line_loop", 64);
+}
+
+#[test]
+fn draw_arrays_of_a_ten_million_vertex_triangle_fan_holds_a_part_not_the_draw() {
+    streamed("arrays", "triangle_fan", 64);
 }
 
 #[test]

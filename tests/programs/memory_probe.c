@@ -1,8 +1,10 @@
 /* Memory probe for tests/memory_bounds.rs (issue 17, item 6): one large piece of work, then
  * the process's own figures from /proc/self/status, printed as `key value` lines.
  *
- *   memory_probe arrays N      glDrawArrays(GL_POINTS, 0, N) from a client array of N xyz floats
- *   memory_probe immediate N   N glVertex3f in one glBegin(GL_TRIANGLE_STRIP)/glEnd
+ *   memory_probe arrays N [P]     glDrawArrays(P, 0, N) from a client array of N xyz floats
+ *   memory_probe immediate N [P]  N glVertex3f in one glBegin(P)/glEnd
+ *     (P: points, line_strip, line_loop, triangle_strip, triangle_fan or polygon; the default
+ *     is points for arrays, triangle_strip for immediate)
  *   memory_probe lists N       a display list of N glTranslatef
  *   memory_probe contexts N    N contexts created, drawn with and destroyed, one after the other
  *
@@ -44,13 +46,28 @@ static OSMesaContext make_context(void) {
 static float gx(long i) { return (i % 1000) / 500.0f - 0.999f; }
 static float gy(long i) { return ((i / 1000) % 1000) / 500.0f - 0.999f; }
 
+/* The primitive named `name`, or `fallback` when there is no name. */
+static GLenum primitive(const char *name, GLenum fallback) {
+  static const struct { const char *name; GLenum mode; } modes[] = {
+      {"points", GL_POINTS},         {"line_strip", GL_LINE_STRIP},
+      {"line_loop", GL_LINE_LOOP},   {"triangle_strip", GL_TRIANGLE_STRIP},
+      {"triangle_fan", GL_TRIANGLE_FAN}, {"polygon", GL_POLYGON},
+  };
+  if (!name) return fallback;
+  for (size_t i = 0; i < sizeof modes / sizeof modes[0]; i++)
+    if (!strcmp(name, modes[i].name)) return modes[i].mode;
+  fprintf(stderr, "memory_probe: unknown primitive %s\n", name);
+  exit(2);
+}
+
 int main(int argc, char **argv) {
   if (argc < 3) {
-    fprintf(stderr, "usage: memory_probe arrays|immediate|lists|contexts N\n");
+    fprintf(stderr, "usage: memory_probe arrays|immediate|lists|contexts N [primitive]\n");
     return 2;
   }
   const char *mode = argv[1];
   long n = atol(argv[2]);
+  const char *prim = argc > 3 ? argv[3] : NULL;
   long start = status_kb("VmRSS:");
   printf("start_kb %ld\n", start);
   if (!strcmp(mode, "contexts")) {
@@ -79,12 +96,12 @@ int main(int argc, char **argv) {
       printf("array_kb %ld\n", (long)(sizeof(float) * 3 * (size_t)n / 1024));
       glEnableClientState(GL_VERTEX_ARRAY);
       glVertexPointer(3, GL_FLOAT, 0, v);
-      glDrawArrays(GL_POINTS, 0, (GLsizei)n);
+      glDrawArrays(primitive(prim, GL_POINTS), 0, (GLsizei)n);
       glFinish();
       glDisableClientState(GL_VERTEX_ARRAY);
       free(v);
     } else if (!strcmp(mode, "immediate")) {
-      glBegin(GL_TRIANGLE_STRIP);
+      glBegin(primitive(prim, GL_TRIANGLE_STRIP));
       for (long i = 0; i < n; i++) glVertex3f(gx(i), gy(i), 0);
       glEnd();
       glFinish();
