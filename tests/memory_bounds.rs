@@ -67,33 +67,14 @@ fn probe_drawing(mode: &str, n: u64, prim: Option<&str>) -> HashMap<String, i64>
 
 #[test]
 fn draw_arrays_of_ten_million_points_holds_a_chunk_not_the_draw() {
-    let f = probe("arrays", 10_000_000);
-    assert_eq!(f["error"], 0);
     // The array itself is 117 MB; a whole-draw copy was 240 MB more (indices and positions).
-    let beyond_array = f["peak_kb"] - f["array_kb"];
-    assert!(
-        beyond_array <= 64 * MB,
-        "peak {} kB is {beyond_array} kB beyond the application's array",
-        f["peak_kb"]
-    );
-    assert!(
-        f["rss_kb"] <= 48 * MB,
-        "{} kB kept after the context was destroyed",
-        f["rss_kb"]
-    );
+    streamed("arrays", "points", 64);
 }
 
 #[test]
 fn ten_million_vertices_in_one_begin_end_are_drawn_as_they_come() {
-    let f = probe("immediate", 10_000_000);
-    assert_eq!(f["error"], 0);
-    // Accumulated whole, they took 2.5 GB.
-    assert!(f["peak_kb"] <= 64 * MB, "peak {} kB", f["peak_kb"]);
-    assert!(
-        f["rss_kb"] <= 48 * MB,
-        "{} kB kept after the context was destroyed",
-        f["rss_kb"]
-    );
+    // (A triangle strip.) Accumulated whole, they took 2.5 GB.
+    streamed("immediate", "triangle_strip", 64);
 }
 
 /// 10^7 vertices of `prim` drawn by `mode` (immediate or arrays): the peak beyond the
