@@ -349,6 +349,83 @@ impl SpanTarget<'_> {
         self.color_row = self.color_row.wrapping_add(self.color_step);
         self.depth_row = self.depth_row.wrapping_add(self.depth_step);
     }
+
+    /// One fragment at column `x` of the row `up` rows above the current one (which stays
+    /// current), colour `color` in memory order: what `fill_span` writes for a span of one.
+    /// For rasterizers whose fragments are no spans (lines).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill_one<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
+        &mut self,
+        x: usize,
+        up: usize,
+        z: f64,
+        func: D,
+        blend: B,
+        color: Vec4,
+    ) {
+        let (color_row, depth_row) = (self.color_row, self.depth_row);
+        self.color_row = color_row.wrapping_add(up.wrapping_mul(self.color_step));
+        self.depth_row = depth_row.wrapping_add(up.wrapping_mul(self.depth_step));
+        self.fill_span::<D, TEST, WRITE, B>(x, 1, z, 0.0, func, blend, &mut OneColor(color));
+        (self.color_row, self.depth_row) = (color_row, depth_row);
+    }
+}
+
+/// The colour of a span of one fragment (`SpanTarget::fill_one`), in memory order.
+struct OneColor(Vec4);
+
+impl SpanColors for OneColor {
+    #[inline(always)]
+    fn pixel(&self) -> u32 {
+        pack_in_order(self.0)
+    }
+    #[inline(always)]
+    fn color(&self) -> Vec4 {
+        self.0
+    }
+    #[inline(always)]
+    fn step(&mut self) {}
+}
+
+/// A rasterizer's loop on the fast span path, compiled once per depth test (function and
+/// writes) and blend by `FastSpans::run`, so its per-fragment code holds no decisions: the
+/// one place the fast path's state becomes types (triangle rows, line fragments).
+pub trait FastLoop {
+    fn run<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
+        self,
+        func: D,
+        blend: B,
+    );
+}
+
+impl FastSpans {
+    /// Runs `l` compiled for this state's blend and depth test.
+    #[inline(always)]
+    pub fn run(self, l: impl FastLoop) {
+        match self.blend {
+            None => self.run_blending(l, NoBlend),
+            Some(b) if b.is_over() => self.run_blending(l, BlendOver),
+            Some(b) => self.run_blending(l, b),
+        }
+    }
+
+    #[inline(always)]
+    fn run_blending<B: BlendOp>(self, l: impl FastLoop, blend: B) {
+        match self.depth {
+            None => l.run::<_, false, false, B>(CompareFunc::Always, blend),
+            Some((CompareFunc::Less, true)) => l.run::<_, true, true, B>(DepthLess, blend),
+            Some((CompareFunc::Less, false)) => l.run::<_, true, false, B>(DepthLess, blend),
+            Some((CompareFunc::LessEqual, true)) => {
+                l.run::<_, true, true, B>(DepthLessEqual, blend)
+            }
+            Some((CompareFunc::LessEqual, false)) => {
+                l.run::<_, true, false, B>(DepthLessEqual, blend)
+            }
+            Some((func, true)) => l.run::<_, true, true, B>(func, blend),
+            Some((func, false)) => l.run::<_, true, false, B>(func, blend),
+        }
+    }
 }
 
 /// A depth comparison `fill_span` is compiled for: the common ones as their own types, so the

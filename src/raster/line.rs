@@ -4,7 +4,9 @@
 
 use glam::Vec4;
 
-use super::fragment::{FragmentOps, FragmentProbe};
+use super::fragment::{
+    BlendOp, DepthCompare, FastLoop, FragmentOps, FragmentProbe, MemoryOrder, PixelRect,
+};
 use super::triangle::{sum_colors, to_fixed, SUBPIXEL};
 use super::WinVertex;
 use crate::state::fog::Fog;
@@ -20,6 +22,7 @@ pub enum LineShading {
 
 /// Where a segment's fragments lie along its major axis: pixel indices `first..=last`
 /// (before clipping to any rectangle), the direction, and the line's parameters.
+#[derive(Clone, Copy)]
 struct Steps {
     x_major: bool,
     forward: bool,
@@ -127,64 +130,174 @@ pub fn rasterize_line(
         super::antialias::smooth_line(a, b, width, shading, z_offset, stipple, texture, ops);
         return;
     }
-    let Some(Steps {
-        x_major,
-        forward,
-        first,
-        last,
-        m0,
-        m1,
-        n0,
-        slope,
-    }) = Steps::of(a, b)
-    else {
+    let Some(steps) = Steps::of(a, b) else {
         return;
     };
-    // Clamped to the reported range first: a width of 1e30 or +Inf must not loop for ever.
-    let w = (width.clamp(1.0, MAX_LINE_WIDTH).round() as i64).max(1);
-    // A column of w fragments centred on the line (section 3.4.2): the pixels whose centres
-    // lie within w/2 of it along the minor axis.
-    let half = w as f64 / 2.0;
-    let rect = ops.rect;
-    let (lo, hi) = if x_major {
-        (rect.x0 as i64, rect.x1 as i64 - 1)
-    } else {
-        (rect.y0 as i64, rect.y1 as i64 - 1)
+    let walk = Walk {
+        a,
+        b,
+        steps,
+        // Clamped to the reported range first: a width of 1e30 or +Inf must not loop for
+        // ever.
+        w: (width.clamp(1.0, MAX_LINE_WIDTH).round() as i64).max(1),
+        shading,
+        z_offset,
+        stipple,
+        texture,
+        rect: ops.rect,
     };
-    let perspective = a.inv_w != b.inv_w;
-    let length = m1 - m0;
-    let up_ties = x_major && slope > 0.0;
-    let fog = ops.fog;
-    let fog = fog.as_ref();
-    for i in first.max(lo)..=last.min(hi) {
-        if let Some((st, s0)) = stipple {
-            // The counter of this fragment: steps from the segment's start at a.
-            let k = if forward { i - first } else { last - i };
-            if !st.produces(s0.wrapping_add(k as u32)) {
-                continue;
-            }
+    match ops.fast_spans() {
+        // (The fast path has no fog.)
+        Some(fast) => fast.run(FastLine {
+            walk,
+            ops,
+            order: fast.order,
+        }),
+        None => {
+            let fog = ops.fog;
+            walk.fragments(fog.as_ref(), |x, y, z, color| ops.fragment(x, y, z, color));
         }
-        let centre = i as f64 + 0.5;
-        let t = ((centre - m0) / length).clamp(0.0, 1.0);
-        // The pixel whose interval holds the minor coordinate. A coordinate exactly on a
-        // pixel boundary (a line at an integer y, as integer glOrtho coordinates give) is a
-        // tie the spec's open diamonds leave undecided; it goes where Mesa's llvmpipe puts it
-        // (it draws a line as a one-pixel-wide parallelogram under the polygon fill rule):
-        // below, except for a rising x-major line (above), and left for y-major lines.
-        let n = n0 + (centre - m0) * slope;
-        let lowest = if up_ties {
-            (n - half + 0.5).floor() as i64
+    }
+}
+
+/// A segment's fragments as `rasterize_line` walks them, whatever writes them.
+struct Walk<'v, T> {
+    a: &'v WinVertex,
+    b: &'v WinVertex,
+    steps: Steps,
+    /// The width in pixels.
+    w: i64,
+    shading: LineShading,
+    z_offset: f64,
+    stipple: Option<(LineStipple, u32)>,
+    texture: T,
+    /// Where fragments may land (`FragmentOps::rect`).
+    rect: PixelRect,
+}
+
+impl<T: Fn(f64, Vec4) -> Vec4> Walk<'_, T> {
+    /// Hands each fragment in `rect` to `emit(x, y, z, colour)`, in order from a to b.
+    #[inline(always)]
+    fn fragments(&self, fog: Option<&Fog>, mut emit: impl FnMut(i32, i32, f64, Vec4)) {
+        let Walk {
+            a,
+            b,
+            w,
+            shading,
+            z_offset,
+            stipple,
+            rect,
+            ..
+        } = *self;
+        let Steps {
+            x_major,
+            forward,
+            first,
+            last,
+            m0,
+            m1,
+            n0,
+            slope,
+        } = self.steps;
+        // A column of w fragments centred on the line (section 3.4.2): the pixels whose
+        // centres lie within w/2 of it along the minor axis.
+        let half = w as f64 / 2.0;
+        let (lo, hi) = if x_major {
+            (rect.x0 as i64, rect.x1 as i64 - 1)
         } else {
-            (n - half - 0.5).ceil() as i64
+            (rect.y0 as i64, rect.y1 as i64 - 1)
         };
-        let (z, _, color) = fragment_values(a, b, t, perspective, shading, z_offset, fog, &texture);
-        for k in 0..w {
-            let n = lowest + k;
-            let (x, y) = if x_major { (i, n) } else { (n, i) };
-            if rect.contains(x as i32, y as i32) {
-                ops.fragment(x as i32, y as i32, z, color);
+        let perspective = a.inv_w != b.inv_w;
+        let length = m1 - m0;
+        let up_ties = x_major && slope > 0.0;
+        for i in first.max(lo)..=last.min(hi) {
+            if let Some((st, s0)) = stipple {
+                // The counter of this fragment: steps from the segment's start at a.
+                let k = if forward { i - first } else { last - i };
+                if !st.produces(s0.wrapping_add(k as u32)) {
+                    continue;
+                }
+            }
+            let centre = i as f64 + 0.5;
+            let t = ((centre - m0) / length).clamp(0.0, 1.0);
+            // The pixel whose interval holds the minor coordinate. A coordinate exactly on
+            // a pixel boundary (a line at an integer y, as integer glOrtho coordinates give)
+            // is a tie the spec's open diamonds leave undecided; it goes where Mesa's
+            // llvmpipe puts it (it draws a line as a one-pixel-wide parallelogram under the
+            // polygon fill rule): below, except for a rising x-major line (above), and left
+            // for y-major lines.
+            let n = n0 + (centre - m0) * slope;
+            let lowest = if up_ties {
+                floor_i64(n - half + 0.5)
+            } else {
+                ceil_i64(n - half - 0.5)
+            };
+            let texture = &self.texture;
+            let (z, _, color) =
+                fragment_values(a, b, t, perspective, shading, z_offset, fog, texture);
+            for k in 0..w {
+                let n = lowest + k;
+                let (x, y) = if x_major { (i, n) } else { (n, i) };
+                if rect.contains(x as i32, y as i32) {
+                    emit(x as i32, y as i32, z, color);
+                }
             }
         }
+    }
+}
+
+/// A segment's walk on the fast span path (`FastSpans::run`).
+struct FastLine<'v, 'o, T, O> {
+    walk: Walk<'v, T>,
+    ops: &'o mut O,
+    order: MemoryOrder,
+}
+
+impl<'a, P: FragmentProbe, T: Fn(f64, Vec4) -> Vec4> FastLoop
+    for FastLine<'_, '_, T, FragmentOps<'a, P>>
+{
+    #[inline(always)]
+    fn run<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
+        self,
+        func: D,
+        blend: B,
+    ) {
+        let y0 = self.walk.rect.y0;
+        if self.walk.rect.is_empty() {
+            return;
+        }
+        let Some(mut target) = self.ops.span_target(y0) else {
+            return;
+        };
+        let order = self.order;
+        self.walk.fragments(None, |x, y, z, color| {
+            let (x, up) = (x as usize, (y - y0) as usize);
+            target.fill_one::<D, TEST, WRITE, B>(x, up, z, func, blend, order.apply(color));
+        });
+    }
+}
+
+/// `x.floor() as i64` without the libm call `f64::floor` is on baseline x86-64 (made per
+/// fragment): truncation is exact wherever x is not already an integer, and saturates as
+/// the cast does (NaN → 0 both ways).
+#[inline(always)]
+fn floor_i64(x: f64) -> i64 {
+    let t = x as i64;
+    if (t as f64) > x {
+        t.saturating_sub(1)
+    } else {
+        t
+    }
+}
+
+/// `x.ceil() as i64`; see `floor_i64`.
+#[inline(always)]
+fn ceil_i64(x: f64) -> i64 {
+    let t = x as i64;
+    if (t as f64) < x {
+        t.saturating_add(1)
+    } else {
+        t
     }
 }
 

@@ -8,11 +8,10 @@
 use glam::{Vec4, Vec4Swizzles};
 
 use super::fragment::{
-    pack_in_order, BlendOp, BlendOver, DepthCompare, DepthLess, DepthLessEqual, FastSpans,
-    FragmentOps, FragmentProbe, NoBlend, PixelRect, SpanColors, SpanFragments, SPAN,
+    pack_in_order, BlendOp, DepthCompare, FastLoop, FastSpans, FragmentOps, FragmentProbe,
+    PixelRect, SpanColors, SpanFragments, SPAN,
 };
 use super::WinVertex;
-use crate::state::enums::CompareFunc;
 
 /// Sub-pixel steps per pixel (8 bits, as Mesa's llvmpipe uses).
 pub(super) const SUBPIXEL: i64 = 256;
@@ -731,9 +730,9 @@ impl SpanColors for PerspectiveColors {
     }
 }
 
-/// The fast path's row walk, compiled once per depth test (function and writes) and blend
-/// so the per-fragment loop holds no decisions; `start(row, column)` makes a span's colours
-/// at its first fragment (offsets from the bounding box's first pixel, as f32).
+/// The fast path's row walk (compiled per depth test and blend by `FastSpans::run`);
+/// `start(row, column)` makes a span's colours at its first fragment (offsets from the
+/// bounding box's first pixel, as f32).
 #[inline(always)]
 fn fast_rows<C: SpanColors>(
     rows: &Rows,
@@ -741,37 +740,26 @@ fn fast_rows<C: SpanColors>(
     fast: FastSpans,
     start: impl Fn(f32, f32) -> C,
 ) {
-    match fast.blend {
-        None => depth_rows(rows, ops, fast, NoBlend, start),
-        Some(b) if b.is_over() => depth_rows(rows, ops, fast, BlendOver, start),
-        Some(b) => depth_rows(rows, ops, fast, b, start),
-    }
+    fast.run(FastRows { rows, ops, start });
 }
 
-#[inline(always)]
-fn depth_rows<C: SpanColors, B: BlendOp>(
-    rows: &Rows,
-    ops: &mut FragmentOps<'_, impl FragmentProbe>,
-    fast: FastSpans,
-    blend: B,
-    start: impl Fn(f32, f32) -> C,
-) {
-    match fast.depth {
-        None => rows_with::<_, false, false, C, B>(rows, ops, CompareFunc::Always, blend, start),
-        Some((CompareFunc::Less, true)) => {
-            rows_with::<_, true, true, C, B>(rows, ops, DepthLess, blend, start)
-        }
-        Some((CompareFunc::Less, false)) => {
-            rows_with::<_, true, false, C, B>(rows, ops, DepthLess, blend, start)
-        }
-        Some((CompareFunc::LessEqual, true)) => {
-            rows_with::<_, true, true, C, B>(rows, ops, DepthLessEqual, blend, start)
-        }
-        Some((CompareFunc::LessEqual, false)) => {
-            rows_with::<_, true, false, C, B>(rows, ops, DepthLessEqual, blend, start)
-        }
-        Some((func, true)) => rows_with::<_, true, true, C, B>(rows, ops, func, blend, start),
-        Some((func, false)) => rows_with::<_, true, false, C, B>(rows, ops, func, blend, start),
+/// `rows_with`'s arguments but the compiled ones.
+struct FastRows<'r, 'o, O, S> {
+    rows: &'r Rows,
+    ops: &'o mut O,
+    start: S,
+}
+
+impl<'a, P: FragmentProbe, C: SpanColors, S: Fn(f32, f32) -> C> FastLoop
+    for FastRows<'_, '_, FragmentOps<'a, P>, S>
+{
+    #[inline(always)]
+    fn run<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
+        self,
+        func: D,
+        blend: B,
+    ) {
+        rows_with::<D, TEST, WRITE, C, B>(self.rows, self.ops, func, blend, self.start)
     }
 }
 
@@ -832,6 +820,7 @@ mod tests {
     use super::*;
     use crate::framebuffer::{ColorBuffer, DepthBuffer, Framebuffer};
     use crate::raster::test_framebuffer as framebuffer;
+    use crate::state::enums::CompareFunc;
     use crate::state::FragmentState;
 
     use crate::raster::test_vertex as v;
@@ -1129,8 +1118,10 @@ mod tests {
     /// function, with and without depth writes and the depth test, in 4-byte layouts with
     /// either row order and a row length beyond the width, cut into bands.
     #[test]
+    /// (Lines too: they take the fast path through `SpanTarget::fill_one`.)
     fn fast_spans_write_what_the_general_loop_writes() {
         use crate::framebuffer::{ColorStorage, PixelFormat};
+        use crate::raster::line::{rasterize_line, LineShading};
         let (w, h) = (61, 47);
         let mut seed = 0x9e37_79b9_u32;
         let mut rnd = move || {
@@ -1161,7 +1152,7 @@ mod tests {
                     },
                     inv_w: if ortho { 0.5 } else { 0.2 + rnd() },
                     color: Vec4::new(odd(rnd()), rnd(), rnd(), rnd()),
-                    secondary: Vec4::ZERO,
+                    secondary: Vec4::new(rnd(), rnd(), rnd(), rnd()),
                     fog: 0.0,
                 }
             };
@@ -1222,6 +1213,32 @@ mod tests {
                 }
                 // Blending in spans needs alpha last: ARGB takes the general loop.
                 let fast_expected = blend.is_none() || format != PixelFormat::Argb;
+                // Each triangle, then a line along its first edge: 1 to 3 pixels wide,
+                // flat, smooth, or smooth with a secondary colour, some stippled.
+                fn draw_all<P: FragmentProbe>(
+                    tris: &[([WinVertex; 3], TriangleShading)],
+                    ops: &mut FragmentOps<'_, P>,
+                ) {
+                    for (t, sh) in tris {
+                        rasterize_triangle([&t[0], &t[1], &t[2]], *sh, None, ops);
+                    }
+                    for (i, (t, _)) in tris.iter().enumerate() {
+                        let shading = match i % 3 {
+                            0 => LineShading::Flat(t[2].color),
+                            1 => LineShading::Smooth { secondary: false },
+                            _ => LineShading::Smooth { secondary: true },
+                        };
+                        let stipple = (i % 4 == 0).then_some((
+                            crate::state::LineStipple {
+                                factor: 1 + (i % 3) as u32,
+                                pattern: 0x3c5a,
+                            },
+                            i as u32,
+                        ));
+                        let width = 1.0 + (i % 5) as f32 * 0.5;
+                        rasterize_line(&t[0], &t[1], width, shading, 0.0, stipple, |_, c| c, ops);
+                    }
+                }
                 let draw = |general: bool| {
                     // Stored pixels of every value, for blending to read.
                     let bytes = (0..(w + 3) * h * 4)
@@ -1244,15 +1261,11 @@ mod tests {
                         if general {
                             let mut ops = FragmentOps::with_probe(band, &state, General);
                             assert!(ops.fast_spans().is_none());
-                            for (t, sh) in &tris {
-                                rasterize_triangle([&t[0], &t[1], &t[2]], *sh, None, &mut ops);
-                            }
+                            draw_all(&tris, &mut ops);
                         } else {
                             let mut ops = FragmentOps::new(band, &state);
                             assert_eq!(ops.fast_spans().is_some(), fast_expected);
-                            for (t, sh) in &tris {
-                                rasterize_triangle([&t[0], &t[1], &t[2]], *sh, None, &mut ops);
-                            }
+                            draw_all(&tris, &mut ops);
                         }
                     }
                     let depth = fb.depth.as_ref().map(|d| d.data.clone());
