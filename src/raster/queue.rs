@@ -563,7 +563,8 @@ impl RasterQueue {
         offset: Option<DepthOffset>,
     ) {
         let verts = &self.current.verts;
-        let rows = triangle_span(v.map(|i| verts[i as usize].y));
+        let y = |k: usize| verts[v[k] as usize].y;
+        let rows = triangle_span([y(0), y(1), y(2)]);
         let item = Item::Triangle {
             v,
             secondary,
@@ -885,7 +886,8 @@ fn draw_band<P: FragmentProbe>(
                 offset,
             } => {
                 let shading = TriangleShading::Smooth { secondary, linear };
-                let t = v.map(|k| &run.verts[k as usize]);
+                let vert = |k: usize| &run.verts[v[k] as usize];
+                let t = [vert(0), vert(1), vert(2)];
                 rasterize_triangle(t, shading, offset, &mut ops);
                 continue;
             }
@@ -983,7 +985,7 @@ impl RasterPrim {
 }
 
 /// `lo − pad ..= hi + pad` in whole pixels (empty for NaN).
-#[inline]
+#[inline(always)]
 fn span(lo: f32, hi: f32, pad: f32) -> (i32, i32) {
     let (lo, hi) = (lo - pad, hi + pad);
     if lo.is_nan() || hi.is_nan() {
@@ -996,7 +998,7 @@ fn span(lo: f32, hi: f32, pad: f32) -> (i32, i32) {
 /// and `max` skip a NaN operand, so without this a NaN vertex would leave the box spanned by
 /// the others while the rasterizer draws to the origin: the banded (threaded) flush clipped
 /// what the one-band flush drew (found by the fuzzer).
-#[inline]
+#[inline(always)]
 fn placed(c: f32) -> f32 {
     if c.is_nan() {
         0.0
@@ -1006,9 +1008,11 @@ fn placed(c: f32) -> f32 {
 }
 
 /// The pixels a triangle with these vertex coordinates (along one axis) may touch.
-#[inline]
+/// (Per triangle: `inline(always)` and no array `map`, which the compiler's inlining left
+/// as calls in some builds.)
+#[inline(always)]
 fn triangle_span(c: [f32; 3]) -> (i32, i32) {
-    let c = c.map(placed);
+    let c = [placed(c[0]), placed(c[1]), placed(c[2])];
     span(c[0].min(c[1]).min(c[2]), c[0].max(c[1]).max(c[2]), 1.0)
 }
 
@@ -1022,7 +1026,7 @@ fn line_span(a: f32, b: f32, width: f32) -> (i32, i32) {
 /// `x.floor()` as an i32, saturating (x not NaN) — `f32::floor` is a libm call on baseline
 /// x86-64, made per queued primitive. Truncation is exact wherever x is not already an
 /// integer (|x| < 2^23), and saturates as the float-to-int cast does.
-#[inline]
+#[inline(always)]
 fn floor_i32(x: f32) -> i32 {
     let t = x as i32;
     if (t as f32) > x {
@@ -1033,7 +1037,7 @@ fn floor_i32(x: f32) -> i32 {
 }
 
 /// `x.ceil()` as an i32, saturating (x not NaN); see `floor_i32`.
-#[inline]
+#[inline(always)]
 fn ceil_i32(x: f32) -> i32 {
     let t = x as i32;
     if (t as f32) < x {
