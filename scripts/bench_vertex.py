@@ -26,7 +26,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BENCH = os.path.join(ROOT, "benches", "frames")
 SHAPES = ["array_sphere", "indexed_sphere", "directional_sphere", "small_lit_draws",
-          "small_lit_quads"]
+          "small_lit_quads", "small_lit_cubes"]
 SWEEP = "triangle_sweep"
 
 

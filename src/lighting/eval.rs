@@ -171,6 +171,98 @@ mod tests {
         }
     }
 
+    /// Issue 12's small draws: eight positional lights of which only light 0 has colours
+    /// (the others are at their black defaults), specular, a material with a zero red
+    /// component, and normals 100 long (a model scaled by 0.01 without GL_NORMALIZE), so
+    /// that most vertices' terms are far above the rounding guard's limit.
+    fn saturating_state(ambient: Vec4) -> LightingState {
+        let mut s = LightingState::default();
+        s.enabled = true;
+        let mv = DMat4::IDENTITY;
+        for l in 0..8 {
+            s.set_light_enabled(l, true);
+            let p = Vec4::new((l as f32).cos(), (l as f32).sin(), 2.0, 1.0);
+            s.set_light(l, LightParam::Position(p), &mv).unwrap();
+        }
+        s.set_light(0, LightParam::Ambient(ambient), &mv).unwrap();
+        for p in [
+            MaterialParam::Ambient(Vec4::new(0.0, 0.4, 0.5, 1.0)),
+            MaterialParam::Diffuse(Vec4::new(0.0, 0.4, 0.5, 1.0)),
+            MaterialParam::Specular(Vec4::ONE),
+            MaterialParam::Shininess(32.0),
+        ] {
+            s.set_material(Face::Front, p).unwrap();
+        }
+        s
+    }
+
+    /// Vertices of small cubes around the view, with normals 100 long.
+    fn saturating_vertices() -> (Vec<Vec4>, Vec<Vec3>) {
+        let mut eye = Vec::new();
+        let mut normal = Vec::new();
+        for i in 0..400 {
+            let t = i as f32 * 0.37;
+            eye.push(Vec4::new(
+                t.sin(),
+                (1.3 * t).cos(),
+                0.01 * (t.cos() - 0.5),
+                1.0,
+            ));
+            let n = Vec3::new(t.cos(), (0.7 * t).sin(), (2.1 * t).cos());
+            normal.push(n.normalize() * 100.0);
+        }
+        (eye, normal)
+    }
+
+    fn shade_all(s: &LightingState, general: bool) -> Vec<Vec4> {
+        let (eye, normal) = saturating_vertices();
+        let color = vec![Vec4::ONE; eye.len()];
+        let lit = LitState::new(s.clone());
+        let mut out = Arrays::default();
+        if general {
+            shade_general(&lit, &eye, &normal, &color, &mut out.colors());
+        } else {
+            shade(&lit, &eye, &normal, &color, &mut out.colors());
+        }
+        std::mem::take(&mut out.0[0])
+    }
+
+    /// The kernel lights the vertices whose terms pass the rounding guard's limit but whose
+    /// colours are settled (every channel zero or saturated) itself, and gets the general
+    /// path's f64 colours exactly; a light without colours is left out of its plan.
+    #[test]
+    fn settled_large_terms_light_as_the_general_path_does() {
+        let s = saturating_state(Vec4::new(0.0, 0.0, 0.0, 1.0));
+        let lit = LitState::new(s.clone());
+        let plan = lit.setup().plan.as_ref().expect("a plan");
+        assert_eq!(plan.lights.len(), 1, "the seven dark lights are left out");
+        assert_eq!(plan.lights[0].0, 0);
+        let (kernel, general) = (shade_all(&s, false), shade_all(&s, true));
+        assert_eq!(kernel, general);
+        // The scene is what the rule is for: most colours saturate, red stays 0 unlit.
+        let saturated = kernel.iter().filter(|c| c.z == 1.0).count();
+        assert!(saturated > 100, "{saturated} saturated");
+        assert!(kernel.iter().any(|c| c.x == 0.0 && c.z == 1.0));
+    }
+
+    /// With a negative colour the terms can cancel: the guard keeps redoing such vertices in
+    /// f64, and the kernel's colours stay the general path's (and the oracle's).
+    #[test]
+    fn cancelling_colours_keep_the_rounding_guard() {
+        let s = saturating_state(Vec4::new(-0.5, -0.5, -0.5, 1.0));
+        let lit = LitState::new(s.clone());
+        let face = &lit.setup().plan.as_ref().expect("a plan").faces[0];
+        assert!(!face.no_cancelling);
+        let kernel = shade_all(&s, false);
+        assert_eq!(kernel, shade_all(&s, true));
+        let (eye, normal) = saturating_vertices();
+        for (i, c) in kernel.iter().enumerate() {
+            let want = reference::light_vertex(&s, eye[i], normal[i], Vec4::ONE).front;
+            let diff = (*c - want.as_vec4()).abs().max_element();
+            assert!(diff <= 1.0 / 255.0, "vertex {i}: {c} against {want:?}");
+        }
+    }
+
     #[test]
     fn unlit_is_the_clamped_colour() {
         let s = LightingState::default();

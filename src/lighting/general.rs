@@ -6,6 +6,8 @@
 //! conversions per light. Results stay within one 8-bit level of the f64 oracle. The
 //! specialized kernel falls back to `light_vertex` for the vertices it cannot light.
 
+use std::cell::RefCell;
+
 use glam::{DVec3, Vec3, Vec4};
 
 use super::geometry::{geometry32, geometry64, Factors, Inputs, Specular, Vertex32};
@@ -20,7 +22,7 @@ pub(super) fn shade_general_setup(
     color: &[Vec4],
     out: &mut LitColors<'_>,
 ) {
-    let mut tracked = TrackedFaces::new(setup);
+    let mut tracked = TrackedFaces::new();
     for (i, ((&e, &n), &c)) in eye.iter().zip(eye_normal).zip(color).enumerate() {
         let faces = tracked.faces(setup, c);
         push_lit(setup, light_vertex(setup, faces, e, n, inputs, i), out);
@@ -132,6 +134,10 @@ fn sum_lights(
     let mut front = Sum::new(faces[0], setup.separate_specular);
     let mut back = Sum::new(faces[1], setup.separate_specular);
     for (i, light) in setup.lights.iter().enumerate() {
+        // (Its products are zero: it would add exactly nothing.)
+        if light.is_dark() {
+            continue;
+        }
         let (g, f32_made) = match fv.and_then(|fv| geometry32(light, fv, setup, spec)) {
             Some(g) => (g, true),
             None => {
@@ -207,19 +213,21 @@ impl Sum {
 /// faces they belong to are rebuilt per colour (only when the colour changes between
 /// consecutive vertices — one glColor per object costs one rebuild per batch).
 pub(super) struct TrackedFaces {
+    /// Only a tracked side's is used (rebuilt whole for its first colour).
     faces: [Face64; 2],
     last: Option<Vec4>,
 }
 
+thread_local! {
+    /// The faces of the thread's last `TrackedFaces`, kept for the next one: a draw of a
+    /// program of many small draws under colour material allocated them anew each time.
+    static SPARE_FACES: RefCell<[Face64; 2]> = RefCell::default();
+}
+
 impl TrackedFaces {
-    pub(super) fn new(setup: &LightingSetup) -> Self {
-        let any = setup.tracked.iter().any(Option::is_some);
+    pub(super) fn new() -> Self {
         TrackedFaces {
-            faces: if any {
-                setup.faces.clone()
-            } else {
-                Default::default()
-            },
+            faces: SPARE_FACES.take(),
             last: None,
         }
     }
@@ -249,6 +257,12 @@ impl TrackedFaces {
             }
         };
         [pick(0), pick(1)]
+    }
+}
+
+impl Drop for TrackedFaces {
+    fn drop(&mut self) {
+        SPARE_FACES.set(std::mem::take(&mut self.faces));
     }
 }
 

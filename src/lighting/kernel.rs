@@ -21,6 +21,8 @@
 // vectorizes.
 #![allow(clippy::needless_range_loop)]
 
+use std::cell::RefCell;
+
 use glam::{Vec3, Vec4};
 
 use super::general::{
@@ -104,8 +106,9 @@ pub fn shade_plan(
         let general = [&setup.faces[0], &setup.faces[1]];
         return run(plan, &plan.faces, general, setup, inputs, eye, normal, out);
     }
-    let mut tracked = TrackedFaces::new(setup);
-    let mut faces = plan.faces.clone();
+    let mut tracked = TrackedFaces::new();
+    // (Each used side is rebuilt whole for the run's colour before it is read.)
+    let mut faces = TRACKED_FACES.take();
     let mut start = 0;
     while start < eye.len() {
         let c = color[start];
@@ -127,6 +130,13 @@ pub fn shade_plan(
         }
         start = end;
     }
+    TRACKED_FACES.set(faces);
+}
+
+thread_local! {
+    /// The f32 faces colour material rebuilds per colour, kept from draw to draw on each
+    /// thread (a copy of the plan's per draw allocated two vectors).
+    static TRACKED_FACES: RefCell<[Face32; 2]> = RefCell::default();
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -145,8 +155,8 @@ fn shade_lanes<const FAST: bool>(
     for (chunk, (eye, normal)) in eye.chunks(LANES).zip(normal.chunks(LANES)).enumerate() {
         let mut g = Group::load(eye, normal, plan.local_viewer, inputs);
         let mut sums = [FaceSums::new(faces[0].base), FaceSums::new(faces[1].base)];
-        for (i, light) in plan.lights.iter().enumerate() {
-            match *light {
+        for &(i, light) in &plan.lights {
+            match light {
                 Light32::Directional {
                     l,
                     weight,
@@ -167,7 +177,8 @@ fn shade_lanes<const FAST: bool>(
             }
         }
         for lane in 0..eye.len() {
-            let lit = if g.redo[lane] != 0.0 || g.terms[lane] > TERMS_LIMIT {
+            let unsure = g.terms[lane] > TERMS_LIMIT && !settled(plan, faces, &sums, lane);
+            let lit = if g.redo[lane] != 0.0 || unsure {
                 let index = chunk * LANES + lane;
                 light_vertex(setup, general, eye[lane], normal[lane], inputs, index)
             } else {
@@ -546,6 +557,31 @@ fn accumulate<const FAST: bool>(
     }
 }
 
+/// Whether lane `lane`'s colours are what the f64 sums would give although its terms are
+/// large (the guard against cancellation): each used face has no terms that can cancel, and
+/// each of its channels either has none at all (it is the base exactly) or sums to well
+/// above 1 — f32's relative error of ~1.5·10⁻⁵ cannot bring it to 1, so it clamps to 1 as
+/// the f64 sum does. Unnormalised normals of a scaled-down model (no GL_NORMALIZE) make
+/// such saturated sums on most of its vertices.
+#[cold]
+fn settled(plan: &Plan, faces: &[Face32; 2], sums: &[FaceSums; 2], lane: usize) -> bool {
+    const SATURATED: f32 = 1.01;
+    let sides = if plan.two_side { 2 } else { 1 };
+    (0..sides).all(|side| {
+        let (face, sum) = (&faces[side], &sums[side]);
+        face.no_cancelling
+            && (0..3).all(|c| {
+                let (primary, specular) = (sum.primary[c][lane], sum.specular[c][lane]);
+                let zero = (face.zero_primary[c], face.zero_specular[c]);
+                if plan.separate {
+                    (zero.0 || primary >= SATURATED) && (zero.1 || specular >= SATURATED)
+                } else {
+                    zero == (true, true) || primary + specular >= SATURATED
+                }
+            })
+    })
+}
+
 #[inline(always)]
 fn finish(sums: &FaceSums, lane: usize, alpha: f32, separate: bool) -> SideColor {
     let at = |c: &[Lanes; 3]| Vec3::new(c[0][lane], c[1][lane], c[2][lane]);
@@ -699,6 +735,76 @@ fn exp2_split(y: f32) -> (f32, f32) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lighting::params::{LightParam, MaterialParam};
+    use crate::lighting::{LightingState, LitState};
+    use crate::state::enums::Face;
+    use glam::DMat4;
+
+    /// One white light; the material's red ambient and diffuse are 0, its specular is
+    /// `specular` (shininess 32), and light 0's ambient `ambient`.
+    fn lit(specular: Vec4, ambient: Vec4) -> LitState {
+        let mut s = LightingState::default();
+        s.enabled = true;
+        s.set_light_enabled(0, true);
+        let mv = DMat4::IDENTITY;
+        let p = Vec4::new(0.0, 1.0, 2.0, 1.0);
+        s.set_light(0, LightParam::Position(p), &mv).unwrap();
+        s.set_light(0, LightParam::Ambient(ambient), &mv).unwrap();
+        for p in [
+            MaterialParam::Ambient(Vec4::new(0.0, 0.4, 0.5, 1.0)),
+            MaterialParam::Diffuse(Vec4::new(0.0, 0.4, 0.5, 1.0)),
+            MaterialParam::Specular(specular),
+            MaterialParam::Shininess(32.0),
+        ] {
+            s.set_material(Face::Front, p).unwrap();
+        }
+        LitState::new(s)
+    }
+
+    /// Lane 0 summed to `primary` and `specular` per channel.
+    fn sums(face: &Face32, primary: [f32; 3], specular: [f32; 3]) -> [FaceSums; 2] {
+        let mut s = FaceSums::new(face.base);
+        for c in 0..3 {
+            s.primary[c][0] = primary[c];
+            s.specular[c][0] = specular[c];
+        }
+        [s, s]
+    }
+
+    #[test]
+    fn settled_takes_every_channel_zero_or_saturated_and_nothing_cancelling() {
+        let black = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let shiny = lit(Vec4::ONE, black);
+        let plan = shiny.setup().plan.as_ref().unwrap();
+        let f = &plan.faces;
+        assert!(f[0].no_cancelling);
+        assert_eq!(
+            (f[0].zero_primary, f[0].zero_specular),
+            ([true, false, false], [false; 3])
+        );
+        let saturated = sums(&f[0], [0.0, 5.0, 5.0], [2.0; 3]);
+        assert!(settled(plan, f, &saturated, 0));
+        // Red is 0.5: f32 may round it differently from f64.
+        let half = sums(&f[0], [0.0, 5.0, 5.0], [0.5; 3]);
+        assert!(!settled(plan, f, &half, 0));
+        // Without specular, red is the base exactly, whatever green and blue are.
+        let matte = lit(black, black);
+        let plan = matte.setup().plan.as_ref().unwrap();
+        let unlit_red = sums(&plan.faces[0], [0.0, 5.0, 5.0], [0.0; 3]);
+        assert!(settled(plan, &plan.faces, &unlit_red, 0));
+        let dim = sums(&plan.faces[0], [0.0, 0.5, 5.0], [0.0; 3]);
+        assert!(!settled(plan, &plan.faces, &dim, 0));
+        // A negative light colour can cancel: never settled.
+        let negative = lit(Vec4::ONE, Vec4::new(-0.5, -0.5, -0.5, 1.0));
+        let plan = negative.setup().plan.as_ref().unwrap();
+        assert!(!plan.faces[0].no_cancelling);
+        assert!(!settled(
+            plan,
+            &plan.faces,
+            &sums(&plan.faces[0], [5.0; 3], [5.0; 3]),
+            0
+        ));
+    }
 
     #[test]
     fn pow_matches_f64_within_its_bound() {

@@ -155,6 +155,10 @@ impl Face64 {
         self.shininess = m.shininess;
         self.products.clear();
         self.products.extend(lights.iter().map(|l| {
+            if l.is_dark() {
+                // (The products below would be zeros.)
+                return Products64::default();
+            }
             let ambient = product(l.ambient, ambient);
             let diffuse = product(l.diffuse, diffuse);
             let specular = product(l.specular, specular);
@@ -396,6 +400,15 @@ fn light_setup(l: &Light) -> LightSetup {
     }
 }
 
+impl LightSetup {
+    /// Whether every colour of the light is zero: it lights nothing, whatever the material.
+    pub fn is_dark(&self) -> bool {
+        [self.ambient, self.diffuse, self.specular]
+            .iter()
+            .all(|&c| c == Vec3::ZERO)
+    }
+}
+
 impl Spot64 {
     /// spot_i for the unit vector VP (the light shines along −VP).
     pub fn factor(&self, vp: DVec3) -> f64 {
@@ -440,6 +453,13 @@ pub struct Face32 {
     /// x below which x^s < 2^-12 (the `fast` quality's negligible specular term).
     pub negligible_below: f32,
     pub products: Vec<Products32>,
+    /// Whether the base and every product are ≥ 0 in every channel: then no terms cancel,
+    /// and a channel whose sum reaches 1 stays clamped to 1 however large its terms.
+    pub no_cancelling: bool,
+    /// Per channel (r, g, b): whether every light's ambient and diffuse products are 0 there,
+    /// and whether every specular product is — such a channel sums to the base exactly.
+    pub zero_primary: [bool; 3],
+    pub zero_specular: [bool; 3],
 }
 
 impl Face32 {
@@ -467,6 +487,18 @@ impl Face32 {
             specular: p.specular.as_vec3(),
             size: p.size.as_vec3(),
         }));
+        let nonneg = |v: Vec3| v.cmpge(Vec3::ZERO).all();
+        self.no_cancelling = nonneg(self.base)
+            && self
+                .products
+                .iter()
+                .all(|k| nonneg(k.ambient) && nonneg(k.diffuse) && nonneg(k.specular));
+        self.zero_primary = std::array::from_fn(|c| {
+            let zero = |k: &Products32| k.ambient[c] == 0.0 && k.diffuse[c] == 0.0;
+            self.products.iter().all(zero)
+        });
+        self.zero_specular =
+            std::array::from_fn(|c| self.products.iter().all(|k| k.specular[c] == 0.0));
         small(self.base)
             && self
                 .products
@@ -478,7 +510,10 @@ impl Face32 {
 /// The specialized kernel's form of a `LightingSetup` (all f32), when there is one.
 #[derive(Clone, Debug, Default)]
 pub struct Plan {
-    pub lights: Vec<Light32>,
+    /// The lights that can light anything, each with its index in the set-up's lights (and
+    /// the faces' products). A light whose colours are all zero adds exactly nothing (its
+    /// products are zero for every material): the kernel leaves it out.
+    pub lights: Vec<(usize, Light32)>,
     pub faces: [Face32; 2],
     pub two_side: bool,
     pub separate: bool,
@@ -502,7 +537,7 @@ impl Plan {
         let faces_used = if setup.two_side { 2 } else { 1 };
         let any_specular = setup.faces[..faces_used].iter().any(|f| f.any_specular);
         self.lights.clear();
-        for light in &setup.lights {
+        for (i, light) in setup.lights.iter().enumerate() {
             let Some(l32) = light.l32 else {
                 return false;
             };
@@ -522,7 +557,9 @@ impl Plan {
                     }
                 }
             }
-            self.lights.push(l32);
+            if !light.is_dark() {
+                self.lights.push((i, l32));
+            }
         }
         for (side, face) in self.faces.iter_mut().enumerate() {
             if side >= faces_used {
