@@ -120,7 +120,7 @@ pub fn shade_plan(
                 .max(1);
         let general = tracked.faces(setup, c);
         let sides = if plan.two_side { 2 } else { 1 };
-        let fits = (0..sides).all(|side| faces[side].rebuild(general[side]));
+        let fits = (0..sides).all(|side| faces[side].rebuild(general[side], &plan.lights));
         let (e, n) = (&eye[start..end], &normal[start..end]);
         let inputs = inputs.from(start);
         if fits {
@@ -155,7 +155,8 @@ fn shade_lanes<const FAST: bool>(
     for (chunk, (eye, normal)) in eye.chunks(LANES).zip(normal.chunks(LANES)).enumerate() {
         let mut g = Group::load(eye, normal, plan.local_viewer, inputs);
         let mut sums = [FaceSums::new(faces[0].base), FaceSums::new(faces[1].base)];
-        for &(i, light) in &plan.lights {
+        // (`i`: the light's products in the plan's faces.)
+        for (i, &(_, light)) in plan.lights.iter().enumerate() {
             match light {
                 Light32::Directional {
                     l,

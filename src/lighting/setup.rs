@@ -452,6 +452,7 @@ pub struct Face32 {
     pub specular: bool,
     /// x below which x^s < 2^-12 (the `fast` quality's negligible specular term).
     pub negligible_below: f32,
+    /// The products with the plan's lights, in its order.
     pub products: Vec<Products32>,
     /// Whether the base and every product are ≥ 0 in every channel: then no terms cancel,
     /// and a channel whose sum reaches 1 stays clamped to 1 however large its terms.
@@ -463,9 +464,9 @@ pub struct Face32 {
 }
 
 impl Face32 {
-    /// Takes over `f` (reusing this face's allocation); false if a colour is too large for
-    /// f32 sums (then the general path lights the vertices).
-    pub fn rebuild(&mut self, f: &Face64) -> bool {
+    /// Takes over `f` for the plan's `lights` (reusing this face's allocation); false if a
+    /// colour is too large for f32 sums (then the general path lights the vertices).
+    pub fn rebuild(&mut self, f: &Face64, lights: &[(usize, Light32)]) -> bool {
         let small = |v: Vec3| v.is_finite() && v.abs().max_element() <= COLOR_LIMIT;
         self.base = f.base.as_vec3();
         self.alpha = f.alpha;
@@ -481,11 +482,14 @@ impl Face32 {
             };
         }
         self.products.clear();
-        self.products.extend(f.products.iter().map(|p| Products32 {
-            ambient: p.ambient.as_vec3(),
-            diffuse: p.diffuse.as_vec3(),
-            specular: p.specular.as_vec3(),
-            size: p.size.as_vec3(),
+        self.products.extend(lights.iter().map(|&(i, _)| {
+            let p = &f.products[i];
+            Products32 {
+                ambient: p.ambient.as_vec3(),
+                diffuse: p.diffuse.as_vec3(),
+                specular: p.specular.as_vec3(),
+                size: p.size.as_vec3(),
+            }
         }));
         let nonneg = |v: Vec3| v.cmpge(Vec3::ZERO).all();
         self.no_cancelling = nonneg(self.base)
@@ -570,7 +574,7 @@ impl Plan {
                     products,
                     ..Face32::default()
                 };
-            } else if !face.rebuild(&setup.faces[side]) {
+            } else if !face.rebuild(&setup.faces[side], &self.lights) {
                 return false;
             }
         }
