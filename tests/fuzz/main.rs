@@ -87,8 +87,19 @@ fn child() {
 }
 
 /// Sequence `index`, generated and run on the calling thread.
+/// FUZZ_SKIP_ONLY=i applies FUZZ_SKIP to sequence i alone (to find which calls of an earlier
+/// sequence change a later one in the same child).
 fn run_one(seed: u64, index: u64, len: usize, skip: &HashSet<usize>) -> runtime::Outcome {
     runtime::glut_init_once();
+    let none = HashSet::new();
+    let only = std::env::var("FUZZ_SKIP_ONLY")
+        .ok()
+        .and_then(|s| s.parse::<u64>().ok());
+    let skip = if only.is_some_and(|o| o != index) {
+        &none
+    } else {
+        skip
+    };
     runtime::execute(&runtime::generate(seed, index, len), skip)
 }
 
@@ -278,6 +289,17 @@ fn minimize(seed: u64, len: u64, index: u64, kind: &str) -> Vec<usize> {
 }
 
 fn main() {
+    // FUZZ_PRINT=i: sequence i of FUZZ_SEED × FUZZ_CALLS as a C program, every call kept.
+    if let Some(index) = std::env::var("FUZZ_PRINT")
+        .ok()
+        .and_then(|s| s.parse().ok())
+    {
+        let (seed, len) = (env_u64("FUZZ_SEED", 1), env_u64("FUZZ_CALLS", 1000));
+        let seq = runtime::generate(seed, index, len as usize);
+        let all: Vec<usize> = (0..seq.calls.len()).collect();
+        print!("{}", repro::c_program(&seq, &all, seed, index, "printed"));
+        return;
+    }
     if std::env::var("FUZZ_ROLE").as_deref() == Ok("child") {
         child();
         return;

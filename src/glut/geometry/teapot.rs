@@ -8,8 +8,8 @@
 //! (z − 1.575) before evaluation. Solid: two triangles per grid square, one GL_TRIANGLES run,
 //! with texture coordinates (u, v) of the grid; wire: line strips along both grid directions.
 //!
-//! Like freeglut, the normals are computed once — at the size of the first call — and kept
-//! for later sizes; only the positions are evaluated again.
+//! Like freeglut, the normals are computed once — at the size of the first call whose normals
+//! are finite — and kept for later sizes; only the positions are evaluated again.
 
 use std::sync::Mutex;
 
@@ -25,6 +25,24 @@ const Z_OFFSET: f32 = 1.575;
 /// Normals of the first solid and wire teapot drawn (freeglut's cache).
 static SOLID_NORMALS: Mutex<Option<Vec<[f32; 3]>>> = Mutex::new(None);
 static WIRE_NORMALS: Mutex<Option<Vec<[f32; 3]>>> = Mutex::new(None);
+
+/// freeglut's cache of a piece's normals: the first call's normals are kept for every later
+/// size. Only finite ones are kept: a first call at size 0, ±∞ or NaN (or so large the
+/// positions overflow) gives NaN normals, which would otherwise black out every later
+/// teapot of the process — and make the picture depend on what was drawn before.
+pub(super) fn first_normals(
+    cache: &Mutex<Option<Vec<[f32; 3]>>>,
+    normals: Vec<[f32; 3]>,
+) -> Vec<[f32; 3]> {
+    let mut cached = cache.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(kept) = cached.as_ref() {
+        return kept.clone();
+    }
+    if normals.iter().flatten().all(|c| c.is_finite()) {
+        *cached = Some(normals.clone());
+    }
+    normals
+}
 
 /// The cubic Bernstein polynomials B_i(x) and their derivatives, for the n grid positions
 /// x = s/(n−1): `(b[s][i], db[s][i])`, in freeglut's float evaluation order.
@@ -153,9 +171,7 @@ pub fn teapot(size: f32, wire: bool) -> Mesh {
         SOLID_SUBDIVISIONS
     };
     let (positions, normals) = surfaces(size, n);
-    let cache = if wire { &WIRE_NORMALS } else { &SOLID_NORMALS };
-    let mut cached = cache.lock().unwrap_or_else(|e| e.into_inner());
-    let normals = cached.get_or_insert(normals).clone();
+    let normals = first_normals(if wire { &WIRE_NORMALS } else { &SOLID_NORMALS }, normals);
     let patches = positions.len() / (n * n);
     let mut m = Mesh {
         positions,
@@ -201,4 +217,34 @@ pub fn teapot(size: f32, wire: bool) -> Mesh {
         m.draw(GL_TRIANGLES, indices);
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A first call whose normals are not finite (size 0, ±∞, NaN) is not kept: the next
+    /// finite one is, and it is what every later call gets.
+    #[test]
+    fn only_finite_first_normals_are_kept() {
+        let cache = Mutex::new(None);
+        let bad = vec![[f32::NAN, 0.0, 1.0]];
+        assert!(first_normals(&cache, bad)[0][0].is_nan());
+        assert!(cache.lock().unwrap().is_none());
+        let good = vec![[0.0, 0.6, 0.8]];
+        assert_eq!(first_normals(&cache, good.clone()), good);
+        assert_eq!(first_normals(&cache, vec![[1.0, 0.0, 0.0]]), good);
+        assert_eq!(first_normals(&cache, vec![[f32::INFINITY; 3]]), good);
+    }
+
+    /// The whole teapot: at size −∞ or 0 every normal is NaN; at size 1 they are unit.
+    #[test]
+    fn degenerate_sizes_give_non_finite_normals() {
+        for size in [f32::NEG_INFINITY, 0.0] {
+            let (_, normals) = surfaces(size, SOLID_SUBDIVISIONS);
+            assert!(normals.iter().flatten().any(|c| !c.is_finite()), "{size}");
+        }
+        let (_, normals) = surfaces(1.0, SOLID_SUBDIVISIONS);
+        assert!(normals.iter().flatten().all(|c| c.is_finite()));
+    }
 }

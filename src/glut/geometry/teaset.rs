@@ -90,10 +90,7 @@ impl Piece {
             SOLID_SUBDIVISIONS
         };
         let (positions, normals) = self.surfaces(size / SIZE_DIVISOR, n);
-        let mut cached = self.normals[usize::from(wire)]
-            .lock()
-            .unwrap_or_else(|e| e.into_inner());
-        let normals = cached.get_or_insert(normals).clone();
+        let normals = super::teapot::first_normals(self.normals[usize::from(wire)], normals);
         patch_mesh(positions, normals, n, wire)
     }
 }
