@@ -53,6 +53,7 @@ fn child() {
     // FUZZ_APP_THREADS = k ≥ 2: the sequences run k at a time, each on a thread of its own
     // with its own context made current there, all k at once.
     let app_threads = env_u64("FUZZ_APP_THREADS", 1).max(1);
+    runtime::prime_process_caches();
     let mut out = std::io::stdout().lock();
     let mut index = first;
     while index < first + count {

@@ -147,6 +147,16 @@ pub fn glut_init_once() {
     unsafe { glutInit(&mut argc, argv.as_mut_ptr()) };
 }
 
+/// GLUT's teapot keeps the normals of the first teapot a process draws for every later one
+/// (freeglut's cache, kept on purpose), so a teapot's last bits depend on the sizes drawn
+/// before it. Drawn once at size 1, with no context, before a child runs any sequence, so a
+/// sequence's picture is the same after any others and on a thread of its own.
+pub fn prime_process_caches() {
+    glut_init_once();
+    glutSolidTeapot(1.0);
+    glutWireTeapot(1.0);
+}
+
 /// Whether a display list may be being compiled now (asked of softgl itself: a glEndList
 /// inside glBegin/glEnd, or a list that left a glBegin open, keeps a list compiling where the
 /// generator thought it closed). A list call recorded into a list that calls lists twice is a
