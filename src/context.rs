@@ -26,6 +26,8 @@ pub struct Immediate {
     pub first: Option<(VertexBatch, Option<Arc<LitState>>)>,
     /// The stipple chain of a draw cut into parts whose line stipple counter runs on.
     pub stipple: Option<StippleLink>,
+    /// `arrays::cut_floor()` at glBegin: fewer vertices than this are never cut.
+    pub cut_floor: usize,
 }
 
 pub struct Context {

@@ -43,6 +43,12 @@ pub fn set_part_size_for_tests(n: usize) {
     PART_SIZE.set(n.max(3));
 }
 
+/// The batch length below which no draw is cut (`Context::immediate_cut`): glBegin reads it
+/// once, as reading the thread-local costs a call per vertex in a shared library.
+pub fn cut_floor() -> usize {
+    CHUNK.min(PART_SIZE.get())
+}
+
 /// How a draw of some mode may be cut into parts, each a draw of its own that draws what
 /// the uncut draw draws there.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -295,9 +301,7 @@ impl Context {
     ///   came inside it, which a part drawn now cannot know of a glMaterial still to come.
     pub fn immediate_cut(&self, mode: PrimitiveMode) -> Option<Cut> {
         let len = self.draw.batch.len();
-        if len < CHUNK.min(PART_SIZE.get())
-            || (self.quality == Quality::Pixel && self.lighting.enabled)
-        {
+        if len < cut_floor() || (self.quality == Quality::Pixel && self.lighting.enabled) {
             return None;
         }
         let (parts, _) = self.parts(mode, len);

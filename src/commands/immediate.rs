@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use glam::{Vec3, Vec4};
 
-use crate::commands::arrays::{polygon_part_edges, Cut};
+use crate::commands::arrays::{cut_floor, polygon_part_edges, Cut};
 use crate::context::{Context, Immediate};
 use crate::error::{GlError, GlResult};
 use crate::pipeline::draw::{DrawSnapshot, LitSegment, SnapshotInputs, StippleLink};
@@ -33,6 +33,7 @@ impl Context {
             mode,
             first: None,
             stipple: None,
+            cut_floor: cut_floor(),
         });
         Ok(())
     }
@@ -62,6 +63,7 @@ impl Context {
     }
 
     /// glVertex: outside glBegin/glEnd it does nothing (the spec leaves it undefined).
+    #[inline]
     pub fn vertex(&mut self, position: Vec4) {
         let Some(imm) = &self.immediate else {
             return;
@@ -69,8 +71,10 @@ impl Context {
         let mode = imm.mode;
         // Cut before the vertex is recorded: so a part drawn at a cut is never the draw's
         // last (the part that closes a polygon is drawn at glEnd).
-        if let Some(cut) = self.immediate_cut(mode) {
-            self.cut_immediate(mode, cut);
+        if self.draw.batch.len() >= imm.cut_floor {
+            if let Some(cut) = self.immediate_cut(mode) {
+                self.cut_immediate(mode, cut);
+            }
         }
         let c = &self.current;
         self.draw

@@ -111,17 +111,35 @@ where
 /// list being compiled (and run as well under GL_COMPILE_AND_EXECUTE) — one path either way,
 /// `Context::run_packed`.
 pub fn gl_packed(cmd: PackedCommand) {
+    with_context(cmd.name(), |ctx| packed(ctx, cmd))
+}
+
+/// `gl_packed` for the per-vertex commands (glVertex, glNormal, glColor, glTexCoord), which
+/// are allowed between glBegin and glEnd and cannot fail: with no list being compiled, `now`
+/// runs at once (what `run_packed` does for `cmd`), so they cost one branch on top of it
+/// (issues 13, 14); while one is, `cmd` takes `gl_packed`'s path.
+#[inline(always)]
+pub fn gl_current(cmd: PackedCommand, now: impl FnOnce(&mut Context)) {
     with_context(cmd.name(), |ctx| {
-        let mode = ctx.lists.compile_mode();
-        if mode.is_some() {
-            ctx.lists.append_packed(cmd);
-        }
-        if mode != Some(ListMode::Compile) {
-            if let Err(e) = ctx.run_packed(cmd) {
-                ctx.record_error(cmd.name(), &e);
-            }
+        if ctx.lists.compile_mode().is_none() {
+            now(ctx)
+        } else {
+            packed(ctx, cmd)
         }
     })
+}
+
+/// `gl_packed`'s body: `cmd` appended to the list being compiled, run unless GL_COMPILE.
+fn packed(ctx: &mut Context, cmd: PackedCommand) {
+    let mode = ctx.lists.compile_mode();
+    if mode.is_some() {
+        ctx.lists.append_packed(cmd);
+    }
+    if mode != Some(ListMode::Compile) {
+        if let Err(e) = ctx.run_packed(cmd) {
+            ctx.record_error(cmd.name(), &e);
+        }
+    }
 }
 
 /// `gl_record_with` for a draw, which need not be kept whole when it runs at once: then

@@ -4,7 +4,7 @@
 
 use glam::{Vec3, Vec4};
 
-use super::entry::{gl_packed, gl_record, Inside};
+use super::entry::{gl_current, gl_packed, gl_record, Inside};
 use super::types::*;
 use crate::lists::PackedCommand;
 use crate::state::enums::PrimitiveMode;
@@ -24,19 +24,21 @@ pub extern "C" fn glEnd() {
 }
 
 fn vertex(v: Vec4) {
-    gl_packed(PackedCommand::Vertex(v.to_array()));
+    gl_current(PackedCommand::Vertex(v.to_array()), |ctx| ctx.vertex(v));
 }
 
 fn color(c: Vec4) {
-    gl_packed(PackedCommand::Color(c.to_array()));
+    gl_current(PackedCommand::Color(c.to_array()), |ctx| ctx.set_color(c));
 }
 
 fn normal(n: Vec3) {
-    gl_packed(PackedCommand::Normal(n.to_array()));
+    gl_current(PackedCommand::Normal(n.to_array()), |ctx| ctx.set_normal(n));
 }
 
 fn tex_coord(t: Vec4) {
-    gl_packed(PackedCommand::TexCoord(t.to_array()));
+    gl_current(PackedCommand::TexCoord(t.to_array()), |ctx| {
+        ctx.current.tex_coord = t
+    });
 }
 
 /// Reads `N` components from a C pointer; a NULL pointer makes the call do nothing.
