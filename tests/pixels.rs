@@ -732,3 +732,45 @@ fn read_pixels_writes_signed_and_packed_types() {
     unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, b.as_mut_ptr().cast()) };
     assert_eq!(error(), GL_INVALID_ENUM);
 }
+
+/// GL_PACK_SWAP_BYTES reverses the bytes of every element glReadPixels writes: each component
+/// of the multi-byte types, a packed type's whole value, depth values; 1-byte types as they
+/// are. Each read with it on equals the read with it off with each element reversed.
+#[test]
+fn read_pixels_swaps_bytes_by_element() {
+    let _o = window(3, 2);
+    glClearColor(1.0, 0.5, 0.25, 0.75);
+    glClearDepth(0.3);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // (format, type, element size, bytes for the 3×2 pixels)
+    let cases = [
+        // (GL_UNSIGNED_SHORT from 8-bit colour is c·257: the same both ways round.)
+        (GL_RGBA, GL_SHORT, 2, 3 * 2 * 4 * 2),
+        (GL_RGB, GL_FLOAT, 4, 3 * 2 * 3 * 4),
+        (GL_RGBA, GL_UNSIGNED_INT_8_8_8_8, 4, 3 * 2 * 4),
+        (GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 2, 3 * 2 * 2 + 2),
+        (GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4, 3 * 2 * 4),
+        (GL_RGBA, GL_UNSIGNED_BYTE, 1, 3 * 2 * 4),
+    ];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (format, ty, element, len) in cases {
+        let read = |swap: u8| {
+            let mut out = vec![0u8; len];
+            glPixelStorei(GL_PACK_SWAP_BYTES, swap as i32);
+            unsafe { glReadPixels(0, 0, 3, 2, format, ty, out.as_mut_ptr().cast()) };
+            assert_eq!(error(), GL_NO_ERROR, "{format:#x} {ty:#x}");
+            out
+        };
+        let (plain, swapped) = (read(0), read(1));
+        let mut expected = plain.clone();
+        let used = len - len % element;
+        expected[..used]
+            .chunks_exact_mut(element)
+            .for_each(<[u8]>::reverse);
+        assert_eq!(swapped, expected, "{format:#x} {ty:#x}");
+        if element > 1 {
+            assert_ne!(swapped, plain, "{format:#x} {ty:#x}: the swap is visible");
+        }
+    }
+    glPixelStorei(GL_PACK_SWAP_BYTES, 0);
+}

@@ -169,6 +169,21 @@ pub struct PackLayout {
     pub skip: usize,
     /// Bytes the client buffer must hold.
     pub total: usize,
+    /// GL_PACK_SWAP_BYTES: the size of the elements whose bytes are reversed as they are
+    /// written (a packed type's whole value is one element); None when off or 1-byte.
+    pub swap: Option<usize>,
+}
+
+impl PackLayout {
+    /// Reverses the bytes of each element of the pixel written at `at` (section 4.3.2 packs
+    /// by Table 3.5's rules in reverse: SWAP_BYTES applies to what is written).
+    fn swap_pixel(&self, out: &mut [u8], at: usize) {
+        if let Some(e) = self.swap {
+            out[at..at + self.pixel_size]
+                .chunks_exact_mut(e)
+                .for_each(<[u8]>::reverse);
+        }
+    }
 }
 
 impl Context {
@@ -266,6 +281,7 @@ impl Context {
             pixel_size,
             skip,
             total,
+            swap: (ps.pack_swap_bytes && ty.size() > 1).then_some(ty.size()),
         })
     }
 
@@ -313,11 +329,12 @@ impl Context {
                 }
                 if let ReadType::Packed(p) = ty {
                     ReadType::write_packed(p, &values[..n], &mut out[at..]);
-                    continue;
+                } else {
+                    for (k, &v) in values[..n].iter().enumerate() {
+                        ty.write_component(v, &mut out[at + k * ty.size()..]);
+                    }
                 }
-                for (k, &v) in values[..n].iter().enumerate() {
-                    ty.write_component(v, &mut out[at + k * ty.size()..]);
-                }
+                layout.swap_pixel(out, at);
             }
         }
         Ok(())
@@ -363,6 +380,7 @@ impl Context {
                     ReadType::Float => out[o..o + 4].copy_from_slice(&(v as f32).to_ne_bytes()),
                     ReadType::Packed(_) => unreachable!("ReadType::check refuses packed stencil"),
                 }
+                layout.swap_pixel(out, o);
             }
         }
         Ok(())
