@@ -80,6 +80,15 @@ impl Context {
         self.draw
             .batch
             .push(position, c.normal, c.color, c.edge_flag);
+        // (One test for the columns most draws do without.)
+        if self.draw.textured | self.draw.columns.any() {
+            self.push_vertex_extras();
+        }
+    }
+
+    /// A vertex's texture coordinates and optional columns, from the current values.
+    #[inline(never)]
+    fn push_vertex_extras(&mut self) {
         if self.draw.textured {
             let tex = self.current_tex_coords();
             self.draw.batch.tex.push(tex);

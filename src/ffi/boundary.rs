@@ -25,6 +25,7 @@
 use std::cell::{Cell, RefCell};
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicU8, Ordering};
 use std::sync::{Once, OnceLock};
 
 use libc::c_char;
@@ -192,7 +193,6 @@ pub fn guard_current<R>(
 /// `f(current pointer)` with its panic caught: Err(one line saying what panicked where).
 #[inline(always)]
 fn with_caught<R>(name: &str, f: impl FnOnce(*mut Context) -> R) -> Result<R, String> {
-    install_quiet_hook();
     // One small lookup, inlined; the state lives as long as the thread, which outlives
     // this call.
     let s: *const ThreadState = STATE.with(|s| s as *const ThreadState);
@@ -201,7 +201,11 @@ fn with_caught<R>(name: &str, f: impl FnOnce(*mut Context) -> R) -> Result<R, St
     let depth = s.depth.get();
     s.depth.set(depth + 1);
     let result = catch_unwind(AssertUnwindSafe(|| {
-        test_panic_point(name);
+        // One load answers both once-per-process questions (hook installed? test panic
+        // asked for?); the answers are in `first_or_armed`, off the common path.
+        if SETUP.load(Ordering::Acquire) != READY {
+            first_or_armed(name);
+        }
         f(s.current.get())
     }));
     s.depth.set(depth);
@@ -212,20 +216,36 @@ fn with_caught<R>(name: &str, f: impl FnOnce(*mut Context) -> R) -> Result<R, St
     })
 }
 
-/// Panics if the tests asked `name` to (SOFTGL_TEST_PANIC); the check is one load after
-/// the first call.
-#[inline(always)]
-fn test_panic_point(name: &str) {
-    static TARGET: OnceLock<Option<String>> = OnceLock::new();
-    let target = TARGET.get_or_init(|| std::env::var(TEST_PANIC_VAR).ok());
-    if target.as_deref() == Some(name) {
+/// `SETUP`'s states: nothing done yet; the hook installed and no test panic asked; the hook
+/// installed and SOFTGL_TEST_PANIC set.
+const UNSET: u8 = 0;
+const READY: u8 = 1;
+const ARMED: u8 = 2;
+static SETUP: AtomicU8 = AtomicU8::new(UNSET);
+
+/// The first boundary's work (the quiet hook installed, SOFTGL_TEST_PANIC read), and
+/// after it, while a test panic is asked for, the panic if `name` is the entry point named.
+#[cold]
+#[inline(never)]
+fn first_or_armed(name: &str) {
+    if SETUP.load(Ordering::Acquire) == UNSET {
+        install_quiet_hook();
+        let armed = test_panic_target().is_some();
+        SETUP.store(if armed { ARMED } else { READY }, Ordering::Release);
+    }
+    if test_panic_target().as_deref() == Some(name) {
         panic!("{TEST_PANIC_VAR}={name}");
     }
 }
 
+/// The entry point SOFTGL_TEST_PANIC names, read once per process.
+fn test_panic_target() -> &'static Option<String> {
+    static TARGET: OnceLock<Option<String>> = OnceLock::new();
+    TARGET.get_or_init(|| std::env::var(TEST_PANIC_VAR).ok())
+}
+
 /// Replaces the panic report with a note for [`run_caught`] while a boundary is active;
 /// panics elsewhere (the host's own Rust code, tests) are reported as before.
-#[inline(always)]
 fn install_quiet_hook() {
     static INSTALL: Once = Once::new();
     INSTALL.call_once(|| {

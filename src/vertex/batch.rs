@@ -36,6 +36,14 @@ pub struct OptionalColumns {
     pub secondary: bool,
 }
 
+impl OptionalColumns {
+    /// Whether a draw records either column.
+    #[inline(always)]
+    pub fn any(self) -> bool {
+        self.fog_coord | self.secondary
+    }
+}
+
 /// (s, t, r, q) of each texture unit.
 pub type TexCoords = [Vec4; MAX_TEXTURE_UNITS];
 
@@ -104,6 +112,7 @@ impl VertexBatch {
         self.secondary.extend_from_slice(&other.secondary);
     }
 
+    #[inline]
     pub fn push(&mut self, position: Vec4, normal: Vec3, color: Vec4, edge: bool) {
         self.position.push(position);
         self.normal.push(normal);
