@@ -202,68 +202,84 @@ impl Group {
     fn load(eye: &[Vec4], normal: &[Vec3], local_viewer: bool, inputs: &Inputs) -> Group {
         // (1.8 > √3: |n| ≤ √3·max|n|.)
         let positional_band = inputs.normal_band + 1.8 * inputs.direction_error();
+        // The vertices padded to a whole group, then turned into lanes with fixed trip
+        // counts: no per-lane length test, so the loops below unroll and vectorize.
+        let used = eye.len().min(normal.len()).min(LANES);
+        let mut e = [Vec4::new(0.0, 0.0, -1.0, 1.0); LANES];
+        let mut n = [Vec3::Z; LANES];
+        e[..used].copy_from_slice(&eye[..used]);
+        n[..used].copy_from_slice(&normal[..used]);
+        let mut v = [[0.0; LANES]; 3];
+        let mut nv = [[0.0; LANES]; 3];
+        let mut w = [0.0; LANES];
+        for lane in 0..LANES {
+            for k in 0..3 {
+                v[k][lane] = e[lane][k];
+                nv[k][lane] = n[lane][k];
+            }
+            w[lane] = e[lane].w;
+        }
         let mut g = Group {
-            v: [[0.0; LANES]; 3],
-            n: [[0.0; LANES]; 3],
+            v,
+            n: nv,
             to_eye: [[0.0; LANES]; 3],
             band: [0.0; LANES],
             band_positional: [0.0; LANES],
             redo: [0.0; LANES],
             terms: [0.0; LANES],
         };
-        // Gather first, then decide per lane with 0/1 arithmetic (`&`, not `&&`: the checks
-        // as branches per lane had cost ~100 instructions a vertex).
-        let mut w = [1.0; LANES];
-        for lane in 0..LANES {
-            let (e, n) = match (eye.get(lane), normal.get(lane)) {
-                (Some(&e), Some(&n)) => (e, n),
-                _ => (Vec4::new(0.0, 0.0, -1.0, 1.0), Vec3::Z),
-            };
-            for k in 0..3 {
-                g.v[k][lane] = e[k];
-                g.n[k][lane] = n[k];
-            }
-            w[lane] = e.w;
-        }
-        for lane in 0..LANES {
-            let v = [g.v[0][lane], g.v[1][lane], g.v[2][lane]].map(f32::abs);
-            let n = [g.n[0][lane], g.n[1][lane], g.n[2][lane]].map(f32::abs);
+        // Decided four lanes at a time with glam's SIMD masks and selects: as scalar code
+        // per lane the compiler kept a branch a lane (~60 instructions each).
+        let limit = Vec4::splat(COORD_LIMIT);
+        let (huge, tiny) = (Vec4::splat(1e18), Vec4::splat(1e-18));
+        for h in (0..LANES).step_by(4) {
+            let four = |a: &Lanes| Vec4::from_slice(&a[h..h + 4]);
+            let [vx, vy, vz] = g.v.each_ref().map(four);
+            let [nx, ny, nz] = g.n.each_ref().map(four);
+            let [ax, ay, az] = [vx.abs(), vy.abs(), vz.abs()];
+            let [mx, my, mz] = [nx.abs(), ny.abs(), nz.abs()];
             // What f32 cannot do exactly here: w ≠ 1, huge or non-finite coordinates, a
             // zero, tiny, huge or non-finite normal (every comparison with a NaN fails).
-            let ok = (w[lane] == 1.0)
-                & (v[0] <= COORD_LIMIT)
-                & (v[1] <= COORD_LIMIT)
-                & (v[2] <= COORD_LIMIT)
-                & (n[0] <= 1e18)
-                & (n[1] <= 1e18)
-                & (n[2] <= 1e18)
-                & ((n[0] >= 1e-18) | (n[1] >= 1e-18) | (n[2] >= 1e-18));
-            g.redo[lane] = if ok { 0.0 } else { 1.0 };
-            let keep = |x: f32, instead: f32| if ok { x } else { instead };
-            g.v[0][lane] = keep(g.v[0][lane], 0.0);
-            g.v[1][lane] = keep(g.v[1][lane], 0.0);
-            g.v[2][lane] = keep(g.v[2][lane], -1.0);
-            g.n[0][lane] = keep(g.n[0][lane], 0.0);
-            g.n[1][lane] = keep(g.n[1][lane], 0.0);
-            g.n[2][lane] = keep(g.n[2][lane], 1.0);
-            let n_max = keep(max(max(n[0], n[1]), n[2]), 1.0);
-            g.band[lane] = inputs.normal_band * n_max;
-            g.band_positional[lane] = positional_band * n_max;
+            let ok = four(&w).cmpeq(Vec4::ONE)
+                & ax.cmple(limit)
+                & ay.cmple(limit)
+                & az.cmple(limit)
+                & mx.cmple(huge)
+                & my.cmple(huge)
+                & mz.cmple(huge)
+                & (mx.cmpge(tiny) | my.cmpge(tiny) | mz.cmpge(tiny));
+            let keep = |x: Vec4, instead: f32| Vec4::select(ok, x, Vec4::splat(instead));
+            let put = |a: &mut Lanes, x: Vec4| x.write_to_slice(&mut a[h..h + 4]);
+            put(&mut g.redo, keep(Vec4::ZERO, 1.0));
+            put(&mut g.v[0], keep(vx, 0.0));
+            put(&mut g.v[1], keep(vy, 0.0));
+            put(&mut g.v[2], keep(vz, -1.0));
+            put(&mut g.n[0], keep(nx, 0.0));
+            put(&mut g.n[1], keep(ny, 0.0));
+            put(&mut g.n[2], keep(nz, 1.0));
+            // (`max` as the scalar `max`: a > b ? a : b, on finite values where it counts.)
+            let n_max = keep(mx.max(my).max(mz), 1.0);
+            put(&mut g.band, inputs.normal_band * n_max);
+            put(&mut g.band_positional, positional_band * n_max);
         }
         if local_viewer {
-            let near2 = inputs.near_light2();
-            for lane in 0..LANES {
-                let (x, y, z) = (-g.v[0][lane], -g.v[1][lane], -g.v[2][lane]);
+            let near2 = Vec4::splat(inputs.near_light2());
+            for h in (0..LANES).step_by(4) {
+                let four = |a: &Lanes| Vec4::from_slice(&a[h..h + 4]);
+                let [x, y, z] = g.v.each_ref().map(|a| -four(a));
                 let len2 = x * x + y * y + z * z;
                 // The eye at the vertex has no direction, and near it the direction is as
                 // uncertain as the position: left to the general path.
-                let ok = len2 > near2;
-                let inv = one_over_sqrt(if ok { len2 } else { 1.0 });
-                let inv = if ok { inv } else { 0.0 };
-                g.to_eye[0][lane] = x * inv;
-                g.to_eye[1][lane] = y * inv;
-                g.to_eye[2][lane] = z * inv;
-                g.redo[lane] = if ok { g.redo[lane] } else { 1.0 };
+                let ok = len2.cmpgt(near2);
+                let root = Vec4::select(ok, len2, Vec4::ONE).to_array().map(f32::sqrt);
+                let inv = Vec4::ONE / Vec4::from_array(root);
+                let inv = Vec4::select(ok, inv, Vec4::ZERO);
+                let put = |a: &mut Lanes, x: Vec4| x.write_to_slice(&mut a[h..h + 4]);
+                put(&mut g.to_eye[0], x * inv);
+                put(&mut g.to_eye[1], y * inv);
+                put(&mut g.to_eye[2], z * inv);
+                let redo = Vec4::select(ok, four(&g.redo), Vec4::ONE);
+                put(&mut g.redo, redo);
             }
         }
         g
