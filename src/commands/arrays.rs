@@ -119,18 +119,39 @@ impl Part {
             .chain(zero(self.close))
     }
 
-    /// The same, as ranges.
-    fn ranges(&self) -> Vec<Range<usize>> {
-        let zero = |on: bool| on.then_some(0..1).into_iter();
-        zero(self.lead)
-            .chain(std::iter::once(self.seq.clone()))
-            .chain(zero(self.close))
-            .collect()
+    /// The same, as ranges (in place: one part after another allocates nothing).
+    fn ranges(&self) -> PartRanges {
+        let mut r = PartRanges {
+            ranges: [0..1, self.seq.clone(), 0..1],
+            from: 1,
+            to: 2,
+        };
+        if self.lead {
+            r.from = 0;
+        }
+        if self.close {
+            r.to = 3;
+        }
+        r
     }
 
     /// Whether it is the whole draw.
     fn whole(&self) -> bool {
         self.first && self.last
+    }
+}
+
+/// A part's vertex ranges: its run, after vertex 0 when it leads, before it when it closes.
+struct PartRanges {
+    ranges: [Range<usize>; 3],
+    from: usize,
+    to: usize,
+}
+
+impl std::ops::Deref for PartRanges {
+    type Target = [Range<usize>];
+    fn deref(&self) -> &[Range<usize>] {
+        &self.ranges[self.from..self.to]
     }
 }
 
@@ -228,18 +249,25 @@ impl Context {
         &mut self,
         mode: PrimitiveMode,
         n: usize,
-        mut fetch: impl FnMut(&Context, &[Range<usize>]) -> GlResult<FetchedVertices>,
+        mut fetch: impl FnMut(&Context, &[Range<usize>], &mut FetchedVertices) -> GlResult,
     ) -> GlResult {
         let (parts, shared) = self.parts(mode, n);
         let chain = self.stipple_chain(mode, &parts);
+        // The parts' vertices go through one set of columns, kept for the next draw.
+        let mut v = std::mem::take(&mut self.draw.fetched);
+        let mut result = Ok(());
         for part in parts {
-            let v = fetch(self, &part.ranges())?;
+            if let Err(e) = fetch(self, &part.ranges(), &mut v) {
+                result = Err(e);
+                break;
+            }
             if v.position.is_none() {
-                return Ok(());
+                break;
             }
             self.draw_part(&part, &v, (0..v.len(), 0..v.len()), shared, &chain);
         }
-        Ok(())
+        self.draw.fetched = v;
+        result
     }
 
     /// The parts of an `n`-vertex draw of `mode` drawn as draws of their own, and whether

@@ -35,7 +35,7 @@ use crate::state::enums::PrimitiveMode;
 use crate::texture::MAX_TEXTURE_UNITS;
 use crate::vertex::buffer_source::buffer_elements;
 use crate::vertex::fetch::{
-    element_span, fetch, fetch_element, ArraySources, ArrayView, FetchedVertices,
+    element_span, fetch, fetch_element, fetch_into, ArraySources, ArrayView, FetchedVertices,
 };
 
 // ----- array state -----
@@ -543,23 +543,31 @@ unsafe fn draw_now(
     if !ctx.arrays.vertex.enabled {
         return Ok(());
     }
-    let mut indices = Vec::new();
+    let mut indices = std::mem::take(&mut ctx.draw.fetch_indices);
+    let mut result = Ok(());
     for (s, b) in seqs.iter().zip(bounds) {
         if b.is_none() {
             continue;
         }
-        ctx.draw_streamed(mode, s.len(), |ctx, seqs| {
+        result = ctx.draw_streamed(mode, s.len(), |ctx, seqs, out| {
             indices.clear();
             for seq in seqs {
                 // SAFETY: as above; `seq` lies inside the sequence, its elements in `b`.
                 unsafe { s.elements(command, ctx, seq.clone(), &mut indices) }?;
             }
             // SAFETY: as above.
-            let src = unsafe { s.sources(ctx, b) }?;
-            Ok(src.map_or_else(FetchedVertices::default, |src| fetch(&src, &indices)))
-        })?;
+            match unsafe { s.sources(ctx, b) }? {
+                Some(src) => fetch_into(&src, &indices, out),
+                None => *out = FetchedVertices::default(),
+            }
+            Ok(())
+        });
+        if result.is_err() {
+            break;
+        }
     }
-    Ok(())
+    ctx.draw.fetch_indices = indices;
+    result
 }
 
 /// A draw command: recorded whole in a display list being compiled, drawn streamed

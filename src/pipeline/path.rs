@@ -11,6 +11,8 @@ use crate::vertex::batch::VertexBatch;
 use crate::vertex::remap::ChunkRemap;
 
 use super::deferred::{Deferred, RUN_AT};
+use crate::vertex::fetch::FetchedVertices;
+
 use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs, StippleLink};
 
 #[derive(Default)]
@@ -26,6 +28,10 @@ pub struct DrawPath {
     snapshot: Option<Arc<DrawSnapshot>>,
     /// The index remap of indexed draws' chunks (kept for the next draw).
     pub remap: ChunkRemap,
+    /// The columns streamed array draws fetch their parts into (kept for the next draw).
+    pub fetched: FetchedVertices,
+    /// The element indices of a streamed draw's part (kept for the next draw).
+    pub fetch_indices: Vec<usize>,
     /// Whether the draw being recorded is textured (fixed at glBegin: glEnable is not
     /// allowed inside glBegin/glEnd), so its vertices carry texture coordinates.
     pub textured: bool,

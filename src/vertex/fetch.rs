@@ -231,24 +231,39 @@ impl FetchedVertices {
 /// each distinct element once (so that it is transformed and lit once: `elements` repeats
 /// it). Colour indices are not fetched: softgl does not draw them.
 pub fn fetch(src: &ArraySources, indices: &[usize]) -> FetchedVertices {
-    let (unique, elements) = match distinct(indices) {
-        Some((unique, elements)) => (unique, Some(elements)),
-        None => (Vec::new(), None),
+    let mut out = FetchedVertices::default();
+    fetch_into(src, indices, &mut out);
+    out
+}
+
+/// `fetch` into `out`, reusing its columns' allocations (a streamed draw's parts, and
+/// draw after draw, fill the same ones).
+pub fn fetch_into(src: &ArraySources, indices: &[usize], out: &mut FetchedVertices) {
+    let unique = match distinct(indices) {
+        Some((unique, elements)) => {
+            out.elements = Some(elements);
+            Some(unique)
+        }
+        None => {
+            out.elements = None;
+            None
+        }
     };
-    let used = if elements.is_some() { &unique } else { indices };
-    FetchedVertices {
-        elements,
-        position: column(&src.position, used, ArrayView::coords),
-        normal: column(&src.normal, used, ArrayView::normal),
-        color: column(&src.color, used, ArrayView::color),
-        edge: column(&src.edge, used, ArrayView::edge),
-        tex_coord: src
-            .tex_coord
-            .each_ref()
-            .map(|t| column(t, used, ArrayView::coords)),
-        fog_coord: column(&src.fog_coord, used, ArrayView::fog_coord),
-        secondary: column(&src.secondary, used, ArrayView::color),
+    let used = unique.as_deref().unwrap_or(indices);
+    refill(&mut out.position, &src.position, used, ArrayView::coords);
+    refill(&mut out.normal, &src.normal, used, ArrayView::normal);
+    refill(&mut out.color, &src.color, used, ArrayView::color);
+    refill(&mut out.edge, &src.edge, used, ArrayView::edge);
+    for (col, t) in out.tex_coord.iter_mut().zip(&src.tex_coord) {
+        refill(col, t, used, ArrayView::coords);
     }
+    refill(
+        &mut out.fog_coord,
+        &src.fog_coord,
+        used,
+        ArrayView::fog_coord,
+    );
+    refill(&mut out.secondary, &src.secondary, used, ArrayView::color);
 }
 
 /// The distinct values of `indices` in order of first use, and `indices` as positions in
@@ -279,15 +294,23 @@ fn distinct(indices: &[usize]) -> Option<(Vec<usize>, Vec<u32>)> {
     (unique.len() < indices.len()).then_some((unique, elements))
 }
 
-/// `f` of every element in `indices`, if the array is enabled.
+/// `col` made `f` of every element in `indices` if the array is enabled (in the column's
+/// allocation, if it has one), None otherwise.
 #[inline(always)]
-fn column<'a, T>(
+fn refill<'a, T>(
+    col: &mut Option<Vec<T>>,
     v: &Option<ArrayView<'a>>,
     indices: &[usize],
     f: impl Fn(&ArrayView<'a>, usize) -> T,
-) -> Option<Vec<T>> {
-    v.as_ref()
-        .map(|v| indices.iter().map(|&i| f(v, i)).collect())
+) {
+    match v {
+        Some(v) => {
+            let c = col.get_or_insert_with(Vec::new);
+            c.clear();
+            c.extend(indices.iter().map(|&i| f(v, i)));
+        }
+        None => *col = None,
+    }
 }
 
 /// One element as glArrayElement dereferences it; `None` for a disabled array.
