@@ -98,6 +98,21 @@ impl<'a> ArrayView<'a> {
         })
     }
 
+    /// The first `N` components of element `i` of a float array, read whole: None where
+    /// the element does not lie wholly inside the view (or the array is not float).
+    #[inline(always)]
+    fn float_n<const N: usize>(&self, i: usize) -> Option<[f32; N]> {
+        if self.ty != DataType::Float {
+            return None;
+        }
+        let base = i.wrapping_sub(self.first).wrapping_mul(self.step);
+        let b = self.bytes.get(base..base.checked_add(4 * N)?)?;
+        Some(std::array::from_fn(|k| {
+            let at = 4 * k;
+            f32::from_ne_bytes([b[at], b[at + 1], b[at + 2], b[at + 3]])
+        }))
+    }
+
     /// `components`, one component at a time through `decode` (any type).
     fn decoded(&self, i: usize, normalized: bool) -> [f32; 4] {
         let mut out = [0.0; 4];
@@ -250,12 +265,12 @@ pub fn fetch_into(src: &ArraySources, indices: &[usize], out: &mut FetchedVertic
         }
     };
     let used = unique.as_deref().unwrap_or(indices);
-    refill(&mut out.position, &src.position, used, ArrayView::coords);
-    refill(&mut out.normal, &src.normal, used, ArrayView::normal);
+    refill_coords(&mut out.position, &src.position, used);
+    refill_normals(&mut out.normal, &src.normal, used);
     refill(&mut out.color, &src.color, used, ArrayView::color);
     refill(&mut out.edge, &src.edge, used, ArrayView::edge);
     for (col, t) in out.tex_coord.iter_mut().zip(&src.tex_coord) {
-        refill(col, t, used, ArrayView::coords);
+        refill_coords(col, t, used);
     }
     refill(
         &mut out.fog_coord,
@@ -310,6 +325,42 @@ fn refill<'a, T>(
             c.extend(indices.iter().map(|&i| f(v, i)));
         }
         None => *col = None,
+    }
+}
+
+/// `refill` with `ArrayView::coords`, the loop compiled for the layout of float arrays of 2,
+/// 3 or 4 components (the common ones), so that an element costs its reads alone.
+fn refill_coords(col: &mut Option<Vec<Vec4>>, v: &Option<ArrayView<'_>>, indices: &[usize]) {
+    let float = |n| v.is_some_and(|a| a.ty == DataType::Float && a.size == n);
+    if float(3) {
+        refill(col, v, indices, |a, i| match a.float_n::<3>(i) {
+            Some([x, y, z]) => Vec4::new(x, y, z, 1.0),
+            None => a.coords(i),
+        })
+    } else if float(4) {
+        refill(col, v, indices, |a, i| {
+            a.float_n::<4>(i)
+                .map_or_else(|| a.coords(i), Vec4::from_array)
+        })
+    } else if float(2) {
+        refill(col, v, indices, |a, i| match a.float_n::<2>(i) {
+            Some([x, y]) => Vec4::new(x, y, 0.0, 1.0),
+            None => a.coords(i),
+        })
+    } else {
+        refill(col, v, indices, ArrayView::coords)
+    }
+}
+
+/// `refill` with `ArrayView::normal`, float normals read by a loop of their own.
+fn refill_normals(col: &mut Option<Vec<Vec3>>, v: &Option<ArrayView<'_>>, indices: &[usize]) {
+    if v.is_some_and(|a| a.ty == DataType::Float && a.size == 3) {
+        refill(col, v, indices, |a, i| {
+            a.float_n::<3>(i)
+                .map_or_else(|| a.normal(i), Vec3::from_array)
+        })
+    } else {
+        refill(col, v, indices, ArrayView::normal)
     }
 }
 
@@ -389,5 +440,42 @@ mod tests {
         assert_eq!(v.coords(5), Vec4::new(7.0, 8.0, 9.0, 1.0));
         assert_eq!(v.coords(6), Vec4::new(0.0, 0.0, 0.0, 1.0));
         assert_eq!(v.coords(0), Vec4::new(0.0, 0.0, 0.0, 1.0));
+    }
+
+    #[test]
+    fn float_loops_fetch_what_the_generic_decode_does() {
+        // Elements 3..=6 of float arrays of 2, 3 and 4 components (stride 20), the view cut
+        // inside element 6: the compiled loops must give `coords` / `normal`'s values,
+        // a partly visible element included.
+        let floats: Vec<f32> = (0..40).map(|k| k as f32 * 0.5 - 3.0).collect();
+        let bytes: Vec<u8> = floats.iter().flat_map(|x| x.to_ne_bytes()).collect();
+        let indices = [3, 4, 5, 6, 4, 3];
+        for size in [2, 3, 4] {
+            let mut a = ClientArrays::default();
+            a.set_pointer(ClientArray::Vertex, size, DataType::Float, 20, 4096)
+                .unwrap();
+            a.set_pointer(ClientArray::Normal, 3, DataType::Float, 20, 4096)
+                .unwrap();
+            let cut = &bytes[..3 * 20 + 4 * size as usize - 2];
+            let pos = ArrayView::new(cut, 3, &a.vertex);
+            let nor = ArrayView::new(cut, 3, &a.normal);
+            let src = ArraySources {
+                position: Some(pos),
+                normal: Some(nor),
+                ..Default::default()
+            };
+            let got = fetch(&src, &indices);
+            let order: Vec<usize> = match &got.elements {
+                Some(e) => e.iter().map(|&k| [3, 4, 5, 6][k as usize]).collect(),
+                None => indices.to_vec(),
+            };
+            let want_pos: Vec<Vec4> = [3, 4, 5, 6].iter().map(|&i| pos.coords(i)).collect();
+            let want_nor: Vec<Vec3> = [3, 4, 5, 6].iter().map(|&i| nor.normal(i)).collect();
+            assert_eq!(got.position.as_deref(), Some(&want_pos[..]), "size {size}");
+            assert_eq!(got.normal.as_deref(), Some(&want_nor[..]), "size {size}");
+            assert_eq!(order, indices, "size {size}");
+            // The cut element reads as the generic decode reads it: what lies in view.
+            assert_eq!(want_pos[3].x, floats[15]);
+        }
     }
 }
