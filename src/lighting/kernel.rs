@@ -233,7 +233,8 @@ impl Group {
         let limit = Vec4::splat(COORD_LIMIT);
         let (huge, tiny) = (Vec4::splat(1e18), Vec4::splat(1e-18));
         for h in (0..LANES).step_by(4) {
-            let four = |a: &Lanes| Vec4::from_slice(&a[h..h + 4]);
+            let four = |a: &Lanes| four_at(a, h);
+            let put = |a: &mut Lanes, x: Vec4| put_four_at(a, h, x);
             let [vx, vy, vz] = g.v.each_ref().map(four);
             let [nx, ny, nz] = g.n.each_ref().map(four);
             let [ax, ay, az] = [vx.abs(), vy.abs(), vz.abs()];
@@ -249,7 +250,6 @@ impl Group {
                 & mz.cmple(huge)
                 & (mx.cmpge(tiny) | my.cmpge(tiny) | mz.cmpge(tiny));
             let keep = |x: Vec4, instead: f32| Vec4::select(ok, x, Vec4::splat(instead));
-            let put = |a: &mut Lanes, x: Vec4| x.write_to_slice(&mut a[h..h + 4]);
             put(&mut g.redo, keep(Vec4::ZERO, 1.0));
             put(&mut g.v[0], keep(vx, 0.0));
             put(&mut g.v[1], keep(vy, 0.0));
@@ -265,8 +265,8 @@ impl Group {
         if local_viewer {
             let near2 = Vec4::splat(inputs.near_light2());
             for h in (0..LANES).step_by(4) {
-                let four = |a: &Lanes| Vec4::from_slice(&a[h..h + 4]);
-                let [x, y, z] = g.v.each_ref().map(|a| -four(a));
+                let put = |a: &mut Lanes, x: Vec4| put_four_at(a, h, x);
+                let [x, y, z] = g.v.each_ref().map(|a| -four_at(a, h));
                 let len2 = x * x + y * y + z * z;
                 // The eye at the vertex has no direction, and near it the direction is as
                 // uncertain as the position: left to the general path.
@@ -274,11 +274,10 @@ impl Group {
                 let root = Vec4::select(ok, len2, Vec4::ONE).to_array().map(f32::sqrt);
                 let inv = Vec4::ONE / Vec4::from_array(root);
                 let inv = Vec4::select(ok, inv, Vec4::ZERO);
-                let put = |a: &mut Lanes, x: Vec4| x.write_to_slice(&mut a[h..h + 4]);
                 put(&mut g.to_eye[0], x * inv);
                 put(&mut g.to_eye[1], y * inv);
                 put(&mut g.to_eye[2], z * inv);
-                let redo = Vec4::select(ok, four(&g.redo), Vec4::ONE);
+                let redo = Vec4::select(ok, four_at(&g.redo, h), Vec4::ONE);
                 put(&mut g.redo, redo);
             }
         }
@@ -634,6 +633,18 @@ fn max(a: f32, b: f32) -> f32 {
     } else {
         b
     }
+}
+
+/// Lanes `h..h + 4` as one SSE vector (`Group::load`'s four-at-a-time decisions).
+#[inline(always)]
+fn four_at(a: &Lanes, h: usize) -> Vec4 {
+    Vec4::from_slice(&a[h..h + 4])
+}
+
+/// Stores `x` in lanes `h..h + 4`.
+#[inline(always)]
+fn put_four_at(a: &mut Lanes, h: usize, x: Vec4) {
+    x.write_to_slice(&mut a[h..h + 4]);
 }
 
 /// 1/√x, kept out of conditions so lane loops vectorize (see `positional`).

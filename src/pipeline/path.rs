@@ -8,11 +8,10 @@ use crate::lighting::{LightingState, LitState};
 use crate::raster::queue::{RasterQueue, FLUSH_AT};
 use crate::state::enums::PrimitiveMode;
 use crate::vertex::batch::VertexBatch;
+use crate::vertex::fetch::FetchedVertices;
 use crate::vertex::remap::ChunkRemap;
 
 use super::deferred::{Deferred, RUN_AT};
-use crate::vertex::fetch::FetchedVertices;
-
 use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs, StippleLink};
 
 #[derive(Default)]

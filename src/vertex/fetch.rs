@@ -73,38 +73,26 @@ impl<'a> ArrayView<'a> {
     /// does not lie wholly inside the view (then `decoded` reads what there is).
     #[inline(always)]
     fn floats(&self, i: usize) -> Option<[f32; 4]> {
-        let base = i.wrapping_sub(self.first).wrapping_mul(self.step);
-        // Fixed-size reads (no per-element copy loop): one bounds check an element.
-        let at = |b: &[u8], k: usize| f32::from_ne_bytes([b[k], b[k + 1], b[k + 2], b[k + 3]]);
-        let whole = |n: usize| self.bytes.get(base..base.checked_add(n)?);
         Some(match self.size {
             3 => {
-                let b: &[u8; 12] = whole(12)?.try_into().ok()?;
-                [at(b, 0), at(b, 4), at(b, 8), 0.0]
+                let [x, y, z] = self.float_n::<3>(i)?;
+                [x, y, z, 0.0]
             }
-            4 => {
-                let b: &[u8; 16] = whole(16)?.try_into().ok()?;
-                [at(b, 0), at(b, 4), at(b, 8), at(b, 12)]
-            }
+            4 => self.float_n::<4>(i)?,
             2 => {
-                let b: &[u8; 8] = whole(8)?.try_into().ok()?;
-                [at(b, 0), at(b, 4), 0.0, 0.0]
+                let [x, y] = self.float_n::<2>(i)?;
+                [x, y, 0.0, 0.0]
             }
-            1 => {
-                let b: &[u8; 4] = whole(4)?.try_into().ok()?;
-                [at(b, 0), 0.0, 0.0, 0.0]
-            }
+            1 => [self.float_n::<1>(i)?[0], 0.0, 0.0, 0.0],
             _ => return None,
         })
     }
 
-    /// The first `N` components of element `i` of a float array, read whole: None where
-    /// the element does not lie wholly inside the view (or the array is not float).
+    /// The first `N` components of element `i` of a float array, read whole (fixed-size
+    /// reads, one bounds check an element): None where the element does not lie wholly
+    /// inside the view.
     #[inline(always)]
     fn float_n<const N: usize>(&self, i: usize) -> Option<[f32; N]> {
-        if self.ty != DataType::Float {
-            return None;
-        }
         let base = i.wrapping_sub(self.first).wrapping_mul(self.step);
         let b = self.bytes.get(base..base.checked_add(4 * N)?)?;
         Some(std::array::from_fn(|k| {
