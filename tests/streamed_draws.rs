@@ -160,8 +160,6 @@ fn chunked_and_shared_draws_match_the_uncut_sequence_in_every_quality() {
 thread_local! {
     /// The material changes `sequence` makes inside glBegin/glEnd: before these vertices
     /// (about the first cut, at 4080), the diffuse colour becomes the next of `DIFFUSE`.
-    /// `fast` lights groups of 8 lanes from a change on, so pieces are a reference there
-    /// only with the changes on multiples of 8.
     static MATERIAL_AT: std::cell::Cell<[usize; 3]> = const { std::cell::Cell::new([0; 3]) };
 }
 const DIFFUSE: [[f32; 4]; 3] = [
@@ -199,8 +197,8 @@ fn whole(mode: u32, indices: &[u32], v: &[f32]) {
 }
 
 /// The same sequence as glBegin/glEnd pieces of about 1000 vertices, cut elsewhere than
-/// softgl cuts: each piece starts on a multiple of 24 (whole triangles, the strip's parity,
-/// `fast`'s groups of 8 lanes), strips going on from the last two vertices.
+/// softgl cuts: each piece starts on a multiple of 24 (whole triangles, the strip's parity),
+/// strips going on from the last two vertices.
 fn pieces(mode: u32, indices: &[u32], v: &[f32]) {
     let (step, overlap) = if mode == GL_TRIANGLE_STRIP {
         (986, 2)
@@ -227,16 +225,14 @@ fn a_long_begin_end_draws_what_its_pieces_draw_with_materials_changing_inside() 
             (GL_TRIANGLES, triangle_indices()),
             (GL_TRIANGLE_STRIP, strip_indices()),
         ] {
-            // `fast` does not cut strips (nor are pieces a reference there). Strips without
-            // glMaterial: one inside a strip already draws differently cut into glBegin/glEnd
-            // pieces, also below one chunk (no reference there; left to look into).
-            if (mode, quality) == (GL_TRIANGLE_STRIP, GL_FASTEST) {
-                continue;
-            }
-            MATERIAL_AT.set(match (mode, quality) {
-                (GL_TRIANGLE_STRIP, _) => [usize::MAX; 3],
-                (_, GL_FASTEST) => [1496, 4072, 4088],
-                _ => [1500, 4079, 4081],
+            // Strips without glMaterial: one inside a strip already draws differently cut
+            // into glBegin/glEnd pieces, also below one chunk (no reference there; left to
+            // look into). Every quality lights a vertex alike beside any neighbours, so
+            // the changes need not lie on a group of lanes, in `fast` too.
+            MATERIAL_AT.set(if mode == GL_TRIANGLE_STRIP {
+                [usize::MAX; 3]
+            } else {
+                [1500, 4079, 4081]
             });
             let want = picture(quality, mode, &indices, pieces);
             let colours: std::collections::HashSet<_> = want.chunks(4).collect();

@@ -275,20 +275,17 @@ impl Context {
     fn parts(&self, mode: PrimitiveMode, n: usize) -> (Parts, bool) {
         let streamed =
             self.render.mode == crate::render_mode::RenderMode::Render && self.explain.is_none();
-        // `fast` decides some lighting terms per group of lanes: there, a draw whose parts
-        // overlap is not cut (its parts would start off the groups) and elements are not
-        // shared (a shared vertex would be lit beside other neighbours), so its pixels stay
-        // as they were.
-        let fast = self.quality == Quality::Fast;
+        // (Every quality lights a vertex alike beside any neighbours: parts and shared
+        // elements draw what the whole draw would.)
         let on = PART_SIZE.get() != usize::MAX;
-        let cut = Some(cut_of(mode)).filter(|&c| on && streamed && (c == Cut::Overlap(0) || !fast));
+        let cut = Some(cut_of(mode)).filter(|_| on && streamed);
         let parts = Parts {
             next: Some(0),
             n,
             mode,
             cut,
         };
-        (parts, streamed && !fast)
+        (parts, streamed)
     }
 
     /// The stipple chain of a draw cut into `parts` whose line stipple counter runs on from
@@ -322,9 +319,8 @@ impl Context {
     /// Every part must draw what the uncut draw draws there:
     /// * the next part of whole primitives or strips starts on a whole primitive, at the
     ///   strip's parity and on a group of lanes (`CUT_ALIGN`; a part's first vertex is the
-    ///   group's first); line strips, loops, fans and polygons are not cut in `fast`;
-    /// * not before a glMaterial's segment has ended behind the kept vertices, and in `fast`
-    ///   (which groups lanes from a segment's start) only on a group of the open segment;
+    ///   group's first);
+    /// * not before a glMaterial's segment has ended behind the kept vertices;
     /// * never in `pixel` with lighting on: a draw is lit per fragment unless a glMaterial
     ///   came inside it, which a part drawn now cannot know of a glMaterial still to come.
     pub fn immediate_cut(&self, mode: PrimitiveMode) -> Option<Cut> {
@@ -337,12 +333,7 @@ impl Context {
         let start = len - cut.overlap();
         let open_from = self.draw.segments.last().map_or(0, |s| s.end);
         let aligned = match cut {
-            Cut::Overlap(0 | 2) => {
-                let grouped = self.quality != Quality::Fast
-                    || start.wrapping_sub(open_from).is_multiple_of(LANES);
-                start.is_multiple_of(CUT_ALIGN) && grouped
-            }
-            // (Only outside `fast`, which groups lanes: nothing else depends on where.)
+            Cut::Overlap(0 | 2) => start.is_multiple_of(CUT_ALIGN),
             _ => true,
         };
         (aligned && open_from <= start).then_some(cut)
@@ -367,7 +358,23 @@ impl Context {
         let tex = textured.then(|| self.current_tex_coords());
         // A polygon's part marks its edges per vertex: its vertices are not shared.
         let polygon_part = part.mode == PrimitiveMode::Polygon && !part.whole();
+        // A glDrawArrays part shares vertices whose values repeat where it is lit: lighting
+        // is most of a lit vertex's cost, and the remap's hash a small part of it.
+        let by_value = shared && !polygon_part && self.lighting.enabled;
         match &v.elements {
+            None if by_value => {
+                let path = &mut self.draw;
+                let n = ids.clone().count();
+                match path
+                    .values
+                    .chunk(v, ids.clone(), n, &mut path.batch.elements)
+                {
+                    Some(unique) => {
+                        gather(&mut path.batch, v, unique.iter().copied(), &c, tex, cols)
+                    }
+                    None => gather(&mut path.batch, v, ids, &c, tex, cols),
+                }
+            }
             None => gather(&mut self.draw.batch, v, ids, &c, tex, cols),
             Some(e) if !shared || polygon_part => gather(
                 &mut self.draw.batch,

@@ -9,9 +9,11 @@
 //! lane that lands in an f32 error band of a discontinuity — the sign of n·VP, the spot cone
 //! edge, a half vector too short to normalise — or whose inputs leave the ranges f32 handles
 //! exactly, is flagged and redone by the general path (`general::light_vertex`). `Accuracy::Fast`
-//! takes a cheaper power (bound tested below), skips it where every term is negligible, and
-//! accepts shorter half vectors; it keeps the two decision bands: without them a vertex on a
+//! takes a cheaper power (bound tested below), drops a lane's term where it is negligible (and
+//! the power where every lane's is), and accepts shorter half vectors; it keeps the two decision bands: without them a vertex on a
 //! spot cone's edge or at n·VP ≈ 0 can be 255 levels off, and they cost a comparison per lane.
+//! Every decision is a lane's own, in both: a vertex is lit the same beside any neighbours, so
+//! a draw may share, cut and group its vertices as it likes.
 //!
 //! Vectorization is fragile: a short-circuit `&&`, or a square root behind a condition, turns a
 //! lane loop into scalar branches. The loops compute on every lane and select; the hot ones are
@@ -539,19 +541,23 @@ fn accumulate<const FAST: bool>(
             for lane in 0..LANES {
                 x[lane] = max(sign * n_dot_h[lane], 0.0);
             }
-            // Fast: a group whose every term is below 2^-12 (x^s < 2^-12 with the weight
-            // times the specular product at most 1) skips the power — at most 2^-12 per
-            // light, half a level with eight lights. Most groups lie outside the highlights.
-            let mut above = false;
+            // Fast: a lane whose term is below 2^-12 (x^s < 2^-12 with the weight times the
+            // specular product at most 1) takes none — at most 2^-12 per light, half a level
+            // with eight lights — and a group where every lane does skips the power (most
+            // groups lie outside the highlights). Decided per lane, so a vertex's colour
+            // does not depend on the vertices lit beside it.
+            let mut negligible = [false; LANES];
+            let mut all = true;
             for lane in 0..LANES {
-                above |= !(x[lane] < face.negligible_below) | !(weight[lane] * p.size.z <= 1.0);
+                negligible[lane] =
+                    FAST & (x[lane] < face.negligible_below) & (weight[lane] * p.size.z <= 1.0);
+                all &= negligible[lane];
             }
-            let negligible = FAST && !above;
-            if !negligible {
+            if !all {
                 let power = pow_lanes::<FAST>(&x, face.shininess);
                 for lane in 0..LANES {
                     let ndl = sign * n_dot_l[lane];
-                    specular[lane] = if ndl > 0.0 {
+                    specular[lane] = if ndl > 0.0 && !negligible[lane] {
                         weight[lane] * power[lane]
                     } else {
                         0.0

@@ -9,7 +9,7 @@ use crate::raster::queue::{RasterQueue, FLUSH_AT};
 use crate::state::enums::PrimitiveMode;
 use crate::vertex::batch::VertexBatch;
 use crate::vertex::fetch::FetchedVertices;
-use crate::vertex::remap::ChunkRemap;
+use crate::vertex::remap::{ChunkRemap, ValueRemap};
 
 use super::deferred::{Deferred, RUN_AT};
 use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs, StippleLink};
@@ -27,6 +27,8 @@ pub struct DrawPath {
     snapshot: Option<Arc<DrawSnapshot>>,
     /// The index remap of indexed draws' chunks (kept for the next draw).
     pub remap: ChunkRemap,
+    /// The value remap of lit glDrawArrays parts (kept for the next draw).
+    pub values: ValueRemap,
     /// The columns streamed array draws fetch their parts into (kept for the next draw).
     pub fetched: FetchedVertices,
     /// The element indices of a streamed draw's part (kept for the next draw).
