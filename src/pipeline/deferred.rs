@@ -22,8 +22,12 @@ use crate::workers::{configured_threads, Pending, Workers};
 /// Recorded vertices at which they are handed to a worker thread (below, a program's draws
 /// are processed on its own thread: a small scene gains nothing from a worker).
 const HAND_OFF_VERTICES: usize = 2048;
-/// Recorded vertices at which the next draw runs them (bounds the memory held).
+/// Recorded vertices (repeats counted) at which the next draw runs them (bounds the memory
+/// held).
 pub const RUN_AT: usize = 1 << 16;
+/// Recorded draws at which the next draw runs them: as many as the snapshot pool keeps, so
+/// that a run of small draws, each with a state of its own, finds its snapshots there.
+pub const RUN_DRAWS: usize = super::draw_pool::KEEP;
 
 thread_local! {
     /// A worker thread's working space, kept from job to job (no vertex-sized allocation
@@ -37,6 +41,8 @@ pub struct Deferred {
     draws: Vec<Draw>,
     /// Vertices recorded since the last run, handed off or not (bounds the memory held).
     vertices: usize,
+    /// Draws recorded since the last run, handed off or not.
+    recorded: usize,
     /// Vertices in `draws`, not yet handed to a worker.
     local_vertices: usize,
     /// Emptied batches kept for the next draws (no allocation per draw once warm).
@@ -62,8 +68,9 @@ impl Deferred {
         self.draws.is_empty() && self.in_flight.is_empty()
     }
 
-    pub fn vertices(&self) -> usize {
-        self.vertices
+    /// Whether enough is recorded that the next draw should run it all.
+    pub fn due(&self) -> bool {
+        self.vertices >= RUN_AT || self.recorded >= RUN_DRAWS
     }
 
     /// An emptied batch for the next draw to record into (no allocation once warm; before,
@@ -80,10 +87,12 @@ impl Deferred {
     /// Records `draw` for transform and lighting later, on a worker thread or the caller's.
     pub fn record(&mut self, draw: Draw) {
         self.last_len = draw.batch.len();
-        self.vertices += draw.batch.len();
-        self.local_vertices += draw.batch.len();
+        let n = draw.batch.sequence_len();
+        self.vertices += n;
+        self.local_vertices += n;
+        self.recorded += 1;
         self.draws.push(draw);
-        self.count_towards_hand_off(self.last_len);
+        self.count_towards_hand_off(n);
     }
 
     /// Counts `n` recorded vertices; at each hand-off point the recorded draws go to a worker
@@ -190,6 +199,7 @@ impl Deferred {
         }
         self.recycle(draws);
         self.vertices = 0;
+        self.recorded = 0;
         self.local_vertices = 0;
         self.since_hand_off = 0;
     }

@@ -12,7 +12,7 @@ use super::draw::DrawSnapshot;
 
 /// At most this many of each are kept: a run of deferred draws holds one snapshot a draw at
 /// most, so this covers the runs of small draws without keeping the memory of a huge one.
-const KEEP: usize = 4096;
+pub const KEEP: usize = 4096;
 
 #[derive(Default)]
 pub struct SnapshotPool {

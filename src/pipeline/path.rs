@@ -11,7 +11,7 @@ use crate::vertex::batch::VertexBatch;
 use crate::vertex::fetch::FetchedVertices;
 use crate::vertex::remap::{ChunkRemap, ValueRemap};
 
-use super::deferred::{Deferred, RUN_AT};
+use super::deferred::Deferred;
 use super::draw::{Draw, DrawObserver, DrawSnapshot, LitSegment, SnapshotInputs, StippleLink};
 
 #[derive(Default)]
@@ -115,7 +115,7 @@ impl DrawPath {
             Some(o) => self.deferred.run_now(draw, &mut self.queue, o),
             None => {
                 self.deferred.record_or_join(draw);
-                if self.deferred.vertices() < RUN_AT {
+                if !self.deferred.due() {
                     return false;
                 }
                 self.deferred.run(&mut self.queue);

@@ -52,6 +52,16 @@ impl VertexBatch {
         self.position.len()
     }
 
+    /// The vertices the draw specifies, repeats counted (its work beyond transform and
+    /// lighting: assembly, and the primitives it makes).
+    pub fn sequence_len(&self) -> usize {
+        if self.elements.is_empty() {
+            self.len()
+        } else {
+            self.elements.len()
+        }
+    }
+
     pub fn is_empty(&self) -> bool {
         self.position.is_empty()
     }

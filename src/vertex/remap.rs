@@ -60,7 +60,13 @@ pub struct ValueRemap {
     table: Vec<u32>,
     /// The chunk's distinct column indices, in order of first use (slot order).
     ids: Vec<usize>,
+    /// Slot by slot, the key of its vertex.
+    keys: Vec<Key>,
 }
+
+/// A vertex's position, normal and colour as bits (zeros for a column not fetched): what
+/// most draws fetch, compared and hashed at once. Other columns are compared apart.
+type Key = [u32; 12];
 
 /// A chunk whose distinct vertices are more than this share of its vertices is drawn
 /// without its remap: sharing so little saves less than the remap costs.
@@ -81,23 +87,36 @@ impl ValueRemap {
         if n < 4 || n > u32::MAX as usize / 2 {
             return None;
         }
+        let (normal, color) = (v.normal.as_deref(), v.color.as_deref());
+        let others = v.edge.is_some()
+            || v.tex_coord.iter().any(Option::is_some)
+            || v.fog_coord.is_some()
+            || v.secondary.is_some();
         let size = (2 * n).next_power_of_two();
         self.table.clear();
         self.table.resize(size, 0);
         self.ids.clear();
+        self.keys.clear();
         let start = slots.len();
         slots.reserve(n);
         let mask = size - 1;
         for i in ids {
-            let mut b = (hash(v, position, i) as usize) & mask;
+            let k = key(position, normal, color, i);
+            let mut b = (hash(&k) as usize) & mask;
             let slot = loop {
                 match self.table[b] {
                     0 => {
-                        self.table[b] = self.ids.len() as u32 + 1;
+                        let s = self.ids.len() as u32;
+                        self.table[b] = s + 1;
                         self.ids.push(i);
-                        break self.ids.len() as u32 - 1;
+                        self.keys.push(k);
+                        break s;
                     }
-                    s if same(v, position, self.ids[s as usize - 1], i) => break s - 1,
+                    s if self.keys[s as usize - 1] == k
+                        && (!others || same_others(v, self.ids[s as usize - 1], i)) =>
+                    {
+                        break s - 1
+                    }
                     _ => b = (b + 1) & mask,
                 }
             };
@@ -111,62 +130,38 @@ impl ValueRemap {
     }
 }
 
-/// One step of the row hash (a multiply-rotate mix: cheap, and spreads float bits well).
 #[inline(always)]
-fn mix(h: u64, word: u32) -> u64 {
-    (h.rotate_left(5) ^ word as u64).wrapping_mul(0x517c_c1b7_2722_0a95)
+fn key(position: &[Vec4], normal: Option<&[Vec3]>, color: Option<&[Vec4]>, i: usize) -> Key {
+    let bits = |x: f32| x.to_bits();
+    let [px, py, pz, pw] = position[i].to_array().map(bits);
+    let [nx, ny, nz] = normal.map_or([0; 3], |c| c[i].to_array().map(bits));
+    let [cr, cg, cb, ca] = color.map_or([0; 4], |c| c[i].to_array().map(bits));
+    [px, py, pz, pw, nx, ny, nz, cr, cg, cb, ca, 0]
 }
 
-fn mix4(h: u64, c: Vec4) -> u64 {
-    c.to_array().iter().fold(h, |h, x| mix(h, x.to_bits()))
-}
-
-fn mix3(h: u64, c: Vec3) -> u64 {
-    c.to_array().iter().fold(h, |h, x| mix(h, x.to_bits()))
-}
-
-/// The hash of vertex `i`'s fetched values (the bucket is its top bits' fold).
+/// A multiply-rotate mix over the key's 64-bit words (cheap, and spreads float bits well),
+/// folded so the bucket (its low bits) depends on every word.
 #[inline(always)]
-fn hash(v: &FetchedVertices, position: &[Vec4], i: usize) -> u64 {
-    let mut h = mix4(0, position[i]);
-    if let Some(n) = &v.normal {
-        h = mix3(h, n[i]);
+fn hash(k: &Key) -> u64 {
+    let mut h = 0u64;
+    for w in k.chunks_exact(2) {
+        let word = w[0] as u64 | (w[1] as u64) << 32;
+        h = (h.rotate_left(23) ^ word).wrapping_mul(0x517c_c1b7_2722_0a95);
     }
-    if let Some(c) = &v.color {
-        h = mix4(h, c[i]);
-    }
-    if let Some(e) = &v.edge {
-        h = mix(h, e[i] as u32);
-    }
-    for t in v.tex_coord.iter().flatten() {
-        h = mix4(h, t[i]);
-    }
-    if let Some(f) = &v.fog_coord {
-        h = mix(h, f[i].to_bits());
-    }
-    if let Some(s) = &v.secondary {
-        h = mix4(h, s[i]);
-    }
-    h ^ (h >> 29)
+    h ^ (h >> 31)
 }
 
-/// Whether vertices `a` and `b` hold the same bits in every fetched column.
-fn same(v: &FetchedVertices, position: &[Vec4], a: usize, b: usize) -> bool {
-    fn bits<const N: usize>(x: [f32; N]) -> [u32; N] {
-        x.map(f32::to_bits)
-    }
-    let eq4 = |c: &[Vec4]| bits(c[a].to_array()) == bits(c[b].to_array());
-    eq4(position)
-        && v.normal
-            .as_ref()
-            .is_none_or(|c| bits(c[a].to_array()) == bits(c[b].to_array()))
-        && v.color.as_deref().is_none_or(eq4)
-        && v.edge.as_ref().is_none_or(|c| c[a] == c[b])
-        && v.tex_coord.iter().flatten().all(|c| eq4(c))
+/// Whether vertices `a` and `b` hold the same bits in the columns their keys leave out.
+#[cold]
+fn same_others(v: &FetchedVertices, a: usize, b: usize) -> bool {
+    let eq4 =
+        |c: &Vec<Vec4>| c[a].to_array().map(f32::to_bits) == c[b].to_array().map(f32::to_bits);
+    v.edge.as_ref().is_none_or(|c| c[a] == c[b])
+        && v.tex_coord.iter().flatten().all(eq4)
         && v.fog_coord
             .as_ref()
             .is_none_or(|c| c[a].to_bits() == c[b].to_bits())
-        && v.secondary.as_deref().is_none_or(eq4)
+        && v.secondary.as_ref().is_none_or(eq4)
 }
 
 #[cfg(test)]
@@ -183,6 +178,51 @@ mod tests {
         slots.clear();
         assert_eq!(r.chunk(&[7, 9, 7], &mut slots), &[7, 9]);
         assert_eq!(slots, [0, 1, 0]);
+    }
+
+    #[test]
+    fn vertices_differing_in_any_column_get_slots_of_their_own() {
+        let n = 8;
+        let base = FetchedVertices {
+            position: Some(vec![Vec4::ONE; n]),
+            normal: Some(vec![Vec3::Z; n]),
+            color: Some(vec![Vec4::ONE; n]),
+            edge: Some(vec![true; n]),
+            tex_coord: [
+                Some(vec![Vec4::ZERO; n]),
+                None,
+                Some(vec![Vec4::ZERO; n]),
+                None,
+            ],
+            fog_coord: Some(vec![0.5; n]),
+            secondary: Some(vec![Vec4::ZERO; n]),
+            elements: None,
+        };
+        let mut r = ValueRemap::default();
+        let mut slots = Vec::new();
+        assert_eq!(r.chunk(&base, 0..n, n, &mut slots), Some(&[0][..]));
+        // Vertex 5 changed in one column at a time: it alone gets a second slot.
+        let changes: [fn(&mut FetchedVertices); 8] = [
+            |v| v.position.as_mut().unwrap()[5].w = 2.0,
+            |v| v.normal.as_mut().unwrap()[5].y = 1e-30,
+            |v| v.color.as_mut().unwrap()[5].z = 0.5,
+            |v| v.edge.as_mut().unwrap()[5] = false,
+            |v| v.tex_coord[2].as_mut().unwrap()[5].x = 1.0,
+            |v| v.fog_coord.as_mut().unwrap()[5] = -0.5,
+            |v| v.secondary.as_mut().unwrap()[5].w = 1.0,
+            |v| v.tex_coord[0].as_mut().unwrap()[5].w = 3.0,
+        ];
+        for (k, change) in changes.iter().enumerate() {
+            let mut v = base.clone();
+            change(&mut v);
+            slots.clear();
+            assert_eq!(
+                r.chunk(&v, 0..n, n, &mut slots),
+                Some(&[0, 5][..]),
+                "change {k}"
+            );
+            assert_eq!(slots, [0, 0, 0, 0, 0, 1, 0, 0], "change {k}");
+        }
     }
 
     #[test]
