@@ -323,6 +323,23 @@ enum Sequence {
     },
 }
 
+/// A draw command's sequences: one for glDrawArrays and glDrawElements (held inline, so
+/// that a draw allocates nothing for it), several for the glMultiDraw commands.
+enum Sequences {
+    One(Sequence),
+    Many(Vec<Sequence>),
+}
+
+impl std::ops::Deref for Sequences {
+    type Target = [Sequence];
+    fn deref(&self) -> &[Sequence] {
+        match self {
+            Sequences::One(s) => std::slice::from_ref(s),
+            Sequences::Many(v) => v,
+        }
+    }
+}
+
 impl Sequence {
     /// glDrawArrays' `first` and `count`.
     fn run(first: GLint, count: GLsizei) -> GlResult<Sequence> {
@@ -501,7 +518,7 @@ unsafe fn recorded_draw(
     command: &str,
     ctx: &Context,
     mode: GlResult<PrimitiveMode>,
-    seqs: GlResult<Vec<Sequence>>,
+    seqs: GlResult<Sequences>,
 ) -> impl Fn(&mut Context) -> GlResult + 'static {
     let fetched: GlResult<Vec<(PrimitiveMode, FetchedVertices)>> = mode.and_then(|m| {
         seqs?
@@ -528,24 +545,29 @@ unsafe fn draw_now(
     command: &str,
     ctx: &mut Context,
     mode: GlResult<PrimitiveMode>,
-    seqs: GlResult<Vec<Sequence>>,
+    seqs: GlResult<Sequences>,
 ) -> GlResult {
     let mode = mode?;
     let seqs = seqs?;
-    let mut bounds = try_vec(seqs.len(), 0, command)?;
-    for s in &seqs {
+    // (The first sequence's bounds apart: a draw of one sequence allocates nothing here.)
+    let (mut first, mut bounds) = (None, try_vec(seqs.len().saturating_sub(1), 0, command)?);
+    for (k, s) in seqs.iter().enumerate() {
         // SAFETY: forwarded from the caller.
         let b = unsafe { s.bounds(command, ctx) }?;
         // SAFETY: as above (only checked here).
         unsafe { s.sources(ctx, b) }?;
-        bounds.push(b);
+        if k == 0 {
+            first = b;
+        } else {
+            bounds.push(b);
+        }
     }
     if !ctx.arrays.vertex.enabled {
         return Ok(());
     }
     let mut indices = std::mem::take(&mut ctx.draw.fetch_indices);
     let mut result = Ok(());
-    for (s, b) in seqs.iter().zip(bounds) {
+    for (s, b) in seqs.iter().zip(std::iter::once(first).chain(bounds)) {
         if b.is_none() {
             continue;
         }
@@ -578,7 +600,7 @@ unsafe fn draw_now(
 unsafe fn draw_command(
     command: &'static str,
     mode: GlResult<PrimitiveMode>,
-    seqs: impl Fn(&Context) -> GlResult<Vec<Sequence>>,
+    seqs: impl Fn(&Context) -> GlResult<Sequences>,
 ) {
     gl_draw_with(
         command,
@@ -601,7 +623,7 @@ pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei
     // SAFETY: the application made the elements it names readable.
     unsafe {
         draw_command("glDrawArrays", mode, |_| {
-            Ok(vec![Sequence::run(first, count)?])
+            Ok(Sequences::One(Sequence::run(first, count)?))
         })
     };
 }
@@ -619,13 +641,13 @@ pub unsafe extern "C" fn glDrawElements(
     // SAFETY: the application passes `count` indices of `ty`.
     unsafe {
         draw_command(command, mode, |ctx| {
-            Ok(vec![Sequence::indexed(
+            Ok(Sequences::One(Sequence::indexed(
                 command,
                 ctx,
                 count,
                 ty.clone()?,
                 indices,
-            )?])
+            )?))
         })
     };
 }
@@ -652,13 +674,13 @@ pub unsafe extern "C" fn glDrawRangeElements(
                     "glDrawRangeElements: end {end} < start {start}"
                 )));
             }
-            Ok(vec![Sequence::indexed(
+            Ok(Sequences::One(Sequence::indexed(
                 command,
                 ctx,
                 count,
                 ty.clone()?,
                 indices,
-            )?])
+            )?))
         })
     };
 }
@@ -695,7 +717,7 @@ pub unsafe extern "C" fn glMultiDrawArrays(
             for (&f, &c) in firsts.iter().zip(counts) {
                 seqs.push(Sequence::run(f, c)?);
             }
-            Ok(seqs)
+            Ok(Sequences::Many(seqs))
         })
     };
 }
@@ -726,7 +748,7 @@ pub unsafe extern "C" fn glMultiDrawElements(
             for (&c, &list) in counts.iter().zip(lists) {
                 seqs.push(Sequence::indexed(command, ctx, c, ty, list)?);
             }
-            Ok(seqs)
+            Ok(Sequences::Many(seqs))
         })
     };
 }
