@@ -5,7 +5,7 @@
 //! geometry and the kernel), a side's `Face64` (the general path's f64 sums) and `Face32`
 //! (the kernel's f32 sums, inside its `Plan`).
 
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use glam::{DVec3, Vec3, Vec4};
 
@@ -205,24 +205,72 @@ pub struct LightingSetup {
 pub struct LitState {
     state: LightingState,
     /// Shared by clones made before the first build too.
-    setup: Arc<OnceLock<LightingSetup>>,
+    setup: Arc<LazySetup>,
+}
+
+/// A set-up built on first use: from scratch, or (after `LitState::rebuild_after`) in the
+/// allocations of an earlier one, by whichever thread first lights with it — the draw path
+/// rebuilds a pooled snapshot's lighting between small draws on the application's thread,
+/// and the work of the build then goes to the thread that runs the draw.
+#[derive(Debug, Default)]
+struct LazySetup {
+    built: OnceLock<LightingSetup>,
+    /// Before the build: what it starts from.
+    pending: Mutex<Option<Pending>>,
+}
+
+#[derive(Debug)]
+struct Pending {
+    /// An earlier set-up's allocations, rebuilt in place.
+    spare: LightingSetup,
+    /// A built lit state whose compiled lights the build copies when the lights are the
+    /// same (always one already built, so no chain of unbuilt states is kept alive).
+    previous: Option<Arc<LitState>>,
 }
 
 impl LitState {
     pub fn new(state: LightingState) -> Self {
         LitState {
             state,
-            setup: Arc::new(OnceLock::new()),
+            setup: Arc::default(),
         }
     }
 
     /// The set-up of this state, built on the first call (counted in the state's
     /// `setup_builds`).
     pub fn setup(&self) -> &LightingSetup {
-        self.setup.get_or_init(|| {
+        self.setup.built.get_or_init(|| {
             self.state.count_setup_build();
-            LightingSetup::build(&self.state)
+            let pending = self
+                .setup
+                .pending
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .take();
+            match pending {
+                Some(Pending {
+                    mut spare,
+                    previous,
+                }) => {
+                    let previous = previous
+                        .as_deref()
+                        .and_then(|p| p.setup.built.get().map(|s| (&p.state, s)));
+                    spare.rebuild(&self.state, previous);
+                    spare
+                }
+                None => LightingSetup::build(&self.state),
+            }
         })
+    }
+
+    /// The most recent built lit state at or before this one: itself when built, else the
+    /// one its pending build copies from.
+    fn built_base(self: &Arc<Self>) -> Option<Arc<LitState>> {
+        if self.setup.built.get().is_some() {
+            return Some(Arc::clone(self));
+        }
+        let pending = self.setup.pending.lock().unwrap_or_else(|e| e.into_inner());
+        pending.as_ref().and_then(|p| p.previous.clone())
     }
 }
 
@@ -230,33 +278,42 @@ impl LitState {
     /// `state` with its set-up built now, taking from `previous` what the change left as it
     /// was (see `LightingSetup::rebuild`). Counted as one build.
     pub fn built_after(state: LightingState, previous: Option<&LitState>) -> Self {
-        let mut lit = LitState::new(state);
-        lit.build_setup(previous);
-        lit
+        state.count_setup_build();
+        let previous = previous.and_then(|p| p.setup.built.get().map(|s| (&p.state, s)));
+        let setup = LightingSetup::build_after(&state, previous);
+        LitState {
+            state,
+            setup: Arc::new(LazySetup {
+                built: OnceLock::from(setup),
+                pending: Mutex::new(None),
+            }),
+        }
     }
 
-    /// Makes this the lit state of `state`, as `built_after` does, but in place: when no
-    /// clone shares this one's set-up (a pooled draw snapshot's), it is rebuilt into the
-    /// allocations it holds, so a state change between draws allocates nothing.
-    pub fn rebuild_after(&mut self, state: &LightingState, previous: Option<&LitState>) {
+    /// Makes this the lit state of `state`, its set-up to be built on first use (counted
+    /// then) in the allocations this one holds when no clone shares them (a pooled draw
+    /// snapshot's), so that a state change between draws allocates nothing; the build
+    /// takes from `previous` what the change left as it was.
+    pub fn rebuild_after(&mut self, state: &LightingState, previous: Option<&Arc<LitState>>) {
         self.state.clone_from(state);
-        self.build_setup(previous);
-    }
-
-    /// Builds the set-up of `self.state` now (in place where unshared), counted as one build.
-    fn build_setup(&mut self, previous: Option<&LitState>) {
-        self.state.count_setup_build();
-        let previous = previous.and_then(|p| p.setup.get().map(|s| (&p.state, s)));
-        let state = &self.state;
+        let previous = previous.and_then(LitState::built_base);
         match Arc::get_mut(&mut self.setup) {
-            Some(cell) => match cell.get_mut() {
-                Some(setup) => setup.rebuild(state, previous),
-                None => {
-                    let _ = cell.set(LightingSetup::build_after(state, previous));
-                }
-            },
+            Some(lazy) => {
+                let pending = lazy.pending.get_mut().unwrap_or_else(|e| e.into_inner());
+                let spare = match (lazy.built.take(), pending.take()) {
+                    (Some(s), _) | (None, Some(Pending { spare: s, .. })) => s,
+                    (None, None) => LightingSetup::default(),
+                };
+                *pending = Some(Pending { spare, previous });
+            }
             None => {
-                self.setup = Arc::new(OnceLock::from(LightingSetup::build_after(state, previous)))
+                self.setup = Arc::new(LazySetup {
+                    built: OnceLock::new(),
+                    pending: Mutex::new(Some(Pending {
+                        spare: LightingSetup::default(),
+                        previous,
+                    })),
+                })
             }
         }
     }

@@ -88,7 +88,7 @@ impl DrawSnapshot {
         let lighting = match previous {
             Some(p) if same_lighting(&p.lighting, s.lighting) => Arc::clone(&p.lighting),
             _ => {
-                let previous = previous.map(|p| &*p.lighting);
+                let previous = previous.map(|p| &p.lighting);
                 if Arc::get_mut(&mut self.lighting).is_none() {
                     if let Some(own) = pool.take_lighting() {
                         pool.keep_lighting(std::mem::replace(&mut self.lighting, own));
