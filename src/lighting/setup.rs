@@ -214,7 +214,8 @@ pub struct LitState {
 /// and the work of the build then goes to the thread that runs the draw.
 #[derive(Debug, Default)]
 struct LazySetup {
-    built: OnceLock<LightingSetup>,
+    /// (Boxed: a set-up is large, and moves between here and `Pending` as a pointer.)
+    built: OnceLock<Box<LightingSetup>>,
     /// Before the build: what it starts from.
     pending: Mutex<Option<Pending>>,
 }
@@ -222,7 +223,7 @@ struct LazySetup {
 #[derive(Debug)]
 struct Pending {
     /// An earlier set-up's allocations, rebuilt in place.
-    spare: LightingSetup,
+    spare: Box<LightingSetup>,
     /// A built lit state whose compiled lights the build copies when the lights are the
     /// same (always one already built, so no chain of unbuilt states is kept alive).
     previous: Option<Arc<LitState>>,
@@ -254,11 +255,11 @@ impl LitState {
                 }) => {
                     let previous = previous
                         .as_deref()
-                        .and_then(|p| p.setup.built.get().map(|s| (&p.state, s)));
+                        .and_then(|p| p.setup.built.get().map(|s| (&p.state, &**s)));
                     spare.rebuild(&self.state, previous);
                     spare
                 }
-                None => LightingSetup::build(&self.state),
+                None => Box::new(LightingSetup::build(&self.state)),
             }
         })
     }
@@ -279,12 +280,12 @@ impl LitState {
     /// was (see `LightingSetup::rebuild`). Counted as one build.
     pub fn built_after(state: LightingState, previous: Option<&LitState>) -> Self {
         state.count_setup_build();
-        let previous = previous.and_then(|p| p.setup.built.get().map(|s| (&p.state, s)));
+        let previous = previous.and_then(|p| p.setup.built.get().map(|s| (&p.state, &**s)));
         let setup = LightingSetup::build_after(&state, previous);
         LitState {
             state,
             setup: Arc::new(LazySetup {
-                built: OnceLock::from(setup),
+                built: OnceLock::from(Box::new(setup)),
                 pending: Mutex::new(None),
             }),
         }
@@ -302,7 +303,7 @@ impl LitState {
                 let pending = lazy.pending.get_mut().unwrap_or_else(|e| e.into_inner());
                 let spare = match (lazy.built.take(), pending.take()) {
                     (Some(s), _) | (None, Some(Pending { spare: s, .. })) => s,
-                    (None, None) => LightingSetup::default(),
+                    (None, None) => Box::default(),
                 };
                 *pending = Some(Pending { spare, previous });
             }
@@ -310,7 +311,7 @@ impl LitState {
                 self.setup = Arc::new(LazySetup {
                     built: OnceLock::new(),
                     pending: Mutex::new(Some(Pending {
-                        spare: LightingSetup::default(),
+                        spare: Box::default(),
                         previous,
                     })),
                 })

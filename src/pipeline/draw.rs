@@ -102,7 +102,7 @@ impl DrawSnapshot {
         if !Arc::ptr_eq(&lighting, &self.lighting) {
             pool.keep_lighting(Arc::clone(&self.lighting));
         }
-        *self = Self::with_lighting(s, previous, lighting);
+        self.set_with_lighting(s, previous, lighting);
     }
 
     /// The snapshot of `s` lit with `lighting` (the rest derived or copied here).
@@ -111,6 +111,48 @@ impl DrawSnapshot {
         previous: Option<&DrawSnapshot>,
         lighting: Arc<LitState>,
     ) -> DrawSnapshot {
+        let t = s.transform;
+        DrawSnapshot {
+            transform: Self::transform_of(s, previous),
+            lighting,
+            raster: s.raster,
+            fragment: s.fragment,
+            viewport: t.viewport,
+            clip_planes: s.clip_planes,
+            depth_bits: s.depth_bits,
+            texture: Self::texture_of(s),
+            modelview: *t.modelview(),
+            projection: *t.projection.top(),
+            normalize: t.normalize,
+            rescale_normal: t.rescale_normal,
+        }
+    }
+
+    /// `with_lighting` into this snapshot, field by field (a snapshot is large: building it
+    /// whole and moving it in had cost three copies of it per state change).
+    fn set_with_lighting(
+        &mut self,
+        s: &SnapshotInputs<'_>,
+        previous: Option<&DrawSnapshot>,
+        lighting: Arc<LitState>,
+    ) {
+        let t = s.transform;
+        self.transform = Self::transform_of(s, previous);
+        self.lighting = lighting;
+        self.raster = s.raster;
+        self.fragment = s.fragment;
+        self.viewport = t.viewport;
+        self.clip_planes = s.clip_planes;
+        self.depth_bits = s.depth_bits;
+        self.texture = Self::texture_of(s);
+        self.modelview = *t.modelview();
+        self.projection = *t.projection.top();
+        self.normalize = t.normalize;
+        self.rescale_normal = t.rescale_normal;
+    }
+
+    /// The draw transform of `s` (the last one's matrices reused where they still serve).
+    fn transform_of(s: &SnapshotInputs<'_>, previous: Option<&DrawSnapshot>) -> DrawTransform {
         let t = s.transform;
         let mut transform = match previous {
             Some(p) if p.same_matrices(t) => p.transform.clone(),
@@ -122,24 +164,16 @@ impl DrawSnapshot {
             s.raster.point_params,
         );
         transform.set_draw_options(s.quality, fog, size, params);
-        DrawSnapshot {
-            transform,
-            lighting,
-            raster: s.raster,
-            fragment: s.fragment,
-            viewport: t.viewport,
-            clip_planes: s.clip_planes,
-            depth_bits: s.depth_bits,
-            texture: s
-                .texture
-                .any_enabled()
-                .then(|| DrawTexture::new(s.texture, std::array::from_fn(|u| *t.textures[u].top())))
-                .flatten(),
-            modelview: *t.modelview(),
-            projection: *t.projection.top(),
-            normalize: t.normalize,
-            rescale_normal: t.rescale_normal,
-        }
+        transform
+    }
+
+    /// The texture units `s` samples (None: untextured).
+    fn texture_of(s: &SnapshotInputs<'_>) -> Option<DrawTexture> {
+        let t = s.transform;
+        s.texture
+            .any_enabled()
+            .then(|| DrawTexture::new(s.texture, std::array::from_fn(|u| *t.textures[u].top())))
+            .flatten()
     }
 
     /// Whether a draw with state `s` may use this snapshot as it is.
