@@ -12,6 +12,7 @@
 use glam::{Vec4, Vec4Swizzles};
 
 use super::logic_op::logic_op_pixel;
+use super::over_four::over_four;
 use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand, StencilBand};
 use crate::gl::GL_NONE;
 use crate::state::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp};
@@ -215,6 +216,19 @@ pub trait BlendOp: Copy {
     /// Whether there is blending at all (`NoBlend`: the fragment replaces the pixel).
     const BLENDS: bool;
     fn blend(self, src: Vec4, dst: Vec4) -> Vec4;
+
+    /// The stored pixel `dst` after blending the clamped colour `src` over it.
+    #[inline(always)]
+    fn blend_pixel(self, src: Vec4, dst: [u8; 4]) -> [u8; 4] {
+        pack_in_order(self.blend(src, unpack_pixel(dst))).to_le_bytes()
+    }
+
+    /// `blend_pixel` of four fragments (`fill_span`'s runs of four that all pass): one at a
+    /// time unless a blend has a faster way.
+    #[inline(always)]
+    fn blend_four(self, src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
+        [0, 1, 2, 3].map(|i| self.blend_pixel(src[i], dst[i]))
+    }
 }
 
 /// GL_BLEND off.
@@ -239,6 +253,10 @@ impl BlendOp for BlendOver {
     #[inline(always)]
     fn blend(self, src: Vec4, dst: Vec4) -> Vec4 {
         src * Vec4::splat(src.w) + dst * Vec4::splat(1.0 - src.w)
+    }
+    #[inline(always)]
+    fn blend_four(self, src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
+        over_four(src, dst)
     }
 }
 
@@ -298,7 +316,8 @@ impl SpanTarget<'_> {
     /// accumulated as the rasterizers step them, colours from `colors`. Writes exactly what
     /// `FragmentOps::fragment_at` would for each fragment in turn.
     /// With a blend op (`B::BLENDS`), each written pixel is the blend of the fragment's
-    /// clamped colour and the stored pixel, as `fragment_at` blends.
+    /// clamped colour and the stored pixel, as `fragment_at` blends; the span then goes in
+    /// runs of four fragments (`BlendOp::blend_four` where all four pass), the rest one by one.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
@@ -313,30 +332,69 @@ impl SpanTarget<'_> {
     ) {
         let c = self.color_row.wrapping_add(x);
         let pixels = &mut self.pixels[c..c + n];
+        let depth: &mut [u32] = if TEST {
+            let d = self.depth_row + x;
+            &mut self.depth[d..d + n]
+        } else {
+            &mut []
+        };
+        let max = self.max;
+        // The depth test of the fragment at depth `z` over `stored` (and its write).
+        let pass = |stored: &mut u32, z: f64| {
+            let incoming = quantize_depth(z, max); // (it clamps)
+            let pass = func.test(incoming, *stored);
+            if WRITE && pass {
+                *stored = incoming;
+            }
+            pass
+        };
+        let mut done = 0;
+        if B::BLENDS {
+            // Runs of four: their depth tests, then the four colours (stepping over each),
+            // blended together when all four pass.
+            let (fours, _) = pixels.as_chunks_mut::<4>();
+            for (k, four) in fours.iter_mut().enumerate() {
+                let mut passed = [true; 4];
+                if TEST {
+                    for (p, stored) in passed.iter_mut().zip(&mut depth[4 * k..4 * k + 4]) {
+                        *p = pass(stored, z);
+                        z += dz;
+                    }
+                }
+                let mut src = [Vec4::ZERO; 4];
+                for s in &mut src {
+                    *s = SpanColors::color(colors).clamp(Vec4::ZERO, Vec4::ONE);
+                    colors.step();
+                }
+                if passed == [true; 4] {
+                    *four = blend.blend_four(src, *four);
+                } else {
+                    for ((px, s), p) in four.iter_mut().zip(src).zip(passed) {
+                        if p {
+                            *px = blend.blend_pixel(s, *px);
+                        }
+                    }
+                }
+            }
+            done = fours.len() * 4;
+        }
         let write = |px: &mut [u8; 4], colors: &mut _| {
             *px = if B::BLENDS {
-                let src = SpanColors::color(colors).clamp(Vec4::ZERO, Vec4::ONE);
-                pack_in_order(blend.blend(src, unpack_pixel(*px))).to_le_bytes()
+                blend.blend_pixel(SpanColors::color(colors).clamp(Vec4::ZERO, Vec4::ONE), *px)
             } else {
                 SpanColors::pixel(colors).to_le_bytes()
             };
         };
         if TEST {
-            let d = self.depth_row + x;
-            let max = self.max;
-            for (px, stored) in pixels.iter_mut().zip(&mut self.depth[d..d + n]) {
-                let incoming = quantize_depth(z, max); // (it clamps)
-                if func.test(incoming, *stored) {
-                    if WRITE {
-                        *stored = incoming;
-                    }
+            for (px, stored) in pixels[done..].iter_mut().zip(&mut depth[done..]) {
+                if pass(stored, z) {
                     write(px, colors);
                 }
                 z += dz;
                 colors.step();
             }
         } else {
-            for px in pixels {
+            for px in &mut pixels[done..] {
                 write(px, colors);
                 colors.step();
             }

@@ -8,6 +8,7 @@ pub mod coverage;
 pub mod fragment;
 pub mod line;
 pub mod logic_op;
+pub mod over_four;
 pub mod phong;
 pub mod pixels;
 pub mod point;
