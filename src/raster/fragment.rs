@@ -350,33 +350,24 @@ impl SpanTarget<'_> {
         };
         let mut done = 0;
         if B::BLENDS {
-            // Runs of four: their depth tests, then the four colours (stepping over each),
-            // blended together when all four pass.
+            // Runs of four: their depth tests, then `blend_run`.
             let (fours, _) = pixels.as_chunks_mut::<4>();
-            for (k, four) in fours.iter_mut().enumerate() {
-                let mut passed = [true; 4];
-                if TEST {
-                    for (p, stored) in passed.iter_mut().zip(&mut depth[4 * k..4 * k + 4]) {
+            done = fours.len() * 4;
+            if TEST {
+                let (depths, _) = depth.as_chunks_mut::<4>();
+                for (four, stored) in fours.iter_mut().zip(depths) {
+                    let mut passed = [false; 4];
+                    for (p, stored) in passed.iter_mut().zip(stored) {
                         *p = pass(stored, z);
                         z += dz;
                     }
+                    blend_run(blend, colors, four, passed);
                 }
-                let mut src = [Vec4::ZERO; 4];
-                for s in &mut src {
-                    *s = SpanColors::color(colors).clamp(Vec4::ZERO, Vec4::ONE);
-                    colors.step();
-                }
-                if passed == [true; 4] {
-                    *four = blend.blend_four(src, *four);
-                } else {
-                    for ((px, s), p) in four.iter_mut().zip(src).zip(passed) {
-                        if p {
-                            *px = blend.blend_pixel(s, *px);
-                        }
-                    }
+            } else {
+                for four in fours {
+                    blend_run(blend, colors, four, [true; 4]);
                 }
             }
-            done = fours.len() * 4;
         }
         let write = |px: &mut [u8; 4], colors: &mut _| {
             *px = if B::BLENDS {
@@ -427,6 +418,31 @@ impl SpanTarget<'_> {
         self.depth_row = depth_row.wrapping_add(up.wrapping_mul(self.depth_step));
         self.fill_span::<D, TEST, WRITE, B>(x, 1, z, 0.0, func, blend, &mut OneColor(color));
         (self.color_row, self.depth_row) = (color_row, depth_row);
+    }
+}
+
+/// A run of four fragments of `fill_span` whose depth tests gave `passed`: their colours
+/// (stepping over each), blended together when all four pass.
+#[inline(always)]
+fn blend_run<B: BlendOp>(
+    blend: B,
+    colors: &mut impl SpanColors,
+    four: &mut [[u8; 4]; 4],
+    passed: [bool; 4],
+) {
+    let mut src = [Vec4::ZERO; 4];
+    for s in &mut src {
+        *s = colors.color().clamp(Vec4::ZERO, Vec4::ONE);
+        colors.step();
+    }
+    if passed == [true; 4] {
+        *four = blend.blend_four(src, *four);
+    } else {
+        for ((px, s), p) in four.iter_mut().zip(src).zip(passed) {
+            if p {
+                *px = blend.blend_pixel(s, *px);
+            }
+        }
     }
 }
 
