@@ -223,6 +223,10 @@ pub trait BlendOp: Copy {
         pack_in_order(self.blend(src, unpack_pixel(dst))).to_le_bytes()
     }
 
+    /// Whether `fill_span` goes in runs of four for this blend: only where `blend_four` has a
+    /// faster way than four `blend_pixel` (otherwise the runs only cost).
+    const IN_FOURS: bool = false;
+
     /// `blend_pixel` of four fragments (`fill_span`'s runs of four that all pass): one at a
     /// time unless a blend has a faster way.
     #[inline(always)]
@@ -254,6 +258,7 @@ impl BlendOp for BlendOver {
     fn blend(self, src: Vec4, dst: Vec4) -> Vec4 {
         src * Vec4::splat(src.w) + dst * Vec4::splat(1.0 - src.w)
     }
+    const IN_FOURS: bool = true;
     #[inline(always)]
     fn blend_four(self, src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
         over_four(src, dst)
@@ -316,8 +321,9 @@ impl SpanTarget<'_> {
     /// accumulated as the rasterizers step them, colours from `colors`. Writes exactly what
     /// `FragmentOps::fragment_at` would for each fragment in turn.
     /// With a blend op (`B::BLENDS`), each written pixel is the blend of the fragment's
-    /// clamped colour and the stored pixel, as `fragment_at` blends; the span then goes in
-    /// runs of four fragments (`BlendOp::blend_four` where all four pass), the rest one by one.
+    /// clamped colour and the stored pixel, as `fragment_at` blends; with `B::IN_FOURS` the
+    /// span goes in runs of four fragments (`BlendOp::blend_four` where all four pass), the
+    /// rest one by one.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
@@ -349,7 +355,7 @@ impl SpanTarget<'_> {
             pass
         };
         let mut done = 0;
-        if B::BLENDS {
+        if B::IN_FOURS {
             // Runs of four: their depth tests, then `blend_run`.
             let (fours, _) = pixels.as_chunks_mut::<4>();
             done = fours.len() * 4;
