@@ -74,9 +74,9 @@ fn finite(s: f32) -> f32 {
 fn reduce(s: f32, wrap: Wrap) -> f32 {
     let s = finite(s);
     match wrap {
-        Wrap::Repeat => s - s.floor(),
+        Wrap::Repeat => s - floor(s),
         Wrap::MirroredRepeat => {
-            let m = s - 2.0 * (s * 0.5).floor();
+            let m = s - 2.0 * floor(s * 0.5);
             if m > 1.0 {
                 2.0 - m
             } else {
@@ -92,6 +92,10 @@ fn reduce(s: f32, wrap: Wrap) -> f32 {
 #[inline]
 fn wrap_index(i: i64, size: i64, wrap: Wrap, linear: bool) -> i64 {
     match wrap {
+        // (`reduce` leaves i within one texel of the image: no division for those.)
+        Wrap::Repeat if (0..size).contains(&i) => i,
+        Wrap::Repeat if i == -1 => size - 1,
+        Wrap::Repeat if i == size => 0,
         Wrap::Repeat => i.rem_euclid(size),
         Wrap::MirroredRepeat | Wrap::ClampToEdge => i.clamp(0, size - 1),
         Wrap::ClampToBorder => i.clamp(-1, size),
@@ -101,9 +105,36 @@ fn wrap_index(i: i64, size: i64, wrap: Wrap, linear: bool) -> i64 {
     }
 }
 
+/// k / 255 for each byte k, computed once (the same division, so the same values).
+const UNORM: [f32; 256] = {
+    let mut t = [0.0; 256];
+    let mut k = 0;
+    while k < 256 {
+        t[k] = k as f32 / 255.0;
+        k += 1;
+    }
+    t
+};
+
 #[inline]
 fn unorm(t: [u8; 4]) -> [f32; 4] {
-    t.map(|c| c as f32 / 255.0)
+    t.map(|c| UNORM[c as usize])
+}
+
+/// `x.floor()` for finite x, sign of zero included, without the libm call baseline x86-64
+/// makes of it: truncation, one lower below zero.
+#[inline(always)]
+fn floor(x: f32) -> f32 {
+    if x.abs() < 8_388_608.0 {
+        let t = x as i32 as f32;
+        if t > x {
+            t - 1.0
+        } else {
+            t.copysign(x)
+        }
+    } else {
+        x
+    }
 }
 
 impl CompleteTexture {
@@ -221,16 +252,29 @@ impl CompleteTexture {
             let u = reduce(st[k], p.wrap[k]) * size[k] as f32;
             if linear {
                 let x = u - 0.5;
-                let f = x.floor();
+                let f = floor(x);
                 w[k] = x - f;
                 i0[k] = wrap_index(f as i64, size[k], p.wrap[k], true);
                 i1[k] = wrap_index(f as i64 + 1, size[k], p.wrap[k], true);
             } else {
-                i0[k] = wrap_index(u.floor() as i64, size[k], p.wrap[k], false);
+                i0[k] = wrap_index(floor(u) as i64, size[k], p.wrap[k], false);
             }
         }
         if !linear {
             return self.fetch(img, i0, size);
+        }
+        if let Some(t) = inside_2d(img, dims, i0, i1) {
+            // The loop below, for the 2D case with all four texels inside a borderless
+            // image: the same weights and sums, in the same order, read directly.
+            let (ws, wt) = ([1.0 - w[0], w[0]], [1.0 - w[1], w[1]]);
+            let mut out = [0f32; 4];
+            for (corner, t) in t.iter().enumerate() {
+                let weight = 1.0 * ws[corner & 1] * wt[corner >> 1];
+                for c in 0..4 {
+                    out[c] += weight * t[c];
+                }
+            }
+            return out;
         }
         let mut out = [0f32; 4];
         // 2, 4 or 8 texels weighted by the products of (1 − α or α) per dimension.
@@ -249,6 +293,30 @@ impl CompleteTexture {
         }
         out
     }
+}
+
+/// The four texels (i0, j0), (i1, j0), (i0, j1), (i1, j1) of a 2D linear filter as [0, 1]
+/// colours, when `img` has no border and all four lie inside it (else None: `fetch` decides).
+#[inline(always)]
+fn inside_2d(img: &TexImage, dims: usize, i0: [i64; 3], i1: [i64; 3]) -> Option<[[f32; 4]; 4]> {
+    let (w, h) = (img.width as i64, img.height as i64);
+    let ok = dims == 2
+        && img.border == 0
+        && (0..w).contains(&i0[0])
+        && (0..w).contains(&i1[0])
+        && (0..h).contains(&i0[1])
+        && (0..h).contains(&i1[1]);
+    if !ok {
+        return None;
+    }
+    let texels = img.texels();
+    let at = |i: i64, j: i64| texels.get((j * w + i) as usize).map(|&t| unorm(t));
+    Some([
+        at(i0[0], i0[1])?,
+        at(i1[0], i0[1])?,
+        at(i0[0], i1[1])?,
+        at(i1[0], i1[1])?,
+    ])
 }
 
 /// Table 3.21: the face (0 … 5 = +X, −X, +Y, −Y, +Z, −Z) a direction selects and its (s, t).
@@ -277,4 +345,45 @@ pub fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32) {
         (5, -rx, -ry, az)
     };
     (face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floor_is_libm_floor_for_finite_values() {
+        let mut xs = vec![
+            0.0f32,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.5,
+            -2.5,
+            8_388_607.5,
+            -8_388_607.5,
+        ];
+        xs.extend([
+            8_388_608.0,
+            -8_388_609.0,
+            1e30,
+            -1e30,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+        ]);
+        // A sweep through [-300, 300] in steps that hit integers, halves and odd fractions.
+        xs.extend((-24_000..24_000).map(|k| k as f32 * 0.0125));
+        for x in xs {
+            assert_eq!(floor(x).to_bits(), x.floor().to_bits(), "floor({x:e})");
+        }
+    }
+
+    #[test]
+    fn the_unorm_table_is_the_division() {
+        for k in 0..=255u8 {
+            assert_eq!(UNORM[k as usize].to_bits(), (k as f32 / 255.0).to_bits());
+        }
+    }
 }
