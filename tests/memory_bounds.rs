@@ -24,7 +24,7 @@ mod offscreen;
 
 use std::collections::HashMap;
 
-use c_harness::{compile, harness, run};
+use c_harness::{compile, harness, run_with_env};
 use softgl::ffi::*;
 use softgl::gl::*;
 
@@ -37,6 +37,11 @@ fn probe(mode: &str, n: u64) -> HashMap<String, i64> {
 
 /// `probe` drawing primitive `prim` (memory_probe.c's name for it) instead of the default.
 fn probe_drawing(mode: &str, n: u64, prim: Option<&str>) -> HashMap<String, i64> {
+    probe_in(mode, n, prim, &[])
+}
+
+/// `probe_drawing` with extra environment variables (a quality mode).
+fn probe_in(mode: &str, n: u64, prim: Option<&str>, envs: &[(&str, &str)]) -> HashMap<String, i64> {
     static EXE: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
     let h = harness();
     let exe = EXE.get_or_init(|| {
@@ -48,7 +53,7 @@ fn probe_drawing(mode: &str, n: u64, prim: Option<&str>) -> HashMap<String, i64>
     let n = n.to_string();
     let mut args: Vec<&std::path::Path> = vec![mode.as_ref(), n.as_ref()];
     args.extend(prim.map(std::path::Path::new));
-    let out = run(exe, &args, None).unwrap_or_else(|e| panic!("{e}"));
+    let out = run_with_env(exe, &args, None, envs).unwrap_or_else(|e| panic!("{e}"));
     let figures: HashMap<String, i64> = out
         .stdout
         .lines()
@@ -61,7 +66,7 @@ fn probe_drawing(mode: &str, n: u64, prim: Option<&str>) -> HashMap<String, i64>
             Some((k.to_string(), v))
         })
         .collect();
-    eprintln!("memory_probe {mode} {n} {prim:?}: {figures:?}");
+    eprintln!("memory_probe {mode} {n} {prim:?} {envs:?}: {figures:?}");
     figures
 }
 
@@ -81,12 +86,16 @@ fn ten_million_vertices_in_one_begin_end_are_drawn_as_they_come() {
 /// application's own array (none for immediate) stays under `bound` MB, the figure Mesa's
 /// is above (see the top), and the destroyed context's memory is given back.
 fn streamed(mode: &str, prim: &str, bound: i64) {
-    let f = probe_drawing(mode, 10_000_000, Some(prim));
+    streamed_in(mode, prim, bound, &[]);
+}
+
+fn streamed_in(mode: &str, prim: &str, bound: i64, envs: &[(&str, &str)]) {
+    let f = probe_in(mode, 10_000_000, Some(prim), envs);
     assert_eq!(f["error"], 0);
     let beyond = f["peak_kb"] - f.get("array_kb").copied().unwrap_or(0);
     assert!(
         beyond <= bound * MB,
-        "{mode} {prim}: peak {} kB, {beyond} kB beyond the application's array",
+        "{mode} {prim} {envs:?}: peak {} kB, {beyond} kB beyond the application's array",
         f["peak_kb"]
     );
     assert!(
@@ -104,6 +113,15 @@ fn a_ten_million_vertex_line_strip_in_one_begin_end_is_drawn_as_it_comes() {
 #[test]
 fn a_ten_million_vertex_polygon_in_one_begin_end_is_drawn_as_it_comes() {
     streamed("immediate", "polygon", 64);
+}
+
+/// `fast` lights a vertex alike beside any neighbours, so it cuts these as `exact` does
+/// (it used to hold them whole).
+#[test]
+fn fast_draws_long_strips_and_fans_as_they_come_too() {
+    let fast = [("SOFTGL_QUALITY", "fast")];
+    streamed_in("immediate", "line_strip", 64, &fast);
+    streamed_in("arrays", "triangle_fan", 64, &fast);
 }
 
 #[test]
