@@ -358,9 +358,12 @@ impl Context {
         let tex = textured.then(|| self.current_tex_coords());
         // A polygon's part marks its edges per vertex: its vertices are not shared.
         let polygon_part = part.mode == PrimitiveMode::Polygon && !part.whole();
-        // A glDrawArrays part shares vertices whose values repeat where it is lit: lighting
-        // is most of a lit vertex's cost, and the remap's hash a small part of it.
-        let by_value = shared && !polygon_part && self.lighting.enabled;
+        // A glDrawArrays part of separate primitives shares vertices whose values repeat
+        // where it is lit: lighting is most of a lit vertex's cost, and the remap's hash a
+        // small part of it. (Strips, fans, loops and polygons name each vertex once already.)
+        use PrimitiveMode::{Lines, Points, Quads, Triangles};
+        let separate = matches!(part.mode, Points | Lines | Triangles | Quads);
+        let by_value = shared && separate && self.lighting.enabled;
         match &v.elements {
             None if by_value => {
                 let path = &mut self.draw;
