@@ -365,20 +365,19 @@ impl Context {
         let separate = matches!(part.mode, Points | Lines | Triangles | Quads);
         let by_value = shared && separate && self.lighting.enabled;
         match &v.elements {
-            None if by_value => {
+            None => {
                 let path = &mut self.draw;
-                let n = ids.clone().count();
-                match path
-                    .values
-                    .chunk(v, ids.clone(), n, &mut path.batch.elements)
-                {
+                let values = &mut path.values;
+                let unique = by_value
+                    .then(|| values.chunk(v, ids.clone(), &mut path.batch.elements))
+                    .flatten();
+                match unique {
                     Some(unique) => {
                         gather(&mut path.batch, v, unique.iter().copied(), &c, tex, cols)
                     }
                     None => gather(&mut path.batch, v, ids, &c, tex, cols),
                 }
             }
-            None => gather(&mut self.draw.batch, v, ids, &c, tex, cols),
             Some(e) if !shared || polygon_part => gather(
                 &mut self.draw.batch,
                 v,

@@ -10,8 +10,9 @@
 //! edge, a half vector too short to normalise — or whose inputs leave the ranges f32 handles
 //! exactly, is flagged and redone by the general path (`general::light_vertex`). `Accuracy::Fast`
 //! takes a cheaper power (bound tested below), drops a lane's term where it is negligible (and
-//! the power where every lane's is), and accepts shorter half vectors; it keeps the two decision bands: without them a vertex on a
-//! spot cone's edge or at n·VP ≈ 0 can be 255 levels off, and they cost a comparison per lane.
+//! the power where every lane's is), and accepts shorter half vectors; it keeps the two
+//! decision bands: without them a vertex on a spot cone's edge or at n·VP ≈ 0 can be 255
+//! levels off, and they cost a comparison per lane.
 //! Every decision is a lane's own, in both: a vertex is lit the same beside any neighbours, so
 //! a draw may share, cut and group its vertices as it likes.
 //!

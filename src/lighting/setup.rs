@@ -253,10 +253,7 @@ impl LitState {
                     mut spare,
                     previous,
                 }) => {
-                    let previous = previous
-                        .as_deref()
-                        .and_then(|p| p.setup.built.get().map(|s| (&p.state, &**s)));
-                    spare.rebuild(&self.state, previous);
+                    spare.rebuild(&self.state, previous.as_deref().and_then(LitState::built));
                     spare
                 }
                 None => Box::new(LightingSetup::build(&self.state)),
@@ -264,10 +261,15 @@ impl LitState {
         })
     }
 
+    /// This state and its set-up, if that is built (what a rebuild takes from).
+    fn built(&self) -> Option<(&LightingState, &LightingSetup)> {
+        self.setup.built.get().map(|s| (&self.state, &**s))
+    }
+
     /// The most recent built lit state at or before this one: itself when built, else the
     /// one its pending build copies from.
     fn built_base(self: &Arc<Self>) -> Option<Arc<LitState>> {
-        if self.setup.built.get().is_some() {
+        if self.built().is_some() {
             return Some(Arc::clone(self));
         }
         let pending = self.setup.pending.lock().unwrap_or_else(|e| e.into_inner());
@@ -280,8 +282,7 @@ impl LitState {
     /// was (see `LightingSetup::rebuild`). Counted as one build.
     pub fn built_after(state: LightingState, previous: Option<&LitState>) -> Self {
         state.count_setup_build();
-        let previous = previous.and_then(|p| p.setup.built.get().map(|s| (&p.state, &**s)));
-        let setup = LightingSetup::build_after(&state, previous);
+        let setup = LightingSetup::build_after(&state, previous.and_then(LitState::built));
         LitState {
             state,
             setup: Arc::new(LazySetup {

@@ -263,19 +263,8 @@ impl CompleteTexture {
         if !linear {
             return self.fetch(img, i0, size);
         }
-        if let Some(t) = inside_2d(img, dims, i0, i1) {
-            // The loop below, for the 2D case with all four texels inside a borderless
-            // image: the same weights and sums, in the same order, read directly.
-            let (ws, wt) = ([1.0 - w[0], w[0]], [1.0 - w[1], w[1]]);
-            let mut out = [0f32; 4];
-            for (corner, t) in t.iter().enumerate() {
-                let weight = 1.0 * ws[corner & 1] * wt[corner >> 1];
-                for c in 0..4 {
-                    out[c] += weight * t[c];
-                }
-            }
-            return out;
-        }
+        // (A 2D filter wholly inside a borderless image reads its texels directly.)
+        let direct = inside_2d(img, dims, i0, i1);
         let mut out = [0f32; 4];
         // 2, 4 or 8 texels weighted by the products of (1 − α or α) per dimension.
         for corner in 0..1usize << dims {
@@ -286,7 +275,10 @@ impl CompleteTexture {
                 idx[k] = if hi { i1[k] } else { i0[k] };
                 weight *= if hi { w[k] } else { 1.0 - w[k] };
             }
-            let t = self.fetch(img, idx, size);
+            let t = match &direct {
+                Some(t) => t[corner],
+                None => self.fetch(img, idx, size),
+            };
             for c in 0..4 {
                 out[c] += weight * t[c];
             }

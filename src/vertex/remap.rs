@@ -73,17 +73,17 @@ type Key = [u32; 12];
 const WORTH: (usize, usize) = (7, 8);
 
 impl ValueRemap {
-    /// The slots of the vertices `ids` (column indices of `v`, `n` of them) appended to
-    /// `slots`, and the distinct column indices slot by slot; None (and `slots` as it was)
-    /// when the chunk shares too few vertices to be worth it.
+    /// The slots of the vertices `ids` (column indices of `v`) appended to `slots`, and the
+    /// distinct column indices slot by slot; None (and `slots` as it was) when the chunk
+    /// shares too few vertices to be worth it.
     pub fn chunk(
         &mut self,
         v: &FetchedVertices,
-        ids: impl Iterator<Item = usize>,
-        n: usize,
+        ids: impl Iterator<Item = usize> + Clone,
         slots: &mut Vec<u32>,
     ) -> Option<&[usize]> {
         let position = v.position.as_deref()?;
+        let n = ids.clone().count();
         if n < 4 || n > u32::MAX as usize / 2 {
             return None;
         }
@@ -200,7 +200,7 @@ mod tests {
         };
         let mut r = ValueRemap::default();
         let mut slots = Vec::new();
-        assert_eq!(r.chunk(&base, 0..n, n, &mut slots), Some(&[0][..]));
+        assert_eq!(r.chunk(&base, 0..n, &mut slots), Some(&[0][..]));
         // Vertex 5 changed in one column at a time: it alone gets a second slot.
         let changes: [fn(&mut FetchedVertices); 8] = [
             |v| v.position.as_mut().unwrap()[5].w = 2.0,
@@ -217,7 +217,7 @@ mod tests {
             change(&mut v);
             slots.clear();
             assert_eq!(
-                r.chunk(&v, 0..n, n, &mut slots),
+                r.chunk(&v, 0..n, &mut slots),
                 Some(&[0, 5][..]),
                 "change {k}"
             );
@@ -238,13 +238,11 @@ mod tests {
         // Vertex 2 repeats vertex 0; 3 differs in the sign of zero, 4 in its normal, and the
         // NaN vertex, seen twice (5, then 5 again), matches its own bits.
         let ids = [0, 1, 2, 3, 4, 5, 5, 1];
-        let got = r
-            .chunk(&v, ids.into_iter(), ids.len(), &mut slots)
-            .map(<[_]>::to_vec);
+        let got = r.chunk(&v, ids.into_iter(), &mut slots).map(<[_]>::to_vec);
         assert_eq!(got, Some(vec![0, 1, 3, 4, 5]));
         assert_eq!(slots, [9, 0, 1, 0, 2, 3, 4, 4, 1]);
         // Five distinct of six is still worth it (at most 7 in 8 distinct).
-        assert_eq!(r.chunk(&v, 0..6, 6, &mut slots), Some(&[0, 1, 3, 4, 5][..]));
+        assert_eq!(r.chunk(&v, 0..6, &mut slots), Some(&[0, 1, 3, 4, 5][..]));
         assert_eq!(slots.len(), 15);
         slots.truncate(9);
         // All distinct: not worth a remap, and the slots are left as they were.
@@ -252,7 +250,7 @@ mod tests {
             position: Some((0..16).map(|k| p(k as f32)).collect()),
             ..Default::default()
         };
-        assert!(r.chunk(&v, 0..16, 16, &mut slots).is_none());
+        assert!(r.chunk(&v, 0..16, &mut slots).is_none());
         assert_eq!(slots.len(), 9);
     }
 }
