@@ -272,22 +272,25 @@ impl TexEnv {
         let (col, alp) = (base.has_color(), base.has_alpha());
         let cc = [self.color[0], self.color[1], self.color[2]];
         let ac = self.color[3];
-        let map3 = |f: &dyn Fn(usize) -> f32| [f(0), f(1), f(2)];
         let (c, a) = match self.mode {
             EnvMode::Replace => (if col { ct } else { cf }, if alp { at } else { af }),
             EnvMode::Modulate => (
-                if col { map3(&|k| cf[k] * ct[k]) } else { cf },
+                if col {
+                    [0, 1, 2].map(|k| cf[k] * ct[k])
+                } else {
+                    cf
+                },
                 if alp { af * at } else { af },
             ),
             // DECAL is undefined for the formats without RGB; softgl passes the fragment on.
             EnvMode::Decal => match base {
                 BaseFormat::Rgb => (ct, af),
-                BaseFormat::Rgba => (map3(&|k| cf[k] * (1.0 - at) + ct[k] * at), af),
+                BaseFormat::Rgba => ([0, 1, 2].map(|k| cf[k] * (1.0 - at) + ct[k] * at), af),
                 _ => (cf, af),
             },
             EnvMode::Blend => (
                 if col {
-                    map3(&|k| cf[k] * (1.0 - ct[k]) + cc[k] * ct[k])
+                    [0, 1, 2].map(|k| cf[k] * (1.0 - ct[k]) + cc[k] * ct[k])
                 } else {
                     cf
                 },
@@ -300,7 +303,11 @@ impl TexEnv {
                 },
             ),
             EnvMode::Add => (
-                if col { map3(&|k| cf[k] + ct[k]) } else { cf },
+                if col {
+                    [0, 1, 2].map(|k| cf[k] + ct[k])
+                } else {
+                    cf
+                },
                 if base == BaseFormat::Intensity {
                     af + at
                 } else if alp {

@@ -8,6 +8,8 @@
 
 use std::sync::Arc;
 
+use glam::Vec4;
+
 use super::format::BaseFormat;
 use super::image::TexImage;
 use super::params::{MagFilter, MinFilter, TexParams, Wrap, MAX_LOD_BIAS};
@@ -55,7 +57,7 @@ pub fn lambda(d_dx: [f32; 3], d_dy: [f32; 3], size: [f32; 3]) -> f32 {
 }
 
 /// A coordinate made finite (see the module comment).
-#[inline]
+#[inline(always)]
 fn finite(s: f32) -> f32 {
     if s.is_nan() {
         0.0
@@ -70,7 +72,7 @@ fn finite(s: f32) -> f32 {
 /// mirror(s) (frac s for even ⌊s⌋, 1 − frac s for odd), then clamped to the edge; the
 /// clamps clamp (CLAMP to [0, 1] as the spec says; the others to [−1, 2], which changes no
 /// clamped index).
-#[inline]
+#[inline(always)]
 fn reduce(s: f32, wrap: Wrap) -> f32 {
     let s = finite(s);
     match wrap {
@@ -89,7 +91,7 @@ fn reduce(s: f32, wrap: Wrap) -> f32 {
 }
 
 /// The wrapped texel index (section 3.8.8; −1 and `size` are border texels).
-#[inline]
+#[inline(always)]
 fn wrap_index(i: i64, size: i64, wrap: Wrap, linear: bool) -> i64 {
     match wrap {
         // (`reduce` leaves i within one texel of the image: no division for those.)
@@ -119,6 +121,12 @@ const UNORM: [f32; 256] = {
 #[inline]
 fn unorm(t: [u8; 4]) -> [f32; 4] {
     t.map(|c| UNORM[c as usize])
+}
+
+/// `unorm` in one vector: the same correctly rounded divisions by 255, four at once.
+#[inline(always)]
+fn unorm_vec(t: [u8; 4]) -> Vec4 {
+    Vec4::from_array(t.map(f32::from)) / 255.0
 }
 
 /// `x.floor()` for finite x, sign of zero included, without the libm call baseline x86-64
@@ -218,7 +226,7 @@ impl CompleteTexture {
                 if l >= top {
                     return self.filter(level(n - 1), linear, st);
                 }
-                let d1 = l.floor();
+                let d1 = floor(l);
                 let f = l - d1;
                 let a = self.filter(level(d1 as usize), linear, st);
                 let b = self.filter(level(d1 as usize + 1), linear, st);
@@ -241,7 +249,19 @@ impl CompleteTexture {
     }
 
     /// NEAREST or LINEAR filtering of one image at the reduced coordinates.
+    #[inline(always)]
     fn filter(&self, img: &TexImage, linear: bool, st: [f32; 3]) -> [f32; 4] {
+        if linear && self.target.dims() == 2 && img.border == 0 {
+            if let Some(c) = self.linear_2d(img, st[0], st[1]) {
+                return c;
+            }
+        }
+        self.filter_any(img, linear, st)
+    }
+
+    /// `filter` for every target, border and filter: the loop over dimensions and corners.
+    #[inline(never)]
+    fn filter_any(&self, img: &TexImage, linear: bool, st: [f32; 3]) -> [f32; 4] {
         let dims = self.target.dims();
         let p = &self.params;
         let size = [img.width as i64, img.height as i64, img.depth as i64];
@@ -249,22 +269,17 @@ impl CompleteTexture {
         let mut i1 = [0i64; 3];
         let mut w = [0f32; 3];
         for k in 0..dims {
-            let u = reduce(st[k], p.wrap[k]) * size[k] as f32;
             if linear {
-                let x = u - 0.5;
-                let f = floor(x);
-                w[k] = x - f;
-                i0[k] = wrap_index(f as i64, size[k], p.wrap[k], true);
-                i1[k] = wrap_index(f as i64 + 1, size[k], p.wrap[k], true);
+                let (wk, lo, hi) = linear_axis(st[k], size[k], p.wrap[k]);
+                (w[k], i0[k], i1[k]) = (wk, lo, hi);
             } else {
+                let u = reduce(st[k], p.wrap[k]) * size[k] as f32;
                 i0[k] = wrap_index(floor(u) as i64, size[k], p.wrap[k], false);
             }
         }
         if !linear {
             return self.fetch(img, i0, size);
         }
-        // (A 2D filter wholly inside a borderless image reads its texels directly.)
-        let direct = inside_2d(img, dims, i0, i1);
         let mut out = [0f32; 4];
         // 2, 4 or 8 texels weighted by the products of (1 − α or α) per dimension.
         for corner in 0..1usize << dims {
@@ -275,40 +290,74 @@ impl CompleteTexture {
                 idx[k] = if hi { i1[k] } else { i0[k] };
                 weight *= if hi { w[k] } else { 1.0 - w[k] };
             }
-            let t = match &direct {
-                Some(t) => t[corner],
-                None => self.fetch(img, idx, size),
-            };
+            let t = self.fetch(img, idx, size);
             for c in 0..4 {
                 out[c] += weight * t[c];
             }
         }
         out
     }
+
+    /// `filter`'s LINEAR for a 2D borderless image whose four texels all lie inside it,
+    /// unrolled: the same indices, weights ((1 − α)(1 − β), α(1 − β), (1 − α)β, αβ) and sums
+    /// in the same order, so the same colour. None when a texel is outside (the border
+    /// colour's case, which the general loop handles).
+    #[inline(always)]
+    fn linear_2d(&self, img: &TexImage, s: f32, t: f32) -> Option<[f32; 4]> {
+        let (w, h) = (img.width as i64, img.height as i64);
+        let (a, i0, i1) = linear_axis(s, w, self.params.wrap[0]);
+        let (b, j0, j1) = linear_axis(t, h, self.params.wrap[1]);
+        // (One unsigned comparison an index: a negative one wraps to a huge value.)
+        let inside = |i: i64, n: i64| (i as u64) < n as u64;
+        if !(inside(i0, w) && inside(i1, w) && inside(j0, h) && inside(j1, h)) {
+            return None;
+        }
+        let texels = img.texels();
+        let at = |i: i64, j: i64| texels.get((j * w + i) as usize).map(|&t| unorm_vec(t));
+        let (t00, t10, t01, t11) = (at(i0, j0)?, at(i1, j0)?, at(i0, j1)?, at(i1, j1)?);
+        let (na, nb) = (1.0 - a, 1.0 - b);
+        // (Every product is ≥ 0, so starting the sum at the first one is starting it at 0.)
+        let sum = t00 * (na * nb) + t10 * (a * nb) + t01 * (na * b) + t11 * (a * b);
+        Some(sum.to_array())
+    }
 }
 
-/// The four texels (i0, j0), (i1, j0), (i0, j1), (i1, j1) of a 2D linear filter as [0, 1]
-/// colours, when `img` has no border and all four lie inside it (else None: `fetch` decides).
+/// One dimension of a LINEAR filter (section 3.8.8): the weight α = frac(u − ½) and the
+/// wrapped indices i0 = ⌊u − ½⌋, i1 = i0 + 1, for the coordinate `s` of an image `size`
+/// texels wide.
 #[inline(always)]
-fn inside_2d(img: &TexImage, dims: usize, i0: [i64; 3], i1: [i64; 3]) -> Option<[[f32; 4]; 4]> {
-    let (w, h) = (img.width as i64, img.height as i64);
-    let ok = dims == 2
-        && img.border == 0
-        && (0..w).contains(&i0[0])
-        && (0..w).contains(&i1[0])
-        && (0..h).contains(&i0[1])
-        && (0..h).contains(&i1[1]);
-    if !ok {
-        return None;
+fn linear_axis(s: f32, size: i64, wrap: Wrap) -> (f32, i64, i64) {
+    let x = reduce(s, wrap) * size as f32 - 0.5;
+    let (f, i) = floor_index(x);
+    (
+        x - f,
+        wrap_index(i, size, wrap, true),
+        wrap_index(i + 1, size, wrap, true),
+    )
+}
+
+/// (⌊x⌋, ⌊x⌋ as an integer) for a finite or infinite x, as (`floor(x)`, `floor(x) as i64`)
+/// give them, but for |x| < 2^22 without the float-to-integer conversions' saturation checks:
+/// x + 1.5·2^23 rounds x to the nearest integer n (ties to even) and holds n in its low
+/// mantissa bits, one less when n > x. (⌊x⌋ = 0 comes out +0 where `floor` keeps −0's sign:
+/// equal as numbers, and x − ⌊x⌋ is the weight either way but for −0, which `linear_axis`'s
+/// x = u − ½ never is.)
+#[inline(always)]
+fn floor_index(x: f32) -> (f32, i64) {
+    const ROUND: f32 = 12_582_912.0;
+    if x.abs() < 4_194_304.0 {
+        let m = x + ROUND;
+        let n = m - ROUND;
+        let i = m.to_bits() as i64 - ROUND.to_bits() as i64;
+        if n > x {
+            (n - 1.0, i - 1)
+        } else {
+            (n, i)
+        }
+    } else {
+        let f = floor(x);
+        (f, f as i64)
     }
-    let texels = img.texels();
-    let at = |i: i64, j: i64| texels.get((j * w + i) as usize).map(|&t| unorm(t));
-    Some([
-        at(i0[0], i0[1])?,
-        at(i1[0], i0[1])?,
-        at(i0[0], i1[1])?,
-        at(i1[0], i1[1])?,
-    ])
 }
 
 /// Table 3.21: the face (0 … 5 = +X, −X, +Y, −Y, +Z, −Z) a direction selects and its (s, t).
@@ -369,6 +418,43 @@ mod tests {
         xs.extend((-24_000..24_000).map(|k| k as f32 * 0.0125));
         for x in xs {
             assert_eq!(floor(x).to_bits(), x.floor().to_bits(), "floor({x:e})");
+        }
+    }
+
+    #[test]
+    fn floor_index_is_floor_and_its_integer() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            4_194_303.5,
+            -4_194_303.5,
+        ];
+        values.extend([4_194_304.0, -4_194_304.0, 1e30, -1e30, f32::INFINITY]);
+        values.extend([
+            f32::NEG_INFINITY,
+            f32::MAX,
+            -f32::MIN_POSITIVE,
+            1e-40,
+            -1e-40,
+        ]);
+        let mut x = -70_000.0f32;
+        while x < 70_000.0 {
+            values.extend([x, x.next_up(), x.next_down()]);
+            x += 1.37;
+        }
+        for k in -20_000i32..20_000 {
+            let h = k as f32 * 0.5;
+            values.extend([h, h.next_up(), h.next_down()]);
+        }
+        for x in values {
+            let (f, i) = floor_index(x);
+            assert_eq!(f, x.floor(), "floor of {x}");
+            assert_eq!(i, x.floor() as i64, "index of {x}");
         }
     }
 

@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use super::env::TexEnv;
+use super::env::{EnvMode, TexEnv};
 use super::sampler::CompleteTexture;
 use super::state::{TextureState, MAX_TEXTURE_UNITS};
 
@@ -72,6 +72,16 @@ impl TextureSnapshot {
         lambdas: &[f32; MAX_TEXTURE_UNITS],
         primary: [f32; 4],
     ) -> [f32; 4] {
+        // One unit outside COMBINE reads no other unit's texture: no table of them.
+        if let [u] = self.units.as_slice() {
+            if u.env.mode != EnvMode::Combine {
+                let tex = u.sample(coords[u.unit], lambdas[u.unit]);
+                return u
+                    .env
+                    .apply(u.texture.base, tex, primary, primary, &[])
+                    .unwrap_or(primary);
+            }
+        }
         let mut textures = [None; MAX_TEXTURE_UNITS];
         for u in &self.units {
             textures[u.unit] = Some(u.sample(coords[u.unit], lambdas[u.unit]));
