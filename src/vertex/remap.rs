@@ -66,7 +66,7 @@ pub struct ValueRemap {
 
 /// A vertex's position, normal and colour as bits (zeros for a column not fetched): what
 /// most draws fetch, compared and hashed at once. Other columns are compared apart.
-type Key = [u32; 12];
+type Key = [u64; 6];
 
 /// A chunk whose distinct vertices are more than this share of its vertices is drawn
 /// without its remap: sharing so little saves less than the remap costs.
@@ -132,23 +132,34 @@ impl ValueRemap {
 
 #[inline(always)]
 fn key(position: &[Vec4], normal: Option<&[Vec3]>, color: Option<&[Vec4]>, i: usize) -> Key {
-    let bits = |x: f32| x.to_bits();
-    let [px, py, pz, pw] = position[i].to_array().map(bits);
-    let [nx, ny, nz] = normal.map_or([0; 3], |c| c[i].to_array().map(bits));
-    let [cr, cg, cb, ca] = color.map_or([0; 4], |c| c[i].to_array().map(bits));
-    [px, py, pz, pw, nx, ny, nz, cr, cg, cb, ca, 0]
+    let bits = |x: f32| x.to_bits() as u64;
+    let pair = |a: f32, b: f32| bits(a) | bits(b) << 32;
+    let [px, py, pz, pw] = position[i].to_array();
+    let [nx, ny, nz] = normal.map_or([0.0; 3], |c| c[i].to_array());
+    let [cr, cg, cb, ca] = color.map_or([0.0; 4], |c| c[i].to_array());
+    // (An absent column reads as +0.0 bits: every vertex of the draw alike.)
+    [
+        pair(px, py),
+        pair(pz, pw),
+        pair(nx, ny),
+        pair(nz, cr),
+        pair(cg, cb),
+        bits(ca),
+    ]
 }
 
-/// A multiply-rotate mix over the key's 64-bit words (cheap, and spreads float bits well),
-/// folded so the bucket (its low bits) depends on every word.
+/// The key's words each multiplied by an odd constant (independent products, no chain of
+/// them), rotated apart and folded, then mixed so the bucket (the low bits) depends on every
+/// bit of every word.
 #[inline(always)]
 fn hash(k: &Key) -> u64 {
+    const K: u64 = 0x517c_c1b7_2722_0a95;
     let mut h = 0u64;
-    for w in k.chunks_exact(2) {
-        let word = w[0] as u64 | (w[1] as u64) << 32;
-        h = (h.rotate_left(23) ^ word).wrapping_mul(0x517c_c1b7_2722_0a95);
+    for (j, &w) in k.iter().enumerate() {
+        h ^= w.wrapping_mul(K).rotate_left(11 * j as u32);
     }
-    h ^ (h >> 31)
+    let h = (h ^ h >> 32).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    h ^ h >> 29
 }
 
 /// Whether vertices `a` and `b` hold the same bits in the columns their keys leave out.
