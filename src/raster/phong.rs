@@ -168,9 +168,9 @@ pub fn rasterize_phong(
             plane(a.secondary, b.secondary, c.secondary),
         )
     });
-    // Per textured unit: the plane of (s, t, r, q) (weighted like the colours) and the
-    // base level's size for λ.
-    let sizes = texture.map(|t| t.sizes());
+    // Per textured unit: the plane of (s, t, r, q) (weighted like the colours) and, where
+    // λ matters, the base level's size for it.
+    let sizes = texture.map(|t| t.lod_sizes());
     let tex_planes: [Option<Plane<Vec4>>; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| {
         let t = texture?;
         t.units
@@ -199,11 +199,12 @@ pub fn rasterize_phong(
                     ops.fragment_at(at, z.clamp(0.0, 1.0), || {
                         let qf = qf_plane.at(fxf, fyf);
                         let inv_q = if perspective { 1.0 / qf.x } else { 1.0 };
-                        let eye = eye_plane.at(fxf, fyf) * inv_q;
-                        let nl = normal_plane.at(fxf, fyf) * inv_q;
-                        let color = color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
                         let (primary, secondary) = match (setup, vertex_colors) {
                             (Some(setup), _) => {
+                                let eye = eye_plane.at(fxf, fyf) * inv_q;
+                                let nl = normal_plane.at(fxf, fyf) * inv_q;
+                                let color =
+                                    color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
                                 let lit = lighter.light(setup, front, eye, renormalized(nl), color);
                                 (lit.primary, separate.then_some(lit.secondary))
                             }
@@ -212,9 +213,9 @@ pub fn rasterize_phong(
                             }
                             (None, None) => (Vec4::ONE, None),
                         };
-                        let primary = match (texture, sizes) {
+                        let primary = match (texture, &sizes) {
                             (Some(t), Some(sizes)) => {
-                                textured(t, &tex_planes, &sizes, fxf, fyf, primary)
+                                textured(t, &tex_planes, sizes, fxf, fyf, primary)
                             }
                             _ => primary,
                         };
@@ -246,7 +247,7 @@ pub fn rasterize_phong(
 fn textured(
     t: &TextureSnapshot,
     planes: &[Option<Plane<Vec4>>; MAX_TEXTURE_UNITS],
-    sizes: &[[f32; 3]; MAX_TEXTURE_UNITS],
+    sizes: &[Option<[f32; 3]>; MAX_TEXTURE_UNITS],
     fx: f32,
     fy: f32,
     primary: Vec4,
@@ -257,7 +258,10 @@ fn textured(
         let Some(p) = p else { continue };
         let v = p.at(fx, fy);
         coords[u] = v.to_array();
-        lambdas[u] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), sizes[u]);
+        // (A unit whose filter is the same at every λ leaves it 0.)
+        if let Some(size) = sizes[u] {
+            lambdas[u] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
+        }
     }
     let c = t.shade(&coords, &lambdas, primary.to_array());
     Vec4::from_array(c)

@@ -186,6 +186,15 @@ impl CompleteTexture {
         self.border
     }
 
+    /// Whether λ can change what `sample` returns: not when no mipmap level is used and the
+    /// magnification and minification filters are the same filter of the base level.
+    pub fn lambda_matters(&self) -> bool {
+        !matches!(
+            (self.params.min_filter, self.params.mag_filter),
+            (MinFilter::Nearest, MagFilter::Nearest) | (MinFilter::Linear, MagFilter::Linear)
+        )
+    }
+
     /// The texture colour (Rt, Gt, Bt, At) at (s, t, r, q) for λ_base = `lambda`, with the
     /// unit's TEXTURE_LOD_BIAS `unit_bias` (section 3.8.8's λ').
     pub fn sample(&self, coord: [f32; 4], lambda: f32, unit_bias: f32) -> [f32; 4] {

@@ -62,6 +62,16 @@ impl TextureSnapshot {
         out
     }
 
+    /// `sizes`, for the units whose λ can change their colour (see
+    /// `CompleteTexture::lambda_matters`); None for the others, which sample alike at any λ.
+    pub fn lod_sizes(&self) -> [Option<[f32; 3]>; MAX_TEXTURE_UNITS] {
+        let mut out = [None; MAX_TEXTURE_UNITS];
+        for u in self.units.iter().filter(|u| u.texture.lambda_matters()) {
+            out[u.unit] = Some(u.texture.size());
+        }
+        out
+    }
+
     /// Section 3.8.13 for one fragment: every unit's texture sampled at `coords[unit]` with
     /// `lambdas[unit]`, then the environments applied in unit order to the primary colour.
     /// Returns the textured colour (before colour sum and fog).

@@ -793,3 +793,72 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn lambda_is_ignored_only_where_it_cannot_matter() {
+    let mut o = mipmapped(Target::Tex2D, BaseFormat::Rgba, [8, 8, 1], 0, 5);
+    let pairs = [
+        (MinFilter::Linear, MagFilter::Linear, false),
+        (MinFilter::Nearest, MagFilter::Nearest, false),
+        (MinFilter::Nearest, MagFilter::Linear, true),
+        (MinFilter::Linear, MagFilter::Nearest, true),
+        (MinFilter::LinearMipmapLinear, MagFilter::Linear, true),
+        (MinFilter::NearestMipmapNearest, MagFilter::Nearest, true),
+    ];
+    for (min, mag, matters) in pairs {
+        o.params.set(TexParam::MinFilter(min));
+        o.params.set(TexParam::MagFilter(mag));
+        let t = o.complete().unwrap();
+        assert_eq!(t.lambda_matters(), matters, "{min:?}/{mag:?}");
+        let mut differs = false;
+        for i in 0..64 {
+            let st = [i as f32 * 0.137 - 1.3, i as f32 * 0.071 + 0.02, 0.0, 1.0];
+            let at0 = t.sample(st, 0.0, 0.0);
+            for l in [-3.0, -0.2, 0.4, 1.7, 2.5, 9.0, f32::NAN] {
+                let c = t.sample(st, l, 0.0);
+                differs |= c != at0;
+                if !matters {
+                    assert_eq!(c, at0, "{min:?}/{mag:?} at λ {l}");
+                }
+            }
+        }
+        // (Where λ matters it does change some colour here: the test can see it.)
+        assert_eq!(differs, matters, "{min:?}/{mag:?}");
+    }
+}
+
+#[test]
+fn unrolled_2d_linear_equals_the_general_loop() {
+    // A 2D texture filtered by `linear_2d` against the same image sampled as a 3D texture
+    // one texel deep (the general loop's path). At r = 0.5 its third weights are exactly 1
+    // and 0, so its sum is the 2D one term by term, plus zeros: the same bits.
+    for wrap in [
+        Wrap::Repeat,
+        Wrap::ClampToEdge,
+        Wrap::MirroredRepeat,
+        Wrap::Clamp,
+    ] {
+        let mut o2 = mipmapped(Target::Tex2D, BaseFormat::Rgba, [8, 4, 1], 0, 9);
+        o2.params.set(TexParam::MinFilter(MinFilter::Linear));
+        o2.params.set(TexParam::MagFilter(MagFilter::Linear));
+        (0..3).for_each(|k| o2.params.set(TexParam::Wrap(k, wrap)));
+        let t2 = o2.complete().unwrap();
+        let mut o3 = TextureObject::new(Target::Tex3D);
+        let img = t2.level(0, 0).clone();
+        let mut img3 = img.clone();
+        img3.depth = 1;
+        o3.set_image(0, 0, Some(img3));
+        o3.params = o2.params;
+        let t3 = o3.complete().unwrap();
+        for i in 0..400 {
+            let s = i as f32 * 0.0173 - 2.1;
+            let t = (i * 7 % 400) as f32 * 0.0191 - 1.7;
+            for (s, t) in [(s, t), (s * 1e3, t), (0.0, -0.0), (1.0, 1.0), (-1e-8, 0.5)] {
+                let got = t2.sample([s, t, 0.0, 1.0], 0.0, 0.0);
+                let want = t3.sample([s, t, 0.5, 1.0], 0.0, 0.0);
+                let bits = |c: [f32; 4]| c.map(f32::to_bits);
+                assert_eq!(bits(got), bits(want), "{wrap:?} at ({s}, {t})");
+            }
+        }
+    }
+}
