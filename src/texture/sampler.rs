@@ -130,20 +130,31 @@ fn unorm_vec(t: [u8; 4]) -> Vec4 {
 }
 
 /// `x.floor()` for finite x, sign of zero included, without the libm call baseline x86-64
-/// makes of it: truncation, one lower below zero.
+/// makes of it. Below 2^22: x + 1.5·2^23 rounds x to an integer n, one less when n > x, and
+/// the sign is x's (⌊x⌋ is 0 only for x in [0, 1) and −0, else it has x's sign). Up to 2^23:
+/// truncation, one lower below zero. Beyond, x is an integer.
 #[inline(always)]
 fn floor(x: f32) -> f32 {
-    if x.abs() < 8_388_608.0 {
+    let a = x.abs();
+    if a < 4_194_304.0 {
+        let n = (x + ROUND) - ROUND;
+        let f = if n > x { n - 1.0 } else { n };
+        f.copysign(x)
+    } else if a < 8_388_608.0 {
         let t = x as i32 as f32;
         if t > x {
             t - 1.0
         } else {
-            t.copysign(x)
+            t
         }
     } else {
         x
     }
 }
+
+/// 1.5·2^23: a float of magnitude below 2^22 plus this has an ulp of 1, so the sum is the
+/// float rounded to an integer (ties to even), held in the low mantissa bits.
+const ROUND: f32 = 12_582_912.0;
 
 impl CompleteTexture {
     pub fn new(
@@ -353,7 +364,6 @@ fn linear_axis(s: f32, size: i64, wrap: Wrap) -> (f32, i64, i64) {
 /// x = u − ½ never is.)
 #[inline(always)]
 fn floor_index(x: f32) -> (f32, i64) {
-    const ROUND: f32 = 12_582_912.0;
     if x.abs() < 4_194_304.0 {
         let m = x + ROUND;
         let n = m - ROUND;
