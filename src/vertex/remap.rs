@@ -112,7 +112,7 @@ impl ValueRemap {
                         self.keys.push(k);
                         break s;
                     }
-                    s if self.keys[s as usize - 1] == k
+                    s if same_key(&self.keys[s as usize - 1], &k)
                         && (!others || same_others(v, self.ids[s as usize - 1], i)) =>
                     {
                         break s - 1
@@ -146,6 +146,13 @@ fn key(position: &[Vec4], normal: Option<&[Vec3]>, color: Option<&[Vec4]>, i: us
         pair(cg, cb),
         bits(ca),
     ]
+}
+
+/// Whether two keys hold the same bits: the words' differences or-ed (no call to memcmp,
+/// which comparing the arrays became).
+#[inline(always)]
+fn same_key(a: &Key, b: &Key) -> bool {
+    a.iter().zip(b).fold(0, |d, (x, y)| d | (x ^ y)) == 0
 }
 
 /// The key's words each multiplied by an odd constant (independent products, no chain of
