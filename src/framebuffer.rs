@@ -571,6 +571,71 @@ impl Framebuffer {
     }
 }
 
+/// Window depths for the tests of depth quantization: NaN, infinities, ±0, the extremes; for
+/// each of `maxes` the rounding points (k + ½)/max at the ends and the middle with their
+/// neighbouring floats, shifted by 1 and negated; the floats next to 0 and 1; and a sweep of
+/// pseudo-random doubles, mostly near [0, 1].
+#[cfg(test)]
+pub(crate) fn depth_test_values(maxes: &[u32]) -> Vec<f64> {
+    let mut zs = vec![
+        f64::NAN,
+        -f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        0.0,
+        -0.0,
+        1.0,
+        f64::MAX,
+        f64::MIN,
+        f64::MIN_POSITIVE,
+        -f64::MIN_POSITIVE,
+        1e300,
+        -1e300,
+    ];
+    for &max in maxes {
+        for k in [
+            0u64,
+            1,
+            2,
+            max as u64 / 2,
+            (max as u64).saturating_sub(1),
+            max as u64,
+        ] {
+            let z = (k as f64 + 0.5) / max.max(1) as f64;
+            let mut lo = z;
+            let mut hi = z;
+            for _ in 0..4 {
+                lo = f64::from_bits(lo.to_bits() - 1);
+                hi = f64::from_bits(hi.to_bits() + 1);
+                zs.extend([lo, hi, -lo, 1.0 + lo, 1.0 - lo]);
+            }
+            zs.push(z);
+        }
+    }
+    for e in [0.0f64, 1.0] {
+        let mut lo = e;
+        let mut hi = e;
+        for _ in 0..8 {
+            lo = lo.next_down();
+            hi = hi.next_up();
+            zs.extend([lo, hi]);
+        }
+    }
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    for _ in 0..200_000 {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        // Mostly near [0, 1], now and then any bit pattern.
+        zs.push(if seed.is_multiple_of(8) {
+            f64::from_bits(seed)
+        } else {
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 1.2 - 0.1
+        });
+    }
+    zs
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -581,56 +646,8 @@ mod tests {
     #[test]
     fn quantize_depth_equals_clamping_first() {
         let old = |z: f64, max: u32| (z.clamp(0.0, 1.0) * max as f64 + 0.5) as u32;
-        let mut zs = vec![
-            f64::NAN,
-            -f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            0.0,
-            -0.0,
-            1.0,
-            f64::MAX,
-            f64::MIN,
-            f64::MIN_POSITIVE,
-            -f64::MIN_POSITIVE,
-            1e300,
-            -1e300,
-        ];
         let maxes = [0xffff, 0xff_ffff, u32::MAX, 1, 255];
-        for &max in &maxes {
-            for k in [0u64, 1, 2, max as u64 / 2, max as u64 - 1, max as u64] {
-                let z = (k as f64 + 0.5) / max as f64;
-                let mut lo = z;
-                let mut hi = z;
-                for _ in 0..4 {
-                    lo = f64::from_bits(lo.to_bits() - 1);
-                    hi = f64::from_bits(hi.to_bits() + 1);
-                    zs.extend([lo, hi, -lo, 1.0 + lo, 1.0 - lo]);
-                }
-                zs.push(z);
-            }
-        }
-        for e in [0.0f64, 1.0] {
-            let mut lo = e;
-            let mut hi = e;
-            for _ in 0..8 {
-                lo = lo.next_down();
-                hi = hi.next_up();
-                zs.extend([lo, hi]);
-            }
-        }
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        for _ in 0..200_000 {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            // Mostly near [0, 1], now and then any bit pattern.
-            zs.push(if seed.is_multiple_of(8) {
-                f64::from_bits(seed)
-            } else {
-                (seed >> 11) as f64 / (1u64 << 53) as f64 * 1.2 - 0.1
-            });
-        }
+        let zs = depth_test_values(&maxes);
         for &max in &maxes {
             for &z in &zs {
                 assert_eq!(quantize_depth(z, max), old(z, max), "z {z:e} max {max}");

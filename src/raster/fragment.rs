@@ -11,6 +11,7 @@
 
 use glam::{Vec4, Vec4Swizzles};
 
+use super::four_lanes::{Depths, Lanes, Mask, DEPTH_LANE_MAX};
 use super::logic_op::logic_op_pixel;
 use super::over_four::over_four;
 use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand, StencilBand};
@@ -299,6 +300,19 @@ pub trait SpanColors {
     fn color(&self) -> Vec4;
     /// On to the next fragment (after every fragment, written or not).
     fn step(&mut self);
+
+    /// The packed pixels of the current fragment and the three after it, stepping past
+    /// them (`fill_span`'s runs of four that all pass): one at a time unless the colours
+    /// have a faster way.
+    #[inline(always)]
+    fn pixels_four(&mut self) -> [u32; 4] {
+        let mut out = [0; 4];
+        for p in &mut out {
+            *p = self.pixel();
+            self.step();
+        }
+        out
+    }
 }
 
 /// The colour and depth buffers of a band as the fast span path writes them, positioned on
@@ -320,10 +334,12 @@ impl SpanTarget<'_> {
     /// function when `TEST`, `WRITE` its depth writes): window depths `z`, `z + dz`, …
     /// accumulated as the rasterizers step them, colours from `colors`. Writes exactly what
     /// `FragmentOps::fragment_at` would for each fragment in turn.
-    /// With a blend op (`B::BLENDS`), each written pixel is the blend of the fragment's
-    /// clamped colour and the stored pixel, as `fragment_at` blends; with `B::IN_FOURS` the
-    /// span goes in runs of four fragments (`BlendOp::blend_four` where all four pass), the
-    /// rest one by one.
+    /// The span goes in runs of four fragments: their depths quantized, tested and written
+    /// four at a time (`four_lanes`), then their colours — packed four at a time
+    /// (`SpanColors::pixels_four`) or, with a blend op (`B::BLENDS`), blended with the
+    /// stored pixels, four at a time (`BlendOp::blend_four`) where all four pass and
+    /// `B::IN_FOURS`; the rest of the span one by one. A blended pixel is the blend of the
+    /// fragment's clamped colour and the stored pixel, as `fragment_at` blends.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
@@ -345,6 +361,38 @@ impl SpanTarget<'_> {
             &mut []
         };
         let max = self.max;
+        let (fours, _) = pixels.as_chunks_mut::<4>();
+        // (A 32-bit depth buffer's values do not fit the lanes: its spans go one by one.)
+        let done = if TEST && max > DEPTH_LANE_MAX {
+            0
+        } else {
+            fours.len() * 4
+        };
+        if TEST && done > 0 {
+            let (depths, _) = depth.as_chunks_mut::<4>();
+            // The depths accumulated one by one, as below.
+            let mut steps = Depths::new(z, dz);
+            for (four, stored) in fours.iter_mut().zip(depths) {
+                let incoming = steps.quantize_four(max); // (it clamps)
+                let old = Lanes::from_array(*stored);
+                let passed = func.test_four(incoming, old);
+                let bits = passed.bits();
+                if WRITE {
+                    let new = if bits == ALL_FOUR {
+                        incoming
+                    } else {
+                        passed.select(incoming, old)
+                    };
+                    *stored = new.to_array();
+                }
+                write_run(blend, colors, four, bits);
+            }
+            z = steps.next();
+        } else if !TEST {
+            for four in fours {
+                write_run(blend, colors, four, ALL_FOUR);
+            }
+        }
         // The depth test of the fragment at depth `z` over `stored` (and its write).
         let pass = |stored: &mut u32, z: f64| {
             let incoming = quantize_depth(z, max); // (it clamps)
@@ -354,45 +402,17 @@ impl SpanTarget<'_> {
             }
             pass
         };
-        let mut done = 0;
-        if B::IN_FOURS {
-            // Runs of four: their depth tests, then `blend_run`.
-            let (fours, _) = pixels.as_chunks_mut::<4>();
-            done = fours.len() * 4;
-            if TEST {
-                let (depths, _) = depth.as_chunks_mut::<4>();
-                for (four, stored) in fours.iter_mut().zip(depths) {
-                    let mut passed = [false; 4];
-                    for (p, stored) in passed.iter_mut().zip(stored) {
-                        *p = pass(stored, z);
-                        z += dz;
-                    }
-                    blend_run(blend, colors, four, passed);
-                }
-            } else {
-                for four in fours {
-                    blend_run(blend, colors, four, [true; 4]);
-                }
-            }
-        }
-        let write = |px: &mut [u8; 4], colors: &mut _| {
-            *px = if B::BLENDS {
-                blend.blend_pixel(SpanColors::color(colors).clamp(Vec4::ZERO, Vec4::ONE), *px)
-            } else {
-                SpanColors::pixel(colors).to_le_bytes()
-            };
-        };
         if TEST {
             for (px, stored) in pixels[done..].iter_mut().zip(&mut depth[done..]) {
                 if pass(stored, z) {
-                    write(px, colors);
+                    write_one(blend, colors, px);
                 }
                 z += dz;
                 colors.step();
             }
         } else {
             for px in &mut pixels[done..] {
-                write(px, colors);
+                write_one(blend, colors, px);
                 colors.step();
             }
         }
@@ -427,27 +447,45 @@ impl SpanTarget<'_> {
     }
 }
 
-/// A run of four fragments of `fill_span` whose depth tests gave `passed`: their colours
-/// (stepping over each), blended together when all four pass.
+/// `Mask::bits` of a run of four that all pass.
+const ALL_FOUR: u32 = 0b1111;
+
+/// The fragment `colors` is at written over `px` (it passed the tests): blended, or replacing
+/// the pixel.
 #[inline(always)]
-fn blend_run<B: BlendOp>(
+fn write_one<B: BlendOp>(blend: B, colors: &impl SpanColors, px: &mut [u8; 4]) {
+    *px = if B::BLENDS {
+        blend.blend_pixel(colors.color().clamp(Vec4::ZERO, Vec4::ONE), *px)
+    } else {
+        colors.pixel().to_le_bytes()
+    };
+}
+
+/// A run of four fragments of `fill_span` whose depth tests passed where `passed` has bit k
+/// set (`Mask::bits`): their colours written (stepping over each), four at once when all
+/// four pass.
+#[inline(always)]
+fn write_run<B: BlendOp>(
     blend: B,
     colors: &mut impl SpanColors,
     four: &mut [[u8; 4]; 4],
-    passed: [bool; 4],
+    passed: u32,
 ) {
-    let mut src = [Vec4::ZERO; 4];
-    for s in &mut src {
-        *s = colors.color().clamp(Vec4::ZERO, Vec4::ONE);
-        colors.step();
-    }
-    if passed == [true; 4] {
+    if passed == ALL_FOUR && !B::BLENDS {
+        *four = colors.pixels_four().map(u32::to_le_bytes);
+    } else if passed == ALL_FOUR && B::IN_FOURS {
+        let mut src = [Vec4::ZERO; 4];
+        for s in &mut src {
+            *s = colors.color().clamp(Vec4::ZERO, Vec4::ONE);
+            colors.step();
+        }
         *four = blend.blend_four(src, *four);
     } else {
-        for ((px, s), p) in four.iter_mut().zip(src).zip(passed) {
-            if p {
-                *px = blend.blend_pixel(s, *px);
+        for (k, px) in four.iter_mut().enumerate() {
+            if passed >> k & 1 != 0 {
+                write_one(blend, colors, px);
             }
+            colors.step();
         }
     }
 }
@@ -512,6 +550,13 @@ impl FastSpans {
 /// comparison is one instruction rather than a jump table per fragment.
 pub trait DepthCompare: Copy {
     fn test(self, incoming: u32, stored: u32) -> bool;
+
+    /// `test` of four lanes (`fill_span`'s runs of four).
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        let (i, s) = (incoming.to_array(), stored.to_array());
+        Mask::from_bools([0, 1, 2, 3].map(|k| self.test(i[k], s[k])))
+    }
 }
 
 /// GL_LESS.
@@ -526,6 +571,10 @@ impl DepthCompare for DepthLess {
     fn test(self, incoming: u32, stored: u32) -> bool {
         incoming < stored
     }
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        incoming.less(stored)
+    }
 }
 
 impl DepthCompare for DepthLessEqual {
@@ -533,12 +582,29 @@ impl DepthCompare for DepthLessEqual {
     fn test(self, incoming: u32, stored: u32) -> bool {
         incoming <= stored
     }
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        !stored.less(incoming)
+    }
 }
 
 impl DepthCompare for CompareFunc {
     #[inline(always)]
     fn test(self, incoming: u32, stored: u32) -> bool {
         self.passes(incoming, stored)
+    }
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        match self {
+            CompareFunc::Never => Mask::splat(false),
+            CompareFunc::Less => incoming.less(stored),
+            CompareFunc::Equal => incoming.equal(stored),
+            CompareFunc::LessEqual => !stored.less(incoming),
+            CompareFunc::Greater => stored.less(incoming),
+            CompareFunc::NotEqual => !incoming.equal(stored),
+            CompareFunc::GreaterEqual => !incoming.less(stored),
+            CompareFunc::Always => Mask::splat(true),
+        }
     }
 }
 
@@ -1141,6 +1207,62 @@ fn factor(f: BlendFactor, src: Vec4, dst: Vec4, k: Vec4) -> Vec4 {
     }
 }
 
+/// Every depth (and stencil, alpha) function, for tests.
+#[cfg(test)]
+pub(crate) const DEPTH_FUNCS: [CompareFunc; 8] = [
+    CompareFunc::Never,
+    CompareFunc::Less,
+    CompareFunc::Equal,
+    CompareFunc::LessEqual,
+    CompareFunc::Greater,
+    CompareFunc::NotEqual,
+    CompareFunc::GreaterEqual,
+    CompareFunc::Always,
+];
+
+/// Floats for the tests of colour packing: 0, ±1, 2, infinities, NaN, the extremes; every
+/// 8-bit level and the ties between levels with their neighbouring floats; and a sweep of
+/// pseudo-random floats, mostly in [0, 1].
+#[cfg(test)]
+pub(crate) fn pack_test_values() -> Vec<f32> {
+    let mut values = vec![
+        0.0f32,
+        -0.0,
+        1.0,
+        -1.0,
+        2.0,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+    ];
+    values.extend([f32::NAN, -f32::NAN, f32::MIN_POSITIVE, f32::MAX, f32::MIN]);
+    for n in 0..=510u32 {
+        let x = n as f32 / 510.0;
+        let mut lo = x;
+        let mut hi = x;
+        for _ in 0..4 {
+            lo = f32::from_bits(lo.to_bits().saturating_sub(1));
+            hi = f32::from_bits(hi.to_bits() + 1);
+            values.extend([lo, hi]);
+        }
+        values.push(x);
+        values.push((n as f32 + 0.5) / 255.0);
+    }
+    let mut seed = 0x2545_f491u32;
+    for _ in 0..200_000 {
+        seed ^= seed << 13;
+        seed ^= seed >> 17;
+        seed ^= seed << 5;
+        // Mostly [0, 1] (exponents near 0), now and then any bit pattern.
+        let bits = if seed.is_multiple_of(8) {
+            seed
+        } else {
+            (seed & 0x807f_ffff) | ((seed >> 23) % 12 + 115) << 23
+        };
+        values.push(f32::from_bits(bits));
+    }
+    values
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1150,41 +1272,7 @@ mod tests {
     /// NaN, and a sweep of pseudo-random floats.
     #[test]
     fn pack_in_order_equals_to_unorm8() {
-        let mut values = vec![
-            0.0f32,
-            -0.0,
-            1.0,
-            -1.0,
-            2.0,
-            f32::INFINITY,
-            f32::NEG_INFINITY,
-        ];
-        values.extend([f32::NAN, -f32::NAN, f32::MIN_POSITIVE, f32::MAX, f32::MIN]);
-        for n in 0..=510u32 {
-            let x = n as f32 / 510.0;
-            let mut lo = x;
-            let mut hi = x;
-            for _ in 0..4 {
-                lo = f32::from_bits(lo.to_bits().saturating_sub(1));
-                hi = f32::from_bits(hi.to_bits() + 1);
-                values.extend([lo, hi]);
-            }
-            values.push(x);
-            values.push((n as f32 + 0.5) / 255.0);
-        }
-        let mut seed = 0x2545_f491u32;
-        for _ in 0..200_000 {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            // Mostly [0, 1] (exponents near 0), now and then any bit pattern.
-            let bits = if seed.is_multiple_of(8) {
-                seed
-            } else {
-                (seed & 0x807f_ffff) | ((seed >> 23) % 12 + 115) << 23
-            };
-            values.push(f32::from_bits(bits));
-        }
+        let values = pack_test_values();
         let layouts = [
             [0, 8, 16, 24],
             [16, 8, 0, 24],

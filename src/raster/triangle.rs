@@ -7,6 +7,7 @@
 
 use glam::{Vec4, Vec4Swizzles};
 
+use super::four_lanes::pack_four;
 use super::fragment::{
     pack_in_order, BlendOp, DepthCompare, FastLoop, FastSpans, FragmentOps, FragmentProbe,
     PixelRect, SpanColors, SpanFragments, SPAN,
@@ -681,6 +682,10 @@ impl SpanColors for FlatColors {
     }
     #[inline(always)]
     fn step(&mut self) {}
+    #[inline(always)]
+    fn pixels_four(&mut self) -> [u32; 4] {
+        [self.0; 4]
+    }
 }
 
 /// Smooth shading with equal 1/w at the vertices: the colour itself is linear.
@@ -703,6 +708,16 @@ impl SpanColors for LinearColors {
     #[inline(always)]
     fn step(&mut self) {
         self.col += self.dx;
+    }
+    #[inline(always)]
+    fn pixels_four(&mut self) -> [u32; 4] {
+        // The colours accumulated one by one, as `step` does.
+        let c0 = self.col;
+        let c1 = c0 + self.dx;
+        let c2 = c1 + self.dx;
+        let c3 = c2 + self.dx;
+        self.col = c3 + self.dx;
+        pack_four([c0, c1, c2, c3])
     }
 }
 
@@ -727,6 +742,18 @@ impl SpanColors for PerspectiveColors {
     fn step(&mut self) {
         self.col += self.dx;
         self.q += self.dq;
+    }
+    #[inline(always)]
+    fn pixels_four(&mut self) -> [u32; 4] {
+        // Accumulated one by one, as `step` does; the four reciprocals in one division
+        // (lane-wise, the same quotients as one at a time).
+        let (c0, q0) = (self.col, self.q);
+        let (c1, q1) = (c0 + self.dx, q0 + self.dq);
+        let (c2, q2) = (c1 + self.dx, q1 + self.dq);
+        let (c3, q3) = (c2 + self.dx, q2 + self.dq);
+        (self.col, self.q) = (c3 + self.dx, q3 + self.dq);
+        let inv = (Vec4::ONE / Vec4::new(q0, q1, q2, q3)).to_array();
+        pack_four([c0 * inv[0], c1 * inv[1], c2 * inv[2], c3 * inv[3]])
     }
 }
 
@@ -1167,16 +1194,7 @@ mod tests {
             };
             tris.push((t, shading));
         }
-        let funcs = [
-            CompareFunc::Never,
-            CompareFunc::Less,
-            CompareFunc::Equal,
-            CompareFunc::LessEqual,
-            CompareFunc::Greater,
-            CompareFunc::NotEqual,
-            CompareFunc::GreaterEqual,
-            CompareFunc::Always,
-        ];
+        let funcs = crate::raster::fragment::DEPTH_FUNCS;
         let formats = [PixelFormat::Rgba, PixelFormat::Bgra, PixelFormat::Argb];
         use crate::state::enums::{BlendEquation as E, BlendFactor as F};
         // No blending, the common blend, and others over every factor and equation.
