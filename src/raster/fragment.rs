@@ -1305,6 +1305,166 @@ mod tests {
         assert_eq!(memory_lanes([0, 8, 16, 32]), None);
     }
 
+    /// Smooth colours for `fill_span`, stepped as the triangles' linear colours are.
+    struct Steps(Vec4, Vec4);
+
+    impl SpanColors for Steps {
+        fn pixel(&self) -> u32 {
+            pack_in_order(self.0)
+        }
+        fn color(&self) -> Vec4 {
+            self.0
+        }
+        fn step(&mut self) {
+            self.0 += self.1;
+        }
+    }
+
+    /// One span through `FastSpans::run` (as the rasterizers compile it).
+    struct OneSpan<'t, 'b> {
+        target: &'t mut SpanTarget<'b>,
+        x: usize,
+        n: usize,
+        z: f64,
+        dz: f64,
+        colors: Steps,
+    }
+
+    impl FastLoop for OneSpan<'_, '_> {
+        fn run<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
+            mut self,
+            func: D,
+            blend: B,
+        ) {
+            let (x, n, z, dz) = (self.x, self.n, self.z, self.dz);
+            self.target
+                .fill_span::<D, TEST, WRITE, B>(x, n, z, dz, func, blend, &mut self.colors);
+        }
+    }
+
+    /// `fill_span` (its runs of four and the rest) writes what `fragment_at` writes fragment
+    /// by fragment: spans of 0 to 13 fragments from columns 0 to 4 (every partial run at
+    /// either end), depths 0, 1, beyond them, NaN and ramps, stored depths equal to the
+    /// incoming ones (exact ties), one above and one below, 0 and the maximum; every depth
+    /// function, depth writes on and off, no depth test; no blending, the common blend and
+    /// another; 16-, 24- and 32-bit depth buffers (the last one by one).
+    #[test]
+    fn fill_span_writes_what_fragment_at_writes() {
+        use crate::framebuffer::{quantize_depth, PixelFormat};
+        use crate::framebuffer::{ColorBuffer, ColorStorage, DepthBuffer, Framebuffer};
+        use crate::state::enums::BlendFactor as F;
+        let w = 20;
+        let ramps = [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (-0.5, 0.0),
+            (1.5, 0.0),
+            (f64::NAN, 0.0),
+            (0.25, 1.0 / 65535.0),
+            (0.8, -1.0 / 16777215.0),
+            (0.1, 0.07),
+            (0.5, 3.0 / 7.0),
+        ];
+        let blends = [
+            None,
+            Some((F::SrcAlpha, F::OneMinusSrcAlpha)),
+            Some((F::One, F::One)),
+        ];
+        let mut checked = 0;
+        for (case, &(z0, dz)) in ramps.iter().enumerate() {
+            for bits in [16, 24, 32] {
+                for func in DEPTH_FUNCS {
+                    for (test, mask) in [(true, true), (true, false), (false, true)] {
+                        for blend in blends {
+                            let mut state = FragmentState {
+                                depth_test: test,
+                                depth_func: func,
+                                depth_mask: mask,
+                                ..FragmentState::default()
+                            };
+                            if let Some((src, dst)) = blend {
+                                state.blend = true;
+                                state.blend_src = src;
+                                state.blend_dst = dst;
+                                state.blend_src_alpha = src;
+                                state.blend_dst_alpha = dst;
+                            }
+                            for x in 0..5 {
+                                for n in 0..=13 {
+                                    let draw = |fast: bool| {
+                                        let bytes = (0..w * 4).map(|i| (i * 37 % 256) as u8);
+                                        let storage = ColorStorage::Owned(bytes.collect());
+                                        let mut fb = Framebuffer {
+                                            color: ColorBuffer::new(
+                                                storage,
+                                                w,
+                                                1,
+                                                PixelFormat::Rgba,
+                                                w,
+                                                true,
+                                            ),
+                                            depth: Some(DepthBuffer::new(bits, w, 1)),
+                                            ..Default::default()
+                                        };
+                                        let d = fb.depth.as_mut().expect("a depth buffer");
+                                        let max = d.max();
+                                        // Ties, one above, one below, 0, max.
+                                        let mut zk = z0;
+                                        for k in 0..w.saturating_sub(x) {
+                                            let q = quantize_depth(zk, max);
+                                            d.data[x + k] = match (k + case) % 5 {
+                                                0 => q,
+                                                1 => q.saturating_add(1).min(max),
+                                                2 => q.saturating_sub(1),
+                                                3 => 0,
+                                                _ => max,
+                                            };
+                                            zk += dz;
+                                        }
+                                        let band = fb.bands(1).pop().expect("one band");
+                                        let mut ops = FragmentOps::new(band, &state);
+                                        let start = Vec4::new(0.1, 0.9, 0.45, 0.6);
+                                        let step = Vec4::new(0.07, -0.05, 0.013, -0.031);
+                                        if fast {
+                                            let spans = ops.fast_spans().expect("a fast path");
+                                            let mut target =
+                                                ops.span_target(0).expect("a span target");
+                                            spans.run(OneSpan {
+                                                target: &mut target,
+                                                x,
+                                                n,
+                                                z: z0,
+                                                dz,
+                                                colors: Steps(start, step),
+                                            });
+                                        } else {
+                                            let (mut z, mut c) = (z0, start);
+                                            for k in 0..n {
+                                                let at = ops.cursor((x + k) as i32, 0);
+                                                ops.fragment_at(at, z, || c);
+                                                z += dz;
+                                                c += step;
+                                            }
+                                        }
+                                        let depth = fb.depth.as_ref().map(|d| d.data.clone());
+                                        (fb.color.expect("a colour buffer").bytes().to_vec(), depth)
+                                    };
+                                    assert!(
+                                        draw(true) == draw(false),
+                                        "z {z0} dz {dz} {bits} bits {func:?} test {test} \
+                                         mask {mask} blend {blend:?} x {x} n {n}"
+                                    );
+                                    checked += 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 9 * 3 * 8 * 3 * 3 * 5 * 14);
+    }
+
     #[test]
     fn unorm8_rounds_to_nearest_and_clamps() {
         assert_eq!(to_unorm8(Vec4::new(0.0, 1.0, 0.5, 2.0)), [0, 255, 128, 255]);

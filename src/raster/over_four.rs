@@ -29,12 +29,14 @@ pub fn over_four(src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
         channel(s.z_axis, 16),
         channel(alpha, 24),
     );
-    let packed: UVec4 = r | g << 8u32 | b << 16u32 | a << 24u32;
+    // Each lane of a channel is the f32 2^23 + byte: shifting it 8 or more to the left leaves
+    // the byte alone (the exponent bits go out at the top); the red channel is masked.
+    let packed: UVec4 = (r & UVec4::splat(0xff)) | g << 8u32 | b << 16u32 | a << 24u32;
     packed.to_array().map(u32::to_le_bytes)
 }
 
 /// One channel `s` of four fragments over that channel's stored bytes (the low byte of each
-/// lane of `dst`): the blended bytes, likewise.
+/// lane of `dst`): the blended bytes, likewise, above the bits of 2^23 (the f32 2^23 + byte).
 #[inline(always)]
 fn channel_over(s: Vec4, alpha: Vec4, dst: UVec4) -> UVec4 {
     let d = (dst & UVec4::splat(0xff)).as_ivec4().as_vec4() / 255.0;
@@ -43,7 +45,7 @@ fn channel_over(s: Vec4, alpha: Vec4, dst: UVec4) -> UVec4 {
     // is 1 (1 − a is exact for a ≥ ½, and within 2^-25 of it below, which rounds away).
     // Then its rounding: the byte is the low 8 bits of the sum.
     let v = (s * alpha + d * (1.0 - alpha)) * 255.0 + Vec4::splat(MAGIC);
-    UVec4::from_array(v.to_array().map(f32::to_bits)) & UVec4::splat(0xff)
+    UVec4::from_array(v.to_array().map(f32::to_bits))
 }
 
 #[cfg(test)]
