@@ -322,6 +322,10 @@ pub struct SpanTarget<'b> {
     /// Empty without a depth buffer (then no span tests depth).
     depth: &'b mut [u32],
     max: u32,
+    /// What of a depth-tested span's length goes in runs of four (a mask): all but the last
+    /// n mod 4 fragments, or none for a depth buffer whose values do not fit the lanes
+    /// (`DEPTH_LANE_MAX`: 32 bits), whose spans go one by one. Decided once per primitive.
+    depth_runs: usize,
     /// Indices of the row's pixel x = 0 and their change to the next row (wrapping adds).
     color_row: usize,
     color_step: usize,
@@ -361,15 +365,10 @@ impl SpanTarget<'_> {
             &mut []
         };
         let max = self.max;
-        let (fours, _) = pixels.as_chunks_mut::<4>();
-        // (A 32-bit depth buffer's values do not fit the lanes: its spans go one by one.)
-        let done = if TEST && max > DEPTH_LANE_MAX {
-            0
-        } else {
-            fours.len() * 4
-        };
+        let done = n & if TEST { self.depth_runs } else { !3 };
+        let (fours, _) = pixels[..done].as_chunks_mut::<4>();
         if TEST && done > 0 {
-            let (depths, _) = depth.as_chunks_mut::<4>();
+            let (depths, _) = depth[..done].as_chunks_mut::<4>();
             // The depths accumulated one by one, as below.
             let mut steps = Depths::new(z, dz);
             for (four, stored) in fours.iter_mut().zip(depths) {
@@ -772,6 +771,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             pixels,
             depth,
             max,
+            depth_runs: if max > DEPTH_LANE_MAX { 0 } else { !3 },
             color_row,
             color_step,
             depth_row,
