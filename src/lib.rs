@@ -62,7 +62,8 @@
 //!    `FragmentState` by `set_state`, and turns the fast span path off while it is enabled
 //!    (`fast_spans`) unless it has a span form of its own.
 
-// `unsafe` and raw pointers live only at the C boundary (src/ffi/).
+// `unsafe` and raw pointers live only at the C boundary (src/ffi/); the one other `unsafe` is
+// `raster::four_lanes`'s SSE2 register intrinsics (no pointers, x86_64's baseline feature).
 #![deny(unsafe_code)]
 // `!(x > 0.0)` is how softgl says "not positive, or NaN": deliberate, so allowed.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]

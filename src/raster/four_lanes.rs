@@ -209,18 +209,18 @@ mod sse2 {
     }
 }
 
-/// The same functions lane by lane, where there is no `sse2`.
-#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+/// The same functions lane by lane, where there is no `sse2` (and in tests, against it).
+#[cfg(any(test, not(all(target_arch = "x86_64", target_feature = "sse2"))))]
 mod scalar {
     use glam::Vec4;
 
     use crate::framebuffer::quantize_depth;
-    use crate::raster::fragment::pack_in_order;
 
     #[derive(Clone, Copy, Debug)]
     pub struct Lanes([u32; 4]);
 
     /// Lane by lane, any maximum.
+    #[cfg_attr(test, allow(dead_code))]
     pub const DEPTH_LANE_MAX: u32 = u32::MAX;
 
     #[derive(Clone, Copy, Debug)]
@@ -303,9 +303,16 @@ mod scalar {
         }
     }
 
+    /// Each channel clamped, times 255, rounded to nearest with ties to even by adding and
+    /// removing 2^23 (`to_unorm8`'s formula, which `pack_in_order` equals); NaN → 0.
     #[inline(always)]
     pub fn pack_four(c: [Vec4; 4]) -> [u32; 4] {
-        c.map(pack_in_order)
+        const MAGIC: f32 = 8388608.0;
+        c.map(|c| {
+            let v =
+                (c.clamp(Vec4::ZERO, Vec4::ONE) * 255.0 + Vec4::splat(MAGIC)) - Vec4::splat(MAGIC);
+            u32::from_le_bytes(v.to_array().map(|v| v as u8))
+        })
     }
 }
 
@@ -313,9 +320,6 @@ mod scalar {
 mod tests {
     use super::*;
     use crate::framebuffer::{depth_test_values, quantize_depth};
-    use crate::raster::fragment::{
-        pack_in_order, pack_test_values, DepthCompare, DepthLess, DepthLessEqual, DEPTH_FUNCS,
-    };
     use glam::Vec4;
 
     /// A xorshift sequence.
@@ -358,6 +362,67 @@ mod tests {
         }
     }
 
+    /// The lane-by-lane module (the one other targets build) gives what this one does:
+    /// depths stepped and quantized, comparisons, selections and packed colours.
+    #[test]
+    fn the_scalar_module_agrees() {
+        let zs = depth_test_values(&[0xffff, 0xff_ffff]);
+        for (i, w) in zs.windows(4).enumerate().step_by(7) {
+            let max = [0xffff, 0xff_ffff, 1][i % 3];
+            let z = [w[0], w[1], w[2], w[3]];
+            let (v, s) = (quantize_four(z, max), scalar::quantize_four(z, max));
+            assert_eq!(v.to_array(), s.to_array(), "{z:?}");
+            let (mut dv, mut ds) = (Depths::new(w[0], w[1]), scalar::Depths::new(w[0], w[1]));
+            assert_eq!(
+                dv.quantize_four(max).to_array(),
+                ds.quantize_four(max).to_array()
+            );
+            // (A NaN's sign and payload are the compiler's choice: any NaN quantizes to 0.)
+            let (a, b) = (dv.next(), ds.next());
+            assert!(
+                a.to_bits() == b.to_bits() || a.is_nan() && b.is_nan(),
+                "{a} {b}"
+            );
+            let other = z.map(|z| (z.to_bits() >> 40) as u32);
+            let (ov, os) = (Lanes::from_array(other), scalar::Lanes::from_array(other));
+            for (mv, ms) in [
+                (v.less(ov), s.less(os)),
+                (v.equal(ov), s.equal(os)),
+                (!ov.less(v), !os.less(s)),
+                (Mask::splat(i % 2 == 0), scalar::Mask::splat(i % 2 == 0)),
+            ] {
+                assert_eq!(mv.bits(), ms.bits());
+                assert_eq!(mv.select(v, ov).to_array(), ms.select(s, os).to_array());
+            }
+            let b = [i % 2 == 0, i % 3 == 0, i % 5 == 0, true];
+            assert_eq!(
+                Mask::from_bools(b).bits(),
+                scalar::Mask::from_bools(b).bits()
+            );
+        }
+        // Colours: the ends of [0, 1], beyond, NaN, ties between levels, random floats.
+        let mut next = sequence(0x0bad_cafe_f00d_d00d);
+        let mut cs = vec![
+            0.0f32,
+            -0.0,
+            1.0,
+            1.5,
+            -1.0,
+            f32::NAN,
+            f32::INFINITY,
+            0.5 / 255.0,
+        ];
+        cs.extend((0..20_000).map(|k| match k % 3 {
+            0 => (k % 510) as f32 / 510.0,
+            1 => f32::from_bits(next() as u32),
+            _ => (next() >> 40) as f32 / (1u64 << 24) as f32 * 1.2 - 0.1,
+        }));
+        for w in cs.windows(16).step_by(5) {
+            let c = [0, 4, 8, 12].map(|k| Vec4::new(w[k], w[k + 1], w[k + 2], w[k + 3]));
+            assert_eq!(pack_four(c), scalar::pack_four(c), "{c:?}");
+        }
+    }
+
     /// `Depths` quantizes what the scalar loop's accumulation (z += dz per fragment) and
     /// `quantize_depth` give, fragment for fragment, over runs of 1 to 64 fragments from
     /// random starts and steps (tiny, large, zero, negative, NaN and infinite now and then),
@@ -393,76 +458,6 @@ mod tests {
                 let (got, want) = (depths.next(), scalar);
                 assert!(got.to_bits() == want.to_bits() || got.is_nan() && want.is_nan());
             }
-        }
-    }
-
-    /// `test_four` is `test` per lane for every depth function (and the two compiled ones),
-    /// on equal values, neighbours, 0, the buffer maxima and stored values of any u32 (the
-    /// top bit set too).
-    #[test]
-    fn test_four_equals_test() {
-        let mut next = sequence(0x2545_f491_4f6c_dd1d);
-        let special = [
-            0u32,
-            1,
-            2,
-            0xfffe,
-            0xffff,
-            0xff_fffe,
-            0xff_ffff,
-            1 << 31,
-            u32::MAX,
-        ];
-        let mut values: Vec<u32> = special.to_vec();
-        for _ in 0..4000 {
-            let r = next();
-            values.push(match r % 4 {
-                0 => r as u32,
-                1 => special[(r >> 8) as usize % special.len()],
-                _ => (r >> 16) as u32 % 8,
-            });
-        }
-        fn check<D: DepthCompare + std::fmt::Debug>(f: D, i: [u32; 4], s: [u32; 4]) {
-            let got = f.test_four(Lanes::from_array(i), Lanes::from_array(s));
-            let want = [0, 1, 2, 3].map(|k| f.test(i[k], s[k]));
-            let bits: u32 = (0..4).map(|k| (want[k] as u32) << k).sum();
-            assert_eq!(got.bits(), bits, "{f:?} {i:?} {s:?}");
-            // The selection for the depth write takes the incoming value where passed.
-            let sel = got.select(Lanes::from_array(i), Lanes::from_array(s));
-            let want_sel = [0, 1, 2, 3].map(|k| if want[k] { i[k] } else { s[k] });
-            assert_eq!(sel.to_array(), want_sel);
-        }
-        for w in values.windows(8) {
-            let i = [w[0], w[1], w[2], w[3]];
-            // Stored: the next values, or the incoming ones (ties), or neighbours of them.
-            let s = match w[4] % 3 {
-                0 => [w[4], w[5], w[6], w[7]],
-                1 => i,
-                _ => i.map(|v| v.wrapping_add(w[5] % 3).wrapping_sub(1)),
-            };
-            for f in DEPTH_FUNCS {
-                check(f, i, s);
-            }
-            check(DepthLess, i, s);
-            check(DepthLessEqual, i, s);
-        }
-        assert_eq!(Mask::from_bools([true, false, false, true]).bits(), 0b1001);
-        assert_eq!((!Mask::splat(true)).bits(), 0);
-    }
-
-    /// `pack_four` is `pack_in_order` per colour, bit for bit, on the values
-    /// `pack_in_order`'s own test uses: every level, the ties and their neighbours,
-    /// out-of-range values, infinities, NaN, random floats.
-    #[test]
-    fn pack_four_equals_pack_in_order() {
-        let values = pack_test_values();
-        let colours: Vec<Vec4> = values
-            .windows(4)
-            .map(|w| Vec4::new(w[0], w[1], w[2], w[3]))
-            .collect();
-        for c in colours.windows(4).step_by(3) {
-            let c = [c[0], c[1], c[2], c[3]];
-            assert_eq!(pack_four(c), c.map(pack_in_order), "{c:?}");
         }
     }
 }

@@ -1265,6 +1265,7 @@ pub(crate) fn pack_test_values() -> Vec<f32> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::four_lanes::pack_four;
     use super::*;
 
     /// `pack_in_order ∘ in_memory_order` is `pack_pixel ∘ to_unorm8`, bit for bit: on every 8-bit level, the
@@ -1303,6 +1304,82 @@ mod tests {
         );
         assert_eq!(memory_lanes([0, 8, 16, 16]), None);
         assert_eq!(memory_lanes([0, 8, 16, 32]), None);
+    }
+
+    /// `test_four` is `test` per lane for every depth function (and the two compiled ones),
+    /// on equal values, neighbours, 0, the buffer maxima and stored values of any u32 (the
+    /// top bit set too).
+    #[test]
+    fn test_four_equals_test() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let special = [
+            0u32,
+            1,
+            2,
+            0xfffe,
+            0xffff,
+            0xff_fffe,
+            0xff_ffff,
+            1 << 31,
+            u32::MAX,
+        ];
+        let mut values: Vec<u32> = special.to_vec();
+        for _ in 0..4000 {
+            let r = next();
+            values.push(match r % 4 {
+                0 => r as u32,
+                1 => special[(r >> 8) as usize % special.len()],
+                _ => (r >> 16) as u32 % 8,
+            });
+        }
+        fn check<D: DepthCompare + std::fmt::Debug>(f: D, i: [u32; 4], s: [u32; 4]) {
+            let got = f.test_four(Lanes::from_array(i), Lanes::from_array(s));
+            let want = [0, 1, 2, 3].map(|k| f.test(i[k], s[k]));
+            let bits: u32 = (0..4).map(|k| (want[k] as u32) << k).sum();
+            assert_eq!(got.bits(), bits, "{f:?} {i:?} {s:?}");
+            // The selection for the depth write takes the incoming value where passed.
+            let sel = got.select(Lanes::from_array(i), Lanes::from_array(s));
+            let want_sel = [0, 1, 2, 3].map(|k| if want[k] { i[k] } else { s[k] });
+            assert_eq!(sel.to_array(), want_sel);
+        }
+        for w in values.windows(8) {
+            let i = [w[0], w[1], w[2], w[3]];
+            // Stored: the next values, or the incoming ones (ties), or neighbours of them.
+            let s = match w[4] % 3 {
+                0 => [w[4], w[5], w[6], w[7]],
+                1 => i,
+                _ => i.map(|v| v.wrapping_add(w[5] % 3).wrapping_sub(1)),
+            };
+            for f in DEPTH_FUNCS {
+                check(f, i, s);
+            }
+            check(DepthLess, i, s);
+            check(DepthLessEqual, i, s);
+        }
+        assert_eq!(Mask::from_bools([true, false, false, true]).bits(), 0b1001);
+        assert_eq!((!Mask::splat(true)).bits(), 0);
+    }
+
+    /// `pack_four` is `pack_in_order` per colour, bit for bit, on the values
+    /// `pack_in_order`'s own test uses: every level, the ties and their neighbours,
+    /// out-of-range values, infinities, NaN, random floats.
+    #[test]
+    fn pack_four_equals_pack_in_order() {
+        let values = pack_test_values();
+        let colours: Vec<Vec4> = values
+            .windows(4)
+            .map(|w| Vec4::new(w[0], w[1], w[2], w[3]))
+            .collect();
+        for c in colours.windows(4).step_by(3) {
+            let c = [c[0], c[1], c[2], c[3]];
+            assert_eq!(pack_four(c), c.map(pack_in_order), "{c:?}");
+        }
     }
 
     /// Smooth colours for `fill_span`, stepped as the triangles' linear colours are.
