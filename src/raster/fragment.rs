@@ -11,6 +11,7 @@
 
 use glam::{Vec4, Vec4Swizzles};
 
+use super::four_lanes::{Depths, Lanes, Mask, DEPTH_LANE_MAX};
 use super::logic_op::logic_op_pixel;
 use super::over_four::over_four;
 use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand, StencilBand};
@@ -299,6 +300,19 @@ pub trait SpanColors {
     fn color(&self) -> Vec4;
     /// On to the next fragment (after every fragment, written or not).
     fn step(&mut self);
+
+    /// The packed pixels of the current fragment and the three after it, stepping past
+    /// them (`fill_span`'s runs of four that all pass): one at a time unless the colours
+    /// have a faster way.
+    #[inline(always)]
+    fn pixels_four(&mut self) -> [u32; 4] {
+        let mut out = [0; 4];
+        for p in &mut out {
+            *p = self.pixel();
+            self.step();
+        }
+        out
+    }
 }
 
 /// The colour and depth buffers of a band as the fast span path writes them, positioned on
@@ -308,6 +322,10 @@ pub struct SpanTarget<'b> {
     /// Empty without a depth buffer (then no span tests depth).
     depth: &'b mut [u32],
     max: u32,
+    /// What of a depth-tested span's length goes in runs of four (a mask): all but the last
+    /// n mod 4 fragments, or none for a depth buffer whose values do not fit the lanes
+    /// (`DEPTH_LANE_MAX`: 32 bits), whose spans go one by one. Decided once per primitive.
+    depth_runs: usize,
     /// Indices of the row's pixel x = 0 and their change to the next row (wrapping adds).
     color_row: usize,
     color_step: usize,
@@ -320,10 +338,12 @@ impl SpanTarget<'_> {
     /// function when `TEST`, `WRITE` its depth writes): window depths `z`, `z + dz`, …
     /// accumulated as the rasterizers step them, colours from `colors`. Writes exactly what
     /// `FragmentOps::fragment_at` would for each fragment in turn.
-    /// With a blend op (`B::BLENDS`), each written pixel is the blend of the fragment's
-    /// clamped colour and the stored pixel, as `fragment_at` blends; with `B::IN_FOURS` the
-    /// span goes in runs of four fragments (`BlendOp::blend_four` where all four pass), the
-    /// rest one by one.
+    /// The span goes in runs of four fragments: their depths quantized, tested and written
+    /// four at a time (`four_lanes`), then their colours — packed four at a time
+    /// (`SpanColors::pixels_four`) or, with a blend op (`B::BLENDS`), blended with the
+    /// stored pixels, four at a time (`BlendOp::blend_four`) where all four pass and
+    /// `B::IN_FOURS`; the rest of the span one by one. A blended pixel is the blend of the
+    /// fragment's clamped colour and the stored pixel, as `fragment_at` blends.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn fill_span<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
@@ -345,6 +365,33 @@ impl SpanTarget<'_> {
             &mut []
         };
         let max = self.max;
+        let done = n & if TEST { self.depth_runs } else { !3 };
+        let (fours, _) = pixels[..done].as_chunks_mut::<4>();
+        if TEST && done > 0 {
+            let (depths, _) = depth[..done].as_chunks_mut::<4>();
+            // The depths accumulated one by one, as below.
+            let mut steps = Depths::new(z, dz);
+            for (four, stored) in fours.iter_mut().zip(depths) {
+                let incoming = steps.quantize_four(max); // (it clamps)
+                let old = Lanes::from_array(*stored);
+                let passed = func.test_four(incoming, old);
+                let bits = passed.bits();
+                if WRITE {
+                    let new = if bits == ALL_FOUR {
+                        incoming
+                    } else {
+                        passed.select(incoming, old)
+                    };
+                    *stored = new.to_array();
+                }
+                write_run(blend, colors, four, bits);
+            }
+            z = steps.next();
+        } else if !TEST {
+            for four in fours {
+                write_run(blend, colors, four, ALL_FOUR);
+            }
+        }
         // The depth test of the fragment at depth `z` over `stored` (and its write).
         let pass = |stored: &mut u32, z: f64| {
             let incoming = quantize_depth(z, max); // (it clamps)
@@ -354,45 +401,17 @@ impl SpanTarget<'_> {
             }
             pass
         };
-        let mut done = 0;
-        if B::IN_FOURS {
-            // Runs of four: their depth tests, then `blend_run`.
-            let (fours, _) = pixels.as_chunks_mut::<4>();
-            done = fours.len() * 4;
-            if TEST {
-                let (depths, _) = depth.as_chunks_mut::<4>();
-                for (four, stored) in fours.iter_mut().zip(depths) {
-                    let mut passed = [false; 4];
-                    for (p, stored) in passed.iter_mut().zip(stored) {
-                        *p = pass(stored, z);
-                        z += dz;
-                    }
-                    blend_run(blend, colors, four, passed);
-                }
-            } else {
-                for four in fours {
-                    blend_run(blend, colors, four, [true; 4]);
-                }
-            }
-        }
-        let write = |px: &mut [u8; 4], colors: &mut _| {
-            *px = if B::BLENDS {
-                blend.blend_pixel(SpanColors::color(colors).clamp(Vec4::ZERO, Vec4::ONE), *px)
-            } else {
-                SpanColors::pixel(colors).to_le_bytes()
-            };
-        };
         if TEST {
             for (px, stored) in pixels[done..].iter_mut().zip(&mut depth[done..]) {
                 if pass(stored, z) {
-                    write(px, colors);
+                    write_one(blend, colors, px);
                 }
                 z += dz;
                 colors.step();
             }
         } else {
             for px in &mut pixels[done..] {
-                write(px, colors);
+                write_one(blend, colors, px);
                 colors.step();
             }
         }
@@ -427,27 +446,45 @@ impl SpanTarget<'_> {
     }
 }
 
-/// A run of four fragments of `fill_span` whose depth tests gave `passed`: their colours
-/// (stepping over each), blended together when all four pass.
+/// `Mask::bits` of a run of four that all pass.
+const ALL_FOUR: u32 = 0b1111;
+
+/// The fragment `colors` is at written over `px` (it passed the tests): blended, or replacing
+/// the pixel.
 #[inline(always)]
-fn blend_run<B: BlendOp>(
+fn write_one<B: BlendOp>(blend: B, colors: &impl SpanColors, px: &mut [u8; 4]) {
+    *px = if B::BLENDS {
+        blend.blend_pixel(colors.color().clamp(Vec4::ZERO, Vec4::ONE), *px)
+    } else {
+        colors.pixel().to_le_bytes()
+    };
+}
+
+/// A run of four fragments of `fill_span` whose depth tests passed where `passed` has bit k
+/// set (`Mask::bits`): their colours written (stepping over each), four at once when all
+/// four pass.
+#[inline(always)]
+fn write_run<B: BlendOp>(
     blend: B,
     colors: &mut impl SpanColors,
     four: &mut [[u8; 4]; 4],
-    passed: [bool; 4],
+    passed: u32,
 ) {
-    let mut src = [Vec4::ZERO; 4];
-    for s in &mut src {
-        *s = colors.color().clamp(Vec4::ZERO, Vec4::ONE);
-        colors.step();
-    }
-    if passed == [true; 4] {
+    if passed == ALL_FOUR && !B::BLENDS {
+        *four = colors.pixels_four().map(u32::to_le_bytes);
+    } else if passed == ALL_FOUR && B::IN_FOURS {
+        let mut src = [Vec4::ZERO; 4];
+        for s in &mut src {
+            *s = colors.color().clamp(Vec4::ZERO, Vec4::ONE);
+            colors.step();
+        }
         *four = blend.blend_four(src, *four);
     } else {
-        for ((px, s), p) in four.iter_mut().zip(src).zip(passed) {
-            if p {
-                *px = blend.blend_pixel(s, *px);
+        for (k, px) in four.iter_mut().enumerate() {
+            if passed >> k & 1 != 0 {
+                write_one(blend, colors, px);
             }
+            colors.step();
         }
     }
 }
@@ -512,6 +549,13 @@ impl FastSpans {
 /// comparison is one instruction rather than a jump table per fragment.
 pub trait DepthCompare: Copy {
     fn test(self, incoming: u32, stored: u32) -> bool;
+
+    /// `test` of four lanes (`fill_span`'s runs of four).
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        let (i, s) = (incoming.to_array(), stored.to_array());
+        Mask::from_bools([0, 1, 2, 3].map(|k| self.test(i[k], s[k])))
+    }
 }
 
 /// GL_LESS.
@@ -526,6 +570,10 @@ impl DepthCompare for DepthLess {
     fn test(self, incoming: u32, stored: u32) -> bool {
         incoming < stored
     }
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        incoming.less(stored)
+    }
 }
 
 impl DepthCompare for DepthLessEqual {
@@ -533,12 +581,29 @@ impl DepthCompare for DepthLessEqual {
     fn test(self, incoming: u32, stored: u32) -> bool {
         incoming <= stored
     }
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        !stored.less(incoming)
+    }
 }
 
 impl DepthCompare for CompareFunc {
     #[inline(always)]
     fn test(self, incoming: u32, stored: u32) -> bool {
         self.passes(incoming, stored)
+    }
+    #[inline(always)]
+    fn test_four(self, incoming: Lanes, stored: Lanes) -> Mask {
+        match self {
+            CompareFunc::Never => Mask::splat(false),
+            CompareFunc::Less => incoming.less(stored),
+            CompareFunc::Equal => incoming.equal(stored),
+            CompareFunc::LessEqual => !stored.less(incoming),
+            CompareFunc::Greater => stored.less(incoming),
+            CompareFunc::NotEqual => !incoming.equal(stored),
+            CompareFunc::GreaterEqual => !incoming.less(stored),
+            CompareFunc::Always => Mask::splat(true),
+        }
     }
 }
 
@@ -706,6 +771,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             pixels,
             depth,
             max,
+            depth_runs: if max > DEPTH_LANE_MAX { 0 } else { !3 },
             color_row,
             color_step,
             depth_row,
@@ -1141,8 +1207,65 @@ fn factor(f: BlendFactor, src: Vec4, dst: Vec4, k: Vec4) -> Vec4 {
     }
 }
 
+/// Every depth (and stencil, alpha) function, for tests.
+#[cfg(test)]
+pub(crate) const DEPTH_FUNCS: [CompareFunc; 8] = [
+    CompareFunc::Never,
+    CompareFunc::Less,
+    CompareFunc::Equal,
+    CompareFunc::LessEqual,
+    CompareFunc::Greater,
+    CompareFunc::NotEqual,
+    CompareFunc::GreaterEqual,
+    CompareFunc::Always,
+];
+
+/// Floats for the tests of colour packing: 0, ±1, 2, infinities, NaN, the extremes; every
+/// 8-bit level and the ties between levels with their neighbouring floats; and a sweep of
+/// pseudo-random floats, mostly in [0, 1].
+#[cfg(test)]
+pub(crate) fn pack_test_values() -> Vec<f32> {
+    let mut values = vec![
+        0.0f32,
+        -0.0,
+        1.0,
+        -1.0,
+        2.0,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+    ];
+    values.extend([f32::NAN, -f32::NAN, f32::MIN_POSITIVE, f32::MAX, f32::MIN]);
+    for n in 0..=510u32 {
+        let x = n as f32 / 510.0;
+        let mut lo = x;
+        let mut hi = x;
+        for _ in 0..4 {
+            lo = f32::from_bits(lo.to_bits().saturating_sub(1));
+            hi = f32::from_bits(hi.to_bits() + 1);
+            values.extend([lo, hi]);
+        }
+        values.push(x);
+        values.push((n as f32 + 0.5) / 255.0);
+    }
+    let mut seed = 0x2545_f491u32;
+    for _ in 0..200_000 {
+        seed ^= seed << 13;
+        seed ^= seed >> 17;
+        seed ^= seed << 5;
+        // Mostly [0, 1] (exponents near 0), now and then any bit pattern.
+        let bits = if seed.is_multiple_of(8) {
+            seed
+        } else {
+            (seed & 0x807f_ffff) | ((seed >> 23) % 12 + 115) << 23
+        };
+        values.push(f32::from_bits(bits));
+    }
+    values
+}
+
 #[cfg(test)]
 mod tests {
+    use super::super::four_lanes::pack_four;
     use super::*;
 
     /// `pack_in_order ∘ in_memory_order` is `pack_pixel ∘ to_unorm8`, bit for bit: on every 8-bit level, the
@@ -1150,41 +1273,7 @@ mod tests {
     /// NaN, and a sweep of pseudo-random floats.
     #[test]
     fn pack_in_order_equals_to_unorm8() {
-        let mut values = vec![
-            0.0f32,
-            -0.0,
-            1.0,
-            -1.0,
-            2.0,
-            f32::INFINITY,
-            f32::NEG_INFINITY,
-        ];
-        values.extend([f32::NAN, -f32::NAN, f32::MIN_POSITIVE, f32::MAX, f32::MIN]);
-        for n in 0..=510u32 {
-            let x = n as f32 / 510.0;
-            let mut lo = x;
-            let mut hi = x;
-            for _ in 0..4 {
-                lo = f32::from_bits(lo.to_bits().saturating_sub(1));
-                hi = f32::from_bits(hi.to_bits() + 1);
-                values.extend([lo, hi]);
-            }
-            values.push(x);
-            values.push((n as f32 + 0.5) / 255.0);
-        }
-        let mut seed = 0x2545_f491u32;
-        for _ in 0..200_000 {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            // Mostly [0, 1] (exponents near 0), now and then any bit pattern.
-            let bits = if seed.is_multiple_of(8) {
-                seed
-            } else {
-                (seed & 0x807f_ffff) | ((seed >> 23) % 12 + 115) << 23
-            };
-            values.push(f32::from_bits(bits));
-        }
+        let values = pack_test_values();
         let layouts = [
             [0, 8, 16, 24],
             [16, 8, 0, 24],
@@ -1215,6 +1304,242 @@ mod tests {
         );
         assert_eq!(memory_lanes([0, 8, 16, 16]), None);
         assert_eq!(memory_lanes([0, 8, 16, 32]), None);
+    }
+
+    /// `test_four` is `test` per lane for every depth function (and the two compiled ones),
+    /// on equal values, neighbours, 0, the buffer maxima and stored values of any u32 (the
+    /// top bit set too).
+    #[test]
+    fn test_four_equals_test() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let special = [
+            0u32,
+            1,
+            2,
+            0xfffe,
+            0xffff,
+            0xff_fffe,
+            0xff_ffff,
+            1 << 31,
+            u32::MAX,
+        ];
+        let mut values: Vec<u32> = special.to_vec();
+        for _ in 0..4000 {
+            let r = next();
+            values.push(match r % 4 {
+                0 => r as u32,
+                1 => special[(r >> 8) as usize % special.len()],
+                _ => (r >> 16) as u32 % 8,
+            });
+        }
+        fn check<D: DepthCompare + std::fmt::Debug>(f: D, i: [u32; 4], s: [u32; 4]) {
+            let got = f.test_four(Lanes::from_array(i), Lanes::from_array(s));
+            let want = [0, 1, 2, 3].map(|k| f.test(i[k], s[k]));
+            let bits: u32 = (0..4).map(|k| (want[k] as u32) << k).sum();
+            assert_eq!(got.bits(), bits, "{f:?} {i:?} {s:?}");
+            // The selection for the depth write takes the incoming value where passed.
+            let sel = got.select(Lanes::from_array(i), Lanes::from_array(s));
+            let want_sel = [0, 1, 2, 3].map(|k| if want[k] { i[k] } else { s[k] });
+            assert_eq!(sel.to_array(), want_sel);
+        }
+        for w in values.windows(8) {
+            let i = [w[0], w[1], w[2], w[3]];
+            // Stored: the next values, or the incoming ones (ties), or neighbours of them.
+            let s = match w[4] % 3 {
+                0 => [w[4], w[5], w[6], w[7]],
+                1 => i,
+                _ => i.map(|v| v.wrapping_add(w[5] % 3).wrapping_sub(1)),
+            };
+            for f in DEPTH_FUNCS {
+                check(f, i, s);
+            }
+            check(DepthLess, i, s);
+            check(DepthLessEqual, i, s);
+        }
+        assert_eq!(Mask::from_bools([true, false, false, true]).bits(), 0b1001);
+        assert_eq!((!Mask::splat(true)).bits(), 0);
+    }
+
+    /// `pack_four` is `pack_in_order` per colour, bit for bit, on the values
+    /// `pack_in_order`'s own test uses: every level, the ties and their neighbours,
+    /// out-of-range values, infinities, NaN, random floats.
+    #[test]
+    fn pack_four_equals_pack_in_order() {
+        let values = pack_test_values();
+        let colours: Vec<Vec4> = values
+            .windows(4)
+            .map(|w| Vec4::new(w[0], w[1], w[2], w[3]))
+            .collect();
+        for c in colours.windows(4).step_by(3) {
+            let c = [c[0], c[1], c[2], c[3]];
+            assert_eq!(pack_four(c), c.map(pack_in_order), "{c:?}");
+        }
+    }
+
+    /// Smooth colours for `fill_span`, stepped as the triangles' linear colours are.
+    struct Steps(Vec4, Vec4);
+
+    impl SpanColors for Steps {
+        fn pixel(&self) -> u32 {
+            pack_in_order(self.0)
+        }
+        fn color(&self) -> Vec4 {
+            self.0
+        }
+        fn step(&mut self) {
+            self.0 += self.1;
+        }
+    }
+
+    /// One span through `FastSpans::run` (as the rasterizers compile it).
+    struct OneSpan<'t, 'b> {
+        target: &'t mut SpanTarget<'b>,
+        x: usize,
+        n: usize,
+        z: f64,
+        dz: f64,
+        colors: Steps,
+    }
+
+    impl FastLoop for OneSpan<'_, '_> {
+        fn run<D: DepthCompare, const TEST: bool, const WRITE: bool, B: BlendOp>(
+            mut self,
+            func: D,
+            blend: B,
+        ) {
+            let (x, n, z, dz) = (self.x, self.n, self.z, self.dz);
+            self.target
+                .fill_span::<D, TEST, WRITE, B>(x, n, z, dz, func, blend, &mut self.colors);
+        }
+    }
+
+    /// `fill_span` (its runs of four and the rest) writes what `fragment_at` writes fragment
+    /// by fragment: spans of 0 to 13 fragments from columns 0 to 4 (every partial run at
+    /// either end), depths 0, 1, beyond them, NaN and ramps, stored depths equal to the
+    /// incoming ones (exact ties), one above and one below, 0 and the maximum; every depth
+    /// function, depth writes on and off, no depth test; no blending, the common blend and
+    /// another; 16-, 24- and 32-bit depth buffers (the last one by one).
+    #[test]
+    fn fill_span_writes_what_fragment_at_writes() {
+        use crate::framebuffer::{quantize_depth, PixelFormat};
+        use crate::framebuffer::{ColorBuffer, ColorStorage, DepthBuffer, Framebuffer};
+        use crate::state::enums::BlendFactor as F;
+        let w = 20;
+        let ramps = [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (-0.5, 0.0),
+            (1.5, 0.0),
+            (f64::NAN, 0.0),
+            (0.25, 1.0 / 65535.0),
+            (0.8, -1.0 / 16777215.0),
+            (0.1, 0.07),
+            (0.5, 3.0 / 7.0),
+        ];
+        let blends = [
+            None,
+            Some((F::SrcAlpha, F::OneMinusSrcAlpha)),
+            Some((F::One, F::One)),
+        ];
+        let mut checked = 0;
+        for (case, &(z0, dz)) in ramps.iter().enumerate() {
+            for bits in [16, 24, 32] {
+                for func in DEPTH_FUNCS {
+                    for (test, mask) in [(true, true), (true, false), (false, true)] {
+                        for blend in blends {
+                            let mut state = FragmentState {
+                                depth_test: test,
+                                depth_func: func,
+                                depth_mask: mask,
+                                ..FragmentState::default()
+                            };
+                            if let Some((src, dst)) = blend {
+                                state.blend = true;
+                                state.blend_src = src;
+                                state.blend_dst = dst;
+                                state.blend_src_alpha = src;
+                                state.blend_dst_alpha = dst;
+                            }
+                            for x in 0..5 {
+                                for n in 0..=13 {
+                                    let draw = |fast: bool| {
+                                        let bytes = (0..w * 4).map(|i| (i * 37 % 256) as u8);
+                                        let storage = ColorStorage::Owned(bytes.collect());
+                                        let mut fb = Framebuffer {
+                                            color: ColorBuffer::new(
+                                                storage,
+                                                w,
+                                                1,
+                                                PixelFormat::Rgba,
+                                                w,
+                                                true,
+                                            ),
+                                            depth: Some(DepthBuffer::new(bits, w, 1)),
+                                            ..Default::default()
+                                        };
+                                        let d = fb.depth.as_mut().expect("a depth buffer");
+                                        let max = d.max();
+                                        // Ties, one above, one below, 0, max.
+                                        let mut zk = z0;
+                                        for k in 0..w.saturating_sub(x) {
+                                            let q = quantize_depth(zk, max);
+                                            d.data[x + k] = match (k + case) % 5 {
+                                                0 => q,
+                                                1 => q.saturating_add(1).min(max),
+                                                2 => q.saturating_sub(1),
+                                                3 => 0,
+                                                _ => max,
+                                            };
+                                            zk += dz;
+                                        }
+                                        let band = fb.bands(1).pop().expect("one band");
+                                        let mut ops = FragmentOps::new(band, &state);
+                                        let start = Vec4::new(0.1, 0.9, 0.45, 0.6);
+                                        let step = Vec4::new(0.07, -0.05, 0.013, -0.031);
+                                        if fast {
+                                            let spans = ops.fast_spans().expect("a fast path");
+                                            let mut target =
+                                                ops.span_target(0).expect("a span target");
+                                            spans.run(OneSpan {
+                                                target: &mut target,
+                                                x,
+                                                n,
+                                                z: z0,
+                                                dz,
+                                                colors: Steps(start, step),
+                                            });
+                                        } else {
+                                            let (mut z, mut c) = (z0, start);
+                                            for k in 0..n {
+                                                let at = ops.cursor((x + k) as i32, 0);
+                                                ops.fragment_at(at, z, || c);
+                                                z += dz;
+                                                c += step;
+                                            }
+                                        }
+                                        let depth = fb.depth.as_ref().map(|d| d.data.clone());
+                                        (fb.color.expect("a colour buffer").bytes().to_vec(), depth)
+                                    };
+                                    assert!(
+                                        draw(true) == draw(false),
+                                        "z {z0} dz {dz} {bits} bits {func:?} test {test} \
+                                         mask {mask} blend {blend:?} x {x} n {n}"
+                                    );
+                                    checked += 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 9 * 3 * 8 * 3 * 3 * 5 * 14);
     }
 
     #[test]
