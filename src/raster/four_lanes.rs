@@ -13,6 +13,16 @@
 //! (`quantize_depth`, `CompareFunc::passes`, `pack_in_order`) in the same order, with no fused
 //! step, and the tests below check the results equal bit for bit.
 
+use std::sync::OnceLock;
+
+/// Whether spans go in runs of four (this module's lanes and `over_four`): yes unless the
+/// environment sets SOFTGL_SIMD=0, which makes every span go one fragment at a time, as the
+/// scalar path does — for checking that pictures do not depend on it (tests/simd_switch.rs).
+pub fn runs_of_four() -> bool {
+    static ON: OnceLock<bool> = OnceLock::new();
+    *ON.get_or_init(|| std::env::var("SOFTGL_SIMD").map_or(true, |v| v.trim() != "0"))
+}
+
 #[cfg(all(test, target_arch = "x86_64", target_feature = "sse2"))]
 use sse2::quantize_four;
 #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]

@@ -11,7 +11,7 @@
 
 use glam::{Vec4, Vec4Swizzles};
 
-use super::four_lanes::{Depths, Lanes, Mask, DEPTH_LANE_MAX};
+use super::four_lanes::{runs_of_four, Depths, Lanes, Mask, DEPTH_LANE_MAX};
 use super::logic_op::logic_op_pixel;
 use super::over_four::over_four;
 use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand, StencilBand};
@@ -322,9 +322,11 @@ pub struct SpanTarget<'b> {
     /// Empty without a depth buffer (then no span tests depth).
     depth: &'b mut [u32],
     max: u32,
-    /// What of a depth-tested span's length goes in runs of four (a mask): all but the last
-    /// n mod 4 fragments, or none for a depth buffer whose values do not fit the lanes
+    /// What of a span's length goes in runs of four (a mask): all but the last n mod 4
+    /// fragments, or none with SOFTGL_SIMD=0 (`runs_of_four`). `depth_runs` likewise for a
+    /// depth-tested span: none also for a depth buffer whose values do not fit the lanes
     /// (`DEPTH_LANE_MAX`: 32 bits), whose spans go one by one. Decided once per primitive.
+    runs: usize,
     depth_runs: usize,
     /// Indices of the row's pixel x = 0 and their change to the next row (wrapping adds).
     color_row: usize,
@@ -365,7 +367,7 @@ impl SpanTarget<'_> {
             &mut []
         };
         let max = self.max;
-        let done = n & if TEST { self.depth_runs } else { !3 };
+        let done = n & if TEST { self.depth_runs } else { self.runs };
         let (fours, _) = pixels[..done].as_chunks_mut::<4>();
         if TEST && done > 0 {
             let (depths, _) = depth[..done].as_chunks_mut::<4>();
@@ -767,11 +769,13 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             None if self.depth_test.is_some() => return None,
             None => (&mut [][..], 0, 0, 0),
         };
+        let runs = if runs_of_four() { !3 } else { 0 };
         Some(SpanTarget {
             pixels,
             depth,
             max,
-            depth_runs: if max > DEPTH_LANE_MAX { 0 } else { !3 },
+            runs,
+            depth_runs: if max > DEPTH_LANE_MAX { 0 } else { runs },
             color_row,
             color_step,
             depth_row,
