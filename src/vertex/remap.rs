@@ -62,7 +62,19 @@ pub struct ValueRemap {
     ids: Vec<usize>,
     /// Slot by slot, the key of its vertex.
     keys: Vec<Key>,
+    /// The last chunk found not worth sharing, as `Look` sees it, and how many chunks that
+    /// looked the same have been let through unhashed since.
+    unshared: Option<(Look, u32)>,
 }
+
+/// How a chunk looks at a glance: its length and its first and last vertices' keys. A
+/// program drawing one mesh again and again gives the same look each time.
+type Look = (usize, Key, Key);
+
+/// A chunk that looks like the last one not worth sharing is drawn unshared without hashing
+/// it (which only costs lighting a few repeats, never a different picture), but every
+/// `RECHECK`-th such chunk is hashed again, so a mesh whose values changed is seen.
+const RECHECK: u32 = 16;
 
 /// A vertex's position, normal and colour as bits (zeros for a column not fetched): what
 /// most draws fetch, compared and hashed at once. Other columns are compared apart.
@@ -83,11 +95,25 @@ impl ValueRemap {
         slots: &mut Vec<u32>,
     ) -> Option<&[usize]> {
         let position = v.position.as_deref()?;
-        let n = ids.clone().count();
+        let mut it = ids.clone();
+        let first = it.next()?;
+        let (n, last) = it.fold((1, first), |(n, _), i| (n + 1, i));
         if n < 4 || n > u32::MAX as usize / 2 {
             return None;
         }
         let (normal, color) = (v.normal.as_deref(), v.color.as_deref());
+        let look = (
+            n,
+            key(position, normal, color, first),
+            key(position, normal, color, last),
+        );
+        match &mut self.unshared {
+            Some((seen, skipped)) if *seen == look && *skipped < RECHECK => {
+                *skipped += 1;
+                return None;
+            }
+            _ => self.unshared = None,
+        }
         let others = v.edge.is_some()
             || v.tex_coord.iter().any(Option::is_some)
             || v.fog_coord.is_some()
@@ -124,6 +150,7 @@ impl ValueRemap {
         }
         if self.ids.len() * WORTH.1 > n * WORTH.0 {
             slots.truncate(start);
+            self.unshared = Some((look, 0));
             return None;
         }
         Some(&self.ids)
@@ -270,5 +297,36 @@ mod tests {
         };
         assert!(r.chunk(&v, 0..16, &mut slots).is_none());
         assert_eq!(slots.len(), 9);
+    }
+
+    #[test]
+    fn a_mesh_not_worth_sharing_is_hashed_again_only_every_recheck() {
+        let p = |x: f32| Vec4::new(x, 1.0, 2.0, 1.0);
+        // 16 distinct vertices: not worth it.
+        let distinct = FetchedVertices {
+            position: Some((0..16).map(|k| p(k as f32)).collect()),
+            ..Default::default()
+        };
+        // The same first and last vertices and length, but every interior vertex repeated:
+        // worth sharing once it is looked at.
+        let mut repeats = distinct.clone();
+        for k in 1..15 {
+            repeats.position.as_mut().unwrap()[k] = p(1.0);
+        }
+        let mut r = ValueRemap::default();
+        let mut slots = Vec::new();
+        assert!(r.chunk(&distinct, 0..16, &mut slots).is_none());
+        // Looking the same, the next RECHECK chunks go unshared unhashed (slots untouched)…
+        for _ in 0..RECHECK {
+            assert!(r.chunk(&repeats, 0..16, &mut slots).is_none());
+            assert!(slots.is_empty());
+        }
+        // …then one is hashed again and its sharing found.
+        assert_eq!(r.chunk(&repeats, 0..16, &mut slots), Some(&[0, 1, 15][..]));
+        assert_eq!(slots.len(), 16);
+        // A chunk that looks different is hashed at once.
+        slots.clear();
+        assert!(r.chunk(&distinct, 0..16, &mut slots).is_none());
+        assert_eq!(r.chunk(&repeats, 0..15, &mut slots), Some(&[0, 1][..]));
     }
 }
