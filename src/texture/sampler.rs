@@ -347,6 +347,15 @@ impl CompleteTexture {
 /// texels wide.
 #[inline(always)]
 fn linear_axis(s: f32, size: i64, wrap: Wrap) -> (f32, i64, i64) {
+    if wrap == Wrap::Repeat {
+        // The common case apart: `reduce` leaves u in [0, size], so i0 in [−1, size − 1]
+        // and i1 in [0, size], which wrap to size − 1 and 0 at the ends (`wrap_index`).
+        let x = reduce(s, Wrap::Repeat) * size as f32 - 0.5;
+        let (f, i) = floor_index(x);
+        let i0 = if i < 0 { size - 1 } else { i };
+        let i1 = if i + 1 >= size { 0 } else { i + 1 };
+        return (x - f, i0, i1);
+    }
     let x = reduce(s, wrap) * size as f32 - 0.5;
     let (f, i) = floor_index(x);
     (
@@ -437,6 +446,29 @@ mod tests {
         xs.extend((-24_000..24_000).map(|k| k as f32 * 0.0125));
         for x in xs {
             assert_eq!(floor(x).to_bits(), x.floor().to_bits(), "floor({x:e})");
+        }
+    }
+
+    #[test]
+    fn the_repeat_axis_is_the_general_one() {
+        let general = |s: f32, size: i64| {
+            let x = reduce(s, Wrap::Repeat) * size as f32 - 0.5;
+            let (f, i) = floor_index(x);
+            let wrap = |i| wrap_index(i, size, Wrap::Repeat, true);
+            (x - f, wrap(i), wrap(i + 1))
+        };
+        for size in [1, 2, 3, 7, 64, 128, 1000, 4096] {
+            let mut s = -9.0f32;
+            while s < 9.0 {
+                for s in [s, s.next_up(), s.next_down(), -1e-9, 1e-9, -0.0, 1e7, -1e7] {
+                    assert_eq!(
+                        linear_axis(s, size, Wrap::Repeat),
+                        general(s, size),
+                        "s {s} size {size}"
+                    );
+                }
+                s += 0.0371;
+            }
         }
     }
 
