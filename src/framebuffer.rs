@@ -370,15 +370,18 @@ impl ColorBand<'_> {
         Some((pixels, row * row_length, step))
     }
 
-    /// RGBA as the 4 bytes of a 4-byte format, in memory order.
+    /// RGBA as the 4 bytes of a 4-byte format, in memory order: packed in a register by
+    /// shifts (`packing`'s), not stored byte by byte into memory and reloaded, which stalls
+    /// the store that follows on store forwarding.
     #[inline(always)]
     fn memory_order(&self, rgba: [u8; 4]) -> [u8; 4] {
-        let mut px = [0u8; 4];
-        px[self.rgb[0]] = rgba[0];
-        px[self.rgb[1]] = rgba[1];
-        px[self.rgb[2]] = rgba[2];
-        px[self.alpha.unwrap_or(3)] = rgba[3];
-        px
+        let [r, g, b] = self.rgb.map(|i| 8 * i as u32);
+        let a = 8 * self.alpha.unwrap_or(3) as u32;
+        let px = (rgba[0] as u32) << r
+            | (rgba[1] as u32) << g
+            | (rgba[2] as u32) << b
+            | (rgba[3] as u32) << a;
+        px.to_le_bytes()
     }
 
     /// Writes `rgba` (channels in `mask`) to pixels [x0, x1) of window row y.
