@@ -2,7 +2,8 @@
 //! fragments (`raster::four_lanes`, `raster::over_four`) against the same spans one fragment at
 //! a time (SOFTGL_SIMD=0), byte for byte, in every quality mode, on scenes made of spans of
 //! every length: depth-tested smooth quads and triangles over each other (GL_LESS, GL_LEQUAL
-//! with ties, GL_GREATER, depth writes off), blended in three ways, with 16- and 24-bit depth.
+//! with ties, GL_GREATER, depth writes off), blended in three ways, with 16- and 24-bit depth;
+//! every other quad textured (mipmapped, modulated: the per-fragment triangle path's spans).
 
 use softgl::ffi::*;
 use softgl::gl::*;
@@ -29,20 +30,29 @@ fn layers(func: u32, blend: Option<(u32, u32)>, write: bool) {
     glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+    checker_texture();
     for k in 0..12 {
         let f = k as f32;
         // Depths repeat every fourth layer: ties for GL_LEQUAL and GL_EQUAL.
         let z = 0.6 - 0.1 * (k % 4) as f32;
+        if k % 2 == 1 {
+            glEnable(GL_TEXTURE_2D);
+        }
         glBegin(GL_QUADS);
         glColor4f(0.9 - f * 0.07, 0.2 + f * 0.05, 0.5, 0.35 + f * 0.05);
+        glTexCoord2f(0.0, 0.0);
         glVertex3f(f * 3.1 - 4.0, f * 1.7 - 2.0, z);
         glColor4f(0.1, 0.8, 0.3 + f * 0.03, 0.6);
+        glTexCoord2f(3.0 + f, 0.0);
         glVertex3f(f * 2.3 + 40.0, f * 1.3 + 1.0, -z);
         glColor4f(0.4, 0.1 + f * 0.06, 0.9, 0.9);
+        glTexCoord2f(3.0 + f, 2.0);
         glVertex3f(f * 1.9 + 45.0, f * 2.9 + 35.0, z * 0.5);
         glColor4f(0.7, 0.7, 0.1, 0.2);
+        glTexCoord2f(0.0, 2.0);
         glVertex3f(f * 2.7 - 3.0, f * 1.1 + 40.0, 0.0);
         glEnd();
+        glDisable(GL_TEXTURE_2D);
         // A sliver: spans of 1–5 fragments.
         glBegin(GL_TRIANGLES);
         glColor4f(1.0, 0.0, 0.0, 0.5);
@@ -52,6 +62,41 @@ fn layers(func: u32, blend: Option<(u32, u32)>, write: bool) {
         glVertex3f(f * 5.0 + 2.5, 50.0, 0.1);
         glEnd();
     }
+}
+
+/// A 16×16 checker with mipmaps built by GLU, sampled GL_LINEAR_MIPMAP_LINEAR, modulating.
+fn checker_texture() {
+    let mut texels = [0u8; 16 * 16 * 4];
+    for (i, t) in texels.chunks_mut(4).enumerate() {
+        let on = (i % 16 / 4 + i / 64) % 2 == 1;
+        t.copy_from_slice(if on {
+            &[250, 220, 40, 200]
+        } else {
+            &[30, 90, 160, 120]
+        });
+    }
+    let mut name = 0;
+    unsafe { glGenTextures(1, &mut name) };
+    glBindTexture(GL_TEXTURE_2D, name);
+    let made = unsafe {
+        gluBuild2DMipmaps(
+            GL_TEXTURE_2D,
+            GL_RGBA as i32,
+            16,
+            16,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        )
+    };
+    assert_eq!(made, 0);
+    glTexParameteri(
+        GL_TEXTURE_2D,
+        GL_TEXTURE_MIN_FILTER,
+        GL_LINEAR_MIPMAP_LINEAR as i32,
+    );
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE as i32);
 }
 
 /// A depth function, a blend (source and destination factors) and whether depth is written.

@@ -6,12 +6,14 @@
 //! computed the same way from the same helpers, so these cover exactly the pixels the
 //! ordinary path does. Pixel mode's rules are in docs/pixel-mode.md.
 
+use std::cell::RefCell;
+
 use glam::{Vec3, Vec4};
 
 use super::clip::Clippable;
-use super::fragment::{FragmentOps, FragmentProbe};
+use super::fragment::{pack_in_order, FragmentOps, FragmentProbe, MemoryOrder, SpanColors};
 use super::triangle::{
-    depth_offset, perspective_q, sum_colors, DepthOffset, Plane, Planes, Snapped,
+    depth_offset, fast_rows, perspective_q, sum_colors, DepthOffset, Plane, Planes, Snapped,
 };
 use super::{ClipVertex, WinVertex};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
@@ -181,6 +183,55 @@ pub fn rasterize_phong(
     let fog = ops.fog;
     let front = prim.front;
     lighter.begin();
+    // A fragment's colour at (fx, fy) pixels from the bounding box's first: lit, textured,
+    // summed and fogged. Both walks below ask it only for fragments that pass the tests.
+    let mut shade = |fxf: f32, fyf: f32| {
+        let qf = qf_plane.at(fxf, fyf);
+        let inv_q = if perspective { 1.0 / qf.x } else { 1.0 };
+        let (primary, secondary) = match (setup, vertex_colors) {
+            (Some(setup), _) => {
+                let eye = eye_plane.at(fxf, fyf) * inv_q;
+                let nl = normal_plane.at(fxf, fyf) * inv_q;
+                let color = color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
+                let lit = lighter.light(setup, front, eye, renormalized(nl), color);
+                (lit.primary, separate.then_some(lit.secondary))
+            }
+            (None, Some((p, s))) => (p.at(fxf, fyf) * inv_q, Some(s.at(fxf, fyf) * inv_q)),
+            (None, None) => (Vec4::ONE, None),
+        };
+        let primary = match (texture, &sizes) {
+            (Some(t), Some(sizes)) => textured(t, &tex_planes, sizes, fxf, fyf, primary),
+            _ => primary,
+        };
+        let out = match secondary {
+            Some(s) => sum_colors(primary, s),
+            None => primary,
+        };
+        match fog {
+            Some(f) => f.apply(out, qf.y * inv_q),
+            None => out,
+        }
+    };
+
+    // Plain per-fragment state (`FastSpans`: no stencil, alpha test, fog, stipple, …): the
+    // spans go through the ordinary path's span writer — depths tested four at a time, the
+    // same fragments written with the same values as `fragment_at` would.
+    if let Some(fast) = ops.fast_spans().filter(|_| t.fits_fast) {
+        let rows = t.rows(Plane {
+            at0: z_at0,
+            dx: dzdx,
+            dy: dzdy,
+        });
+        let shade = RefCell::new(shade);
+        let order = fast.order;
+        fast_rows(&rows, ops, fast, |fy, fx| ShadedColors {
+            shade: &shade,
+            order,
+            fx,
+            fy,
+        });
+        return;
+    }
 
     for py in py0..=py1 {
         let row = py - by0;
@@ -196,38 +247,7 @@ pub fn rasterize_phong(
             for k in lo..=hi {
                 let fxf = (px0 - bx0 + k) as f32;
                 if !ops.polygon_stippled_out(px0 + k, py) {
-                    ops.fragment_at(at, z.clamp(0.0, 1.0), || {
-                        let qf = qf_plane.at(fxf, fyf);
-                        let inv_q = if perspective { 1.0 / qf.x } else { 1.0 };
-                        let (primary, secondary) = match (setup, vertex_colors) {
-                            (Some(setup), _) => {
-                                let eye = eye_plane.at(fxf, fyf) * inv_q;
-                                let nl = normal_plane.at(fxf, fyf) * inv_q;
-                                let color =
-                                    color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
-                                let lit = lighter.light(setup, front, eye, renormalized(nl), color);
-                                (lit.primary, separate.then_some(lit.secondary))
-                            }
-                            (None, Some((p, s))) => {
-                                (p.at(fxf, fyf) * inv_q, Some(s.at(fxf, fyf) * inv_q))
-                            }
-                            (None, None) => (Vec4::ONE, None),
-                        };
-                        let primary = match (texture, &sizes) {
-                            (Some(t), Some(sizes)) => {
-                                textured(t, &tex_planes, sizes, fxf, fyf, primary)
-                            }
-                            _ => primary,
-                        };
-                        let out = match secondary {
-                            Some(s) => sum_colors(primary, s),
-                            None => primary,
-                        };
-                        match fog {
-                            Some(f) => f.apply(out, qf.y * inv_q),
-                            None => out,
-                        }
-                    });
+                    ops.fragment_at(at, z.clamp(0.0, 1.0), || shade(fxf, fyf));
                 }
                 at = at.next();
                 z += dzdx;
@@ -236,6 +256,32 @@ pub fn rasterize_phong(
         for edge in &mut edges {
             edge.row_start += edge.step_y;
         }
+    }
+}
+
+/// A span's colours for the fast span writer: `shade` at each fragment's column, in memory
+/// order. The column steps by 1.0 from the span's first (exact: `fits_fast` coordinates are
+/// far below 2^24), so each fragment is shaded at the (fx, fy) the general loop gives it.
+struct ShadedColors<'s, F> {
+    shade: &'s RefCell<F>,
+    order: MemoryOrder,
+    fx: f32,
+    fy: f32,
+}
+
+impl<F: FnMut(f32, f32) -> Vec4> SpanColors for ShadedColors<'_, F> {
+    #[inline(always)]
+    fn pixel(&self) -> u32 {
+        pack_in_order(self.color())
+    }
+    #[inline(always)]
+    fn color(&self) -> Vec4 {
+        let c = (self.shade.borrow_mut())(self.fx, self.fy);
+        self.order.apply(c)
+    }
+    #[inline(always)]
+    fn step(&mut self) {
+        self.fx += 1.0;
     }
 }
 

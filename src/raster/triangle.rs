@@ -269,6 +269,20 @@ impl Planes {
 }
 
 impl Snapped {
+    /// What the fast path walks: the rows of this triangle, with depths on `z`.
+    pub(super) fn rows(&self, z: Plane<f64>) -> Rows {
+        Rows {
+            edges: self.edges,
+            py0: self.py0,
+            py1: self.py1,
+            px0: self.px0,
+            px1: self.px1,
+            bx0: self.bx0,
+            by0: self.by0,
+            z,
+        }
+    }
+
     /// None for a triangle of zero area or one with no pixel centre inside `rect`.
     #[inline(always)]
     pub(super) fn new(verts: [&WinVertex; 3], rect: PixelRect) -> Option<Snapped> {
@@ -453,16 +467,7 @@ pub fn rasterize_triangle(
     // fragments with the same values, accumulated in the same order.
     if let Some(fast) = fast {
         debug_assert!(secondary_plane.is_none() && fog_plane.is_none());
-        let rows = Rows {
-            edges,
-            py0,
-            py1,
-            px0,
-            px1,
-            bx0,
-            by0,
-            z: z_plane,
-        };
+        let rows = t.rows(z_plane);
         // Smooth colours with their channels in memory order: each fragment packs as is.
         let order = fast.order;
         let in_order = || Plane {
@@ -657,15 +662,15 @@ fn fast_span_of(edges: &[Edge; 3], width: i64) -> (i64, i64) {
 }
 
 /// What the fast path needs of a set-up triangle to walk its rows.
-struct Rows {
-    edges: [Edge; 3],
-    py0: i64,
-    py1: i64,
-    px0: i64,
-    px1: i64,
-    bx0: i64,
-    by0: i64,
-    z: Plane<f64>,
+pub(super) struct Rows {
+    pub(super) edges: [Edge; 3],
+    pub(super) py0: i64,
+    pub(super) py1: i64,
+    pub(super) px0: i64,
+    pub(super) px1: i64,
+    pub(super) bx0: i64,
+    pub(super) by0: i64,
+    pub(super) z: Plane<f64>,
 }
 
 /// Flat shading: one packed pixel for the whole triangle, and its colour.
@@ -761,7 +766,7 @@ impl SpanColors for PerspectiveColors {
 /// `start(row, column)` makes a span's colours at its first fragment (offsets from the
 /// bounding box's first pixel, as f32).
 #[inline(always)]
-fn fast_rows<C: SpanColors>(
+pub(super) fn fast_rows<C: SpanColors>(
     rows: &Rows,
     ops: &mut FragmentOps<'_, impl FragmentProbe>,
     fast: FastSpans,
