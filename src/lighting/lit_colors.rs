@@ -14,3 +14,15 @@ pub struct LitColors<'a> {
     pub back: &'a mut Vec<Vec4>,
     pub back_secondary: &'a mut Vec<Vec4>,
 }
+
+impl LitColors<'_> {
+    /// The arrays' lengths: front, front secondary, back, back secondary.
+    pub fn lengths(&self) -> [usize; 4] {
+        [
+            self.front.len(),
+            self.front_secondary.len(),
+            self.back.len(),
+            self.back_secondary.len(),
+        ]
+    }
+}

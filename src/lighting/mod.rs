@@ -15,6 +15,8 @@
 //!   `geometry64` wherever f32 could decide a discontinuity wrongly.
 //! - `general`: the general per-vertex path, for any state (f64 sums).
 //! - `kernel`: the specialized lane kernel, for a `Plan`; falls back to `general` per vertex.
+//! - `shared_runs`: runs of vertices with one normal lit once where the lighting does not
+//!   depend on position (directional lights, infinite viewer).
 //! - `eval`: `shade`, the entry point for rendering: the kernel where the state has a plan,
 //!   the general path otherwise, at the accuracy of the quality (`Accuracy::Fast` is the
 //!   `fast` quality; "fast" means nothing else here).
@@ -36,6 +38,7 @@ pub mod params;
 pub mod per_fragment;
 pub mod reference;
 pub mod setup;
+pub mod shared_runs;
 pub mod spec64;
 pub mod state;
 

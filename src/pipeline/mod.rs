@@ -880,16 +880,15 @@ impl PrimitiveRasterizer<'_, '_> {
                 i
             }
         };
-        let mut win_flat = [win[0]; MAX_CLIPPED];
+        // (Made only under flat shading: a copy of MAX_CLIPPED vertices per triangle else.)
+        let win_flat: [WinVertex; MAX_CLIPPED];
         let win = match flat {
             Some(f) => {
-                for (k, w) in win.iter().enumerate() {
-                    win_flat[k] = WinVertex {
-                        color: f.color,
-                        secondary: f.secondary,
-                        ..*w
-                    };
-                }
+                win_flat = std::array::from_fn(|k| WinVertex {
+                    color: f.color,
+                    secondary: f.secondary,
+                    ..win[k.min(win.len() - 1)]
+                });
                 &win_flat[..win.len()]
             }
             None => win,

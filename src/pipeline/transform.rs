@@ -9,7 +9,8 @@ use crate::lighting::eval::{shade_rounded, shade_with};
 use crate::lighting::geometry::{Inputs, NORMAL_BAND};
 use crate::lighting::kernel::Accuracy;
 use crate::lighting::reference::shade_reference;
-use crate::lighting::LitState;
+use crate::lighting::shared_runs::position_free;
+use crate::lighting::{LitColors, LitState};
 use crate::quality::Quality;
 use crate::state::point_params::PointParams;
 use crate::state::TransformState;
@@ -252,26 +253,33 @@ pub fn transform_and_shade(
     // The oracle's eye position and normal of vertex i of the range, for the lighting's
     // decisions redone in f64 (`exact` transforms them in f32).
     let normals = &batch.normal[range.clone()];
-    let oracle = |i: usize| {
-        let eye = (t.modelview64 * positions[i].as_dvec4()).as_vec4();
-        (eye, t.eye_normal64(normals[i]))
-    };
-    let shade_fn = |l: &LitState, e: &[Vec4], n: &[Vec3], c: &[Vec4], o: &mut ShadedVertices| {
+    // `first`: the vertex of the range each shaded vertex is (None: the i-th).
+    let shade_fn = |l: &LitState,
+                    e: &[Vec4],
+                    n: &[Vec3],
+                    c: &[Vec4],
+                    first: Option<&[usize]>,
+                    o: &mut LitColors<'_>| {
         let accuracy = match t.quality {
-            Quality::Reference => return shade_reference(l, e, n, c, &mut o.lit_colors()),
+            Quality::Reference => return shade_reference(l, e, n, c, o),
             Quality::Fast => Accuracy::Fast,
             Quality::Exact | Quality::Pixel => Accuracy::Exact,
         };
         if !l.enabled {
-            return shade_with(l, accuracy, e, n, c, &mut o.lit_colors());
+            return shade_with(l, accuracy, e, n, c, o);
         }
+        let oracle = |i: usize| {
+            let i = first.map_or(i, |f| f[i]);
+            let eye = (t.modelview64 * positions[i].as_dvec4()).as_vec4();
+            (eye, t.eye_normal64(normals[i]))
+        };
         let inputs = Inputs {
             eye_error: t.eye_error(positions),
             normal_band: t.normal_band,
             oracle: Some(&oracle),
             offset: 0,
         };
-        shade_rounded(l, accuracy, &inputs, e, n, c, &mut o.lit_colors())
+        shade_rounded(l, accuracy, &inputs, e, n, c, o)
     };
     if t.clips_in_f64() {
         out.clip.extend(
@@ -316,16 +324,35 @@ pub fn transform_and_shade(
                 .map(|&p| apply(&t.modelview, &t.modelview64, p)),
         );
         normals.extend(batch.normal[range.clone()].iter().map(|&n| t.eye_normal(n)));
-        shade_fn(
-            lighting,
+        let (e, n, c) = (
             &eye[start..],
             &normals[start..],
-            &batch.color[range],
-            out,
+            &batch.color[range.clone()],
         );
+        // Lighting that ignores position: each run of one normal and colour lit once.
+        let mut runs = std::mem::take(&mut out.runs);
+        let kernel = matches!(t.quality, Quality::Exact | Quality::Fast | Quality::Pixel);
+        if kernel && position_free(lighting) && runs.find(&batch.normal[range], c, e, n) {
+            let mut colors = out.lit_colors();
+            let before = colors.lengths();
+            let first = Some(&runs.first[..]);
+            shade_fn(
+                lighting,
+                &runs.eye,
+                &runs.normal,
+                &runs.color,
+                first,
+                &mut colors,
+            );
+            runs.expand(&mut colors, before, e.len());
+        } else {
+            shade_fn(lighting, e, n, c, None, &mut out.lit_colors());
+        }
+        out.runs = runs;
         (out.eye, out.eye_normal) = (eye, normals);
     } else {
-        shade_fn(lighting, &[], &[], &batch.color[range.clone()], out);
+        let c = &batch.color[range.clone()];
+        shade_fn(lighting, &[], &[], c, None, &mut out.lit_colors());
         if batch.secondary.len() >= range.end {
             // GL_COLOR_SUM with lighting off: the vertices' secondary colours are summed.
             out.front_secondary
@@ -337,6 +364,100 @@ pub fn transform_and_shade(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Directional lights, the infinite viewer: runs of one normal are lit once
+    /// (`shared_runs`). A cube's faces (runs of four, two of them split by the same normal
+    /// with -0.0, one by a colour change under colour material, one by a homogeneous
+    /// position), two-sided with separate specular, in every quality: the colours equal
+    /// lighting each vertex alone, bit for bit.
+    #[test]
+    fn runs_of_one_normal_light_as_each_vertex_alone() {
+        use crate::lighting::params::{
+            ColorControl, ColorMaterialMode, LightModelParam, LightParam, MaterialParam,
+        };
+        use crate::lighting::LightingState;
+        use crate::state::enums::Face;
+        let mut s = LightingState::default();
+        s.enabled = true;
+        let mv = DMat4::IDENTITY;
+        for (l, d) in [
+            (0, Vec4::new(0.3, 0.5, 1.0, 0.0)),
+            (1, Vec4::new(-1.0, 0.2, 0.4, 0.0)),
+        ] {
+            s.set_light_enabled(l, true);
+            s.set_light(l, LightParam::Position(d), &mv).unwrap();
+            s.set_light(l, LightParam::Specular(Vec4::ONE), &mv)
+                .unwrap();
+        }
+        for p in [
+            MaterialParam::Specular(Vec4::new(0.9, 0.8, 0.7, 1.0)),
+            MaterialParam::Shininess(24.0),
+            MaterialParam::AmbientAndDiffuse(Vec4::new(0.6, 0.3, 0.2, 1.0)),
+        ] {
+            s.set_material(Face::FrontAndBack, p).unwrap();
+        }
+        s.set_light_model(LightModelParam::TwoSide(true));
+        s.set_light_model(LightModelParam::ColorControl(
+            ColorControl::SeparateSpecular,
+        ));
+        let mut batch = VertexBatch::default();
+        let faces = [
+            Vec3::X,
+            -Vec3::X,
+            Vec3::Y,
+            -Vec3::Y,
+            Vec3::Z,
+            Vec3::new(-0.0, 0.0, -1.0),
+        ];
+        for (f, &n) in faces.iter().enumerate() {
+            for k in 0..4 {
+                let p = Vec4::new(k as f32 * 0.3, f as f32 * 0.2, -2.0, 1.0);
+                // The last face: one homogeneous position, one -0.0 in the normal.
+                let p = if f == 5 && k == 2 { p * 2.0 } else { p };
+                let n = if f == 4 && k == 3 {
+                    Vec3::new(-0.0, 0.0, 1.0)
+                } else {
+                    n
+                };
+                let c = Vec4::new(0.5, 0.5, if f == 3 && k >= 2 { 1.0 } else { 0.5 }, 1.0);
+                batch.push(p, n, c, true);
+            }
+        }
+        for tracking in [false, true] {
+            if tracking {
+                s.set_color_material(Face::Front, ColorMaterialMode::Diffuse);
+                s.set_color_material_enabled(true, Vec4::ONE);
+            }
+            let lit = LitState::new(s.clone());
+            assert!(crate::lighting::shared_runs::position_free(&lit) || tracking);
+            for quality in [Quality::Exact, Quality::Fast, Quality::Pixel] {
+                let t = DrawTransform {
+                    quality,
+                    ..DrawTransform::new(&TransformState::default())
+                };
+                let mut whole = ShadedVertices::default();
+                transform_and_shade(&t, &lit, &batch, 0..24, &mut whole);
+                let mut alone = ShadedVertices::default();
+                for i in 0..24 {
+                    transform_and_shade(&t, &lit, &batch, i..i + 1, &mut alone);
+                }
+                let bits = |v: &[Vec4]| {
+                    v.iter()
+                        .map(|c| c.to_array().map(f32::to_bits))
+                        .collect::<Vec<_>>()
+                };
+                for (a, b) in [
+                    (&whole.front, &alone.front),
+                    (&whole.front_secondary, &alone.front_secondary),
+                    (&whole.back, &alone.back),
+                    (&whole.back_secondary, &alone.back_secondary),
+                ] {
+                    assert_eq!(a.len(), 24, "{quality:?} tracking {tracking}");
+                    assert_eq!(bits(a), bits(b), "{quality:?} tracking {tracking}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn normal_matrix_is_inverse_transpose() {

@@ -3,6 +3,7 @@
 
 use glam::{Vec3, Vec4};
 
+use crate::lighting::shared_runs::LitRuns;
 use crate::lighting::LitColors;
 use crate::texture::MAX_TEXTURE_UNITS;
 
@@ -154,6 +155,8 @@ pub struct ShadedVertices {
     pub tex: Vec<TexCoords>,
     /// The derived point size (point parameters, 1.4): empty unless they attenuate or clamp.
     pub point_size: Vec<f32>,
+    /// Working space of lighting shared along runs of one normal (`shared_runs`).
+    pub runs: LitRuns,
 }
 
 impl ShadedVertices {
