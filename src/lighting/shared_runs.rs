@@ -142,7 +142,8 @@ fn gather<T: Copy>(out: &mut Vec<T>, from: &[T], first: &[usize]) {
 /// Whether the kernel takes eye position `e` as it is (see the module comment).
 #[inline(always)]
 fn plain(e: Vec4) -> bool {
-    e.w == 1.0 && e.truncate().abs().max_element() <= COORD_LIMIT
+    // (Component by component, as the kernel checks: a NaN coordinate is not plain.)
+    e.w == 1.0 && e.abs().cmple(Vec4::splat(COORD_LIMIT)).all()
 }
 
 /// `colors[start..]` holds one colour per run (runs starting at `first`, `n` vertices in
@@ -183,6 +184,11 @@ mod tests {
         let mut runs = LitRuns::default();
         assert!(runs.find(&object, &color, &eye, &object));
         assert_eq!(runs.first, [0, 4, 6, 7]);
+        // A NaN coordinate is not plain either (the kernel redoes its vertex).
+        let mut odd = [Vec4::new(0.0, 0.0, -1.0, 1.0); 8];
+        odd[1].x = f32::NAN;
+        assert!(runs.find(&[n; 8], &color, &odd, &[n; 8]));
+        assert_eq!(runs.first, [0, 1, 2]);
         // -0.0 and 0.0 differ in bits.
         let (a, b) = (Vec3::new(0.0, 1.0, 0.0), Vec3::new(-0.0, 1.0, 0.0));
         let zeros = [a, a, b, b];
