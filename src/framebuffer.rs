@@ -624,11 +624,9 @@ pub(crate) fn depth_test_values(maxes: &[u32]) -> Vec<f64> {
             zs.extend([lo, hi]);
         }
     }
-    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = crate::test_rng::xorshift64(0x9e37_79b9_7f4a_7c15);
     for _ in 0..200_000 {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
+        let seed = next();
         // Mostly near [0, 1], now and then any bit pattern.
         zs.push(if seed.is_multiple_of(8) {
             f64::from_bits(seed)

@@ -100,6 +100,8 @@ pub mod quality;
 pub mod raster;
 pub mod render_mode;
 pub mod state;
+#[cfg(test)]
+mod test_rng;
 pub mod texture;
 pub mod tools;
 pub mod vertex;

@@ -332,16 +332,6 @@ mod tests {
     use crate::framebuffer::{depth_test_values, quantize_depth};
     use glam::Vec4;
 
-    /// A xorshift sequence.
-    fn sequence(mut seed: u64) -> impl FnMut() -> u64 {
-        move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        }
-    }
-
     /// `quantize_four` is `quantize_depth` per lane, on the values `quantize_depth`'s own
     /// test uses (NaN, infinities, ±0, 0 and 1 and their neighbours, the rounding points
     /// (k + ½)/max and theirs, random depths), for buffers of no bits (max 0), 1, 8, 16, 24
@@ -411,7 +401,7 @@ mod tests {
             );
         }
         // Colours: the ends of [0, 1], beyond, NaN, ties between levels, random floats.
-        let mut next = sequence(0x0bad_cafe_f00d_d00d);
+        let mut next = crate::test_rng::xorshift64(0x0bad_cafe_f00d_d00d);
         let mut cs = vec![
             0.0f32,
             -0.0,
@@ -439,7 +429,7 @@ mod tests {
     /// and its next depth after each run is the scalar one.
     #[test]
     fn depths_accumulate_as_the_scalar_loop() {
-        let mut next = sequence(0x1234_5678_9abc_def1);
+        let mut next = crate::test_rng::xorshift64(0x1234_5678_9abc_def1);
         let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
         for case in 0..20_000 {
             let max = [0xffff, 0xff_ffff, DEPTH_LANE_MAX, 1][case % 4];

@@ -1251,11 +1251,9 @@ pub(crate) fn pack_test_values() -> Vec<f32> {
         values.push(x);
         values.push((n as f32 + 0.5) / 255.0);
     }
-    let mut seed = 0x2545_f491u32;
+    let mut next = crate::test_rng::xorshift32(0x2545_f491);
     for _ in 0..200_000 {
-        seed ^= seed << 13;
-        seed ^= seed >> 17;
-        seed ^= seed << 5;
+        let seed = next();
         // Mostly [0, 1] (exponents near 0), now and then any bit pattern.
         let bits = if seed.is_multiple_of(8) {
             seed
@@ -1315,13 +1313,7 @@ mod tests {
     /// top bit set too).
     #[test]
     fn test_four_equals_test() {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut next = crate::test_rng::xorshift64(0x2545_f491_4f6c_dd1d);
         let special = [
             0u32,
             1,

@@ -61,13 +61,7 @@ mod tests {
     /// sequence plus the ends of [0, 1] and values one ulp inside them.
     #[test]
     fn over_four_writes_what_one_at_a_time_writes() {
-        let mut seed = 0x2545_f491_u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed
-        };
+        let mut rnd = crate::test_rng::xorshift32(0x2545_f491);
         let ends = [
             0.0,
             1.0,

@@ -1020,11 +1020,9 @@ mod tests {
             }
             vs.extend([x, -x]);
         }
-        let mut seed = 0x2545_f491u32;
+        let mut next = crate::test_rng::xorshift32(0x2545_f491);
         for _ in 0..200_000 {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
+            let seed = next();
             vs.push(if seed.is_multiple_of(8) {
                 f32::from_bits(seed)
             } else {
@@ -1079,13 +1077,7 @@ mod tests {
         for i in 0..n {
             vs.push(-vs[i]);
         }
-        let mut seed = 0x2545_f491u32;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed
-        };
+        let mut next = crate::test_rng::xorshift32(0x2545_f491);
         for _ in 0..300_000 {
             let r = next();
             vs.push(match r % 8 {
@@ -1122,11 +1114,9 @@ mod tests {
     fn pixel_rounding_equals_euclidean_division() {
         let mut vs: Vec<i64> = (-2000..2000).collect();
         vs.extend([-FIXED_LIMIT, FIXED_LIMIT, -FIXED_LIMIT + 1, FIXED_LIMIT - 1]);
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = crate::test_rng::xorshift64(0x9e37_79b9_7f4a_7c15);
         for _ in 0..100_000 {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
+            let seed = next();
             vs.push((seed % (2 * FIXED_LIMIT as u64 + 1)) as i64 - FIXED_LIMIT);
         }
         for v in vs {
@@ -1155,13 +1145,8 @@ mod tests {
         use crate::framebuffer::{ColorStorage, PixelFormat};
         use crate::raster::line::{rasterize_line, LineShading};
         let (w, h) = (61, 47);
-        let mut seed = 0x9e37_79b9_u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed as f32 / u32::MAX as f32
-        };
+        let mut next = crate::test_rng::xorshift32(0x9e37_79b9);
+        let mut rnd = move || next() as f32 / u32::MAX as f32;
         let mut tris = Vec::new();
         for i in 0..600 {
             let size = [3.0, 12.0, 40.0][i % 3];
