@@ -124,11 +124,7 @@ fn a_context_destroyed_with_work_in_flight_goes_quietly() {
 fn quad_blocks() -> Vec<u8> {
     let o = Offscreen::new(W, H);
     glShadeModel(GL_SMOOTH);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    window_projection(W, H, 1.0);
     // 900 blocks = 3600 vertices: past the first hand-off point (2048).
     for k in 0..900 {
         let (x, y) = ((k % 30) as f32 * 3.0, (k / 30) as f32 * 3.0);

@@ -105,11 +105,7 @@ fn every_point_is_the_oracles_colour_within_one_level() {
     let mut distinct = std::collections::HashSet::new();
     let (mut dark, mut total) = (0usize, 0usize);
     for case in 0..24 {
-        glMatrixMode(GL_PROJECTION);
-        glLoadIdentity();
-        glOrtho(0.0, W as f64, 0.0, H as f64, -10.0, 10.0);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
+        window_projection(W, H, 10.0);
         for i in 0..8 {
             glDisable(GL_LIGHT0 + i);
         }

@@ -5,6 +5,10 @@
 //! with ties, GL_GREATER, depth writes off), blended in three ways, with 16- and 24-bit depth;
 //! every other quad textured (mipmapped, modulated: the per-fragment triangle path's spans).
 
+#[path = "common/offscreen.rs"]
+mod offscreen;
+
+use offscreen::{window_projection, Offscreen};
 use softgl::ffi::*;
 use softgl::gl::*;
 
@@ -25,11 +29,7 @@ fn layers(func: u32, blend: Option<(u32, u32)>, write: bool) {
         None => glDisable(GL_BLEND),
     }
     glShadeModel(GL_SMOOTH);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    window_projection(W, H, 1.0);
     checker_texture();
     for k in 0..12 {
         let f = k as f32;
@@ -118,18 +118,12 @@ fn pictures(depth_bits: i32) -> Vec<u8> {
         (GL_ALWAYS, Some((GL_DST_COLOR, GL_ZERO)), true),
     ];
     for (func, blend, write) in scenes {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth_bits, 0, 0, std::ptr::null_mut());
-        assert!(!ctx.is_null());
-        let mut buf = vec![0u8; (W * H * 4) as usize];
-        let ok = unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, W, H) };
-        assert_eq!(ok, 1);
+        let o = Offscreen::with_depth(W, H, depth_bits);
         glClearColor(0.1, 0.2, 0.3, 0.4);
         glClearDepth(if func == GL_GREATER { 0.0 } else { 1.0 });
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         layers(func, blend, write);
-        glFinish();
-        out.extend_from_slice(&buf);
-        unsafe { OSMesaDestroyContext(ctx) };
+        out.extend_from_slice(&o.image());
     }
     out
 }

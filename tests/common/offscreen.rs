@@ -16,7 +16,12 @@ pub struct Offscreen {
 impl Offscreen {
     /// An RGBA context with a 24-bit depth buffer, current on this thread.
     pub fn new(w: i32, h: i32) -> Self {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, std::ptr::null_mut());
+        Offscreen::with_depth(w, h, 24)
+    }
+
+    /// An RGBA context with a `depth_bits` depth buffer, current on this thread.
+    pub fn with_depth(w: i32, h: i32, depth_bits: i32) -> Self {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth_bits, 0, 0, std::ptr::null_mut());
         assert!(!ctx.is_null());
         let mut buf = vec![0u8; (w * h * 4) as usize];
         let ok = unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h) };
@@ -47,6 +52,16 @@ impl Drop for Offscreen {
     fn drop(&mut self) {
         unsafe { OSMesaDestroyContext(self.ctx) };
     }
+}
+
+/// Window coordinates as object coordinates: an orthographic projection of (0, 0)–(w, h)
+/// with depths in [−depth, depth], and the identity modelview.
+pub fn window_projection(w: i32, h: i32, depth: f64) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, w as f64, 0.0, h as f64, -depth, depth);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
 }
 
 /// glGetError.
