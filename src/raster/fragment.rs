@@ -301,6 +301,19 @@ pub trait SpanColors {
     /// On to the next fragment (after every fragment, written or not).
     fn step(&mut self);
 
+    /// The colours (in memory order, unclamped) of the current fragment and the three after
+    /// it, stepping past them (`fill_span`'s blended runs of four that all pass): one at a
+    /// time unless the colours have a faster way.
+    #[inline(always)]
+    fn colors_four(&mut self) -> [Vec4; 4] {
+        let mut out = [Vec4::ZERO; 4];
+        for c in &mut out {
+            *c = self.color();
+            self.step();
+        }
+        out
+    }
+
     /// The packed pixels of the current fragment and the three after it, stepping past
     /// them (`fill_span`'s runs of four that all pass): one at a time unless the colours
     /// have a faster way.
@@ -475,11 +488,7 @@ fn write_run<B: BlendOp>(
     if passed == ALL_FOUR && !B::BLENDS {
         *four = colors.pixels_four().map(u32::to_le_bytes);
     } else if passed == ALL_FOUR && B::IN_FOURS {
-        let mut src = [Vec4::ZERO; 4];
-        for s in &mut src {
-            *s = colors.color().clamp(Vec4::ZERO, Vec4::ONE);
-            colors.step();
-        }
+        let src = colors.colors_four().map(|c| c.clamp(Vec4::ZERO, Vec4::ONE));
         *four = blend.blend_four(src, *four);
     } else {
         for (k, px) in four.iter_mut().enumerate() {

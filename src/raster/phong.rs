@@ -17,6 +17,9 @@ use super::triangle::{
 };
 use super::{ClipVertex, WinVertex};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
+use crate::lighting::setup::LightingSetup;
+use crate::state::fog::Fog;
+use crate::texture::env::EnvMode;
 use crate::texture::sampler::lambda;
 use crate::texture::{TextureSnapshot, MAX_TEXTURE_UNITS};
 use crate::vertex::batch::TexCoords;
@@ -180,37 +183,21 @@ pub fn rasterize_phong(
             .any(|s| s.unit == u)
             .then(|| plane(pa.tex[u], pb.tex[u], pc.tex[u]))
     });
-    let fog = ops.fog;
-    let front = prim.front;
     lighter.begin();
-    // A fragment's colour at (fx, fy) pixels from the bounding box's first: lit, textured,
-    // summed and fogged. Both walks below ask it only for fragments that pass the tests.
-    let mut shade = |fxf: f32, fyf: f32| {
-        let qf = qf_plane.at(fxf, fyf);
-        let inv_q = if perspective { 1.0 / qf.x } else { 1.0 };
-        let (primary, secondary) = match (setup, vertex_colors) {
-            (Some(setup), _) => {
-                let eye = eye_plane.at(fxf, fyf) * inv_q;
-                let nl = normal_plane.at(fxf, fyf) * inv_q;
-                let color = color_plane.map_or(Vec4::ONE, |p| p.at(fxf, fyf) * inv_q);
-                let lit = lighter.light(setup, front, eye, renormalized(nl), color);
-                (lit.primary, separate.then_some(lit.secondary))
-            }
-            (None, Some((p, s))) => (p.at(fxf, fyf) * inv_q, Some(s.at(fxf, fyf) * inv_q)),
-            (None, None) => (Vec4::ONE, None),
-        };
-        let primary = match (texture, &sizes) {
-            (Some(t), Some(sizes)) => textured(t, &tex_planes, sizes, fxf, fyf, primary),
-            _ => primary,
-        };
-        let out = match secondary {
-            Some(s) => sum_colors(primary, s),
-            None => primary,
-        };
-        match fog {
-            Some(f) => f.apply(out, qf.y * inv_q),
-            None => out,
-        }
+    let mut shader = FragmentShader {
+        qf_plane,
+        perspective,
+        setup,
+        eye_plane,
+        normal_plane,
+        color_plane,
+        separate,
+        vertex_colors,
+        texture: texture.zip(sizes),
+        tex_planes,
+        fog: ops.fog,
+        front: prim.front,
+        lighter,
     };
 
     // Plain per-fragment state (`FastSpans`: no stencil, alpha test, fog, stipple, …): the
@@ -222,10 +209,10 @@ pub fn rasterize_phong(
             dx: dzdx,
             dy: dzdy,
         });
-        let shade = RefCell::new(shade);
+        let shader = RefCell::new(shader);
         let order = fast.order;
         fast_rows(&rows, ops, fast, |fy, fx| ShadedColors {
-            shade: &shade,
+            shader: &shader,
             order,
             fx,
             fy,
@@ -247,7 +234,7 @@ pub fn rasterize_phong(
             for k in lo..=hi {
                 let fxf = (px0 - bx0 + k) as f32;
                 if !ops.polygon_stippled_out(px0 + k, py) {
-                    ops.fragment_at(at, z.clamp(0.0, 1.0), || shade(fxf, fyf));
+                    ops.fragment_at(at, z.clamp(0.0, 1.0), || shader.shade(fxf, fyf));
                 }
                 at = at.next();
                 z += dzdx;
@@ -259,29 +246,143 @@ pub fn rasterize_phong(
     }
 }
 
-/// A span's colours for the fast span writer: `shade` at each fragment's column, in memory
-/// order. The column steps by 1.0 from the span's first (exact: `fits_fast` coordinates are
-/// far below 2^24), so each fragment is shaded at the (fx, fy) the general loop gives it.
-struct ShadedColors<'s, F> {
-    shade: &'s RefCell<F>,
+/// A triangle's per-fragment colour: lit (or the interpolated vertex colours), textured,
+/// summed and fogged, at (fx, fy) pixels from its bounding box's first.
+struct FragmentShader<'a, 'l> {
+    /// q and the fog coordinate (x: q, y: fog·q).
+    qf_plane: Plane<Vec4>,
+    perspective: bool,
+    /// Per-fragment lighting: its set-up and interpolated inputs.
+    setup: Option<&'a LightingSetup>,
+    eye_plane: Plane<Vec4>,
+    normal_plane: Plane<Vec4>,
+    color_plane: Option<Plane<Vec4>>,
+    separate: bool,
+    /// Lit per vertex: the primary and secondary colour planes.
+    vertex_colors: Option<(Plane<Vec4>, Plane<Vec4>)>,
+    /// The texture and, per unit, the base level's size where λ matters.
+    texture: Option<(&'a TextureSnapshot, LodSizes)>,
+    tex_planes: [Option<Plane<Vec4>>; MAX_TEXTURE_UNITS],
+    fog: Option<Fog>,
+    front: bool,
+    lighter: &'l mut FragmentLighter,
+}
+
+/// `TextureSnapshot::lod_sizes`.
+type LodSizes = [Option<[f32; 3]>; MAX_TEXTURE_UNITS];
+
+impl FragmentShader<'_, '_> {
+    /// The fragment's colour at (fx, fy).
+    #[inline(always)]
+    fn shade(&mut self, fx: f32, fy: f32) -> Vec4 {
+        let (primary, secondary, fog) = self.untextured(fx, fy);
+        let primary = match self.texture {
+            Some((t, sizes)) => textured(t, &self.tex_planes, &sizes, fx, fy, primary),
+            None => primary,
+        };
+        self.finish(primary, secondary, fog)
+    }
+
+    /// `shade` of the four fragments from (fx, fy) rightwards (the columns stepped by 1.0,
+    /// as `ShadedColors` steps), their textures sampled together.
+    #[inline(always)]
+    fn shade_four(&mut self, fx: f32, fy: f32) -> [Vec4; 4] {
+        let Some((t, sizes)) = self.texture else {
+            return columns(fx).map(|x| self.shade(x, fy));
+        };
+        let xs = columns(fx);
+        // (Loops, not array maps: those left their per-fragment closure out of line.)
+        let mut primaries = [Vec4::ZERO; 4];
+        let mut rest = [(None, 0.0); 4];
+        for k in 0..4 {
+            let (p, s, f) = self.untextured(xs[k], fy);
+            (primaries[k], rest[k]) = (p, (s, f));
+        }
+        let primaries = textured_four(t, &self.tex_planes, &sizes, xs, fy, primaries);
+        let mut out = [Vec4::ZERO; 4];
+        for k in 0..4 {
+            out[k] = self.finish(primaries[k], rest[k].0, rest[k].1);
+        }
+        out
+    }
+
+    /// The primary and secondary colour before texturing, and the fog coordinate.
+    #[inline(always)]
+    fn untextured(&mut self, fx: f32, fy: f32) -> (Vec4, Option<Vec4>, f32) {
+        let qf = self.qf_plane.at(fx, fy);
+        let inv_q = if self.perspective { 1.0 / qf.x } else { 1.0 };
+        let (primary, secondary) = match (self.setup, self.vertex_colors) {
+            (Some(setup), _) => {
+                let eye = self.eye_plane.at(fx, fy) * inv_q;
+                let nl = self.normal_plane.at(fx, fy) * inv_q;
+                let color = self.color_plane.map_or(Vec4::ONE, |p| p.at(fx, fy) * inv_q);
+                let lit = self
+                    .lighter
+                    .light(setup, self.front, eye, renormalized(nl), color);
+                (lit.primary, self.separate.then_some(lit.secondary))
+            }
+            (None, Some((p, s))) => (p.at(fx, fy) * inv_q, Some(s.at(fx, fy) * inv_q)),
+            (None, None) => (Vec4::ONE, None),
+        };
+        (primary, secondary, qf.y * inv_q)
+    }
+
+    /// The colour sum and fog of a textured colour.
+    #[inline(always)]
+    fn finish(&self, primary: Vec4, secondary: Option<Vec4>, fog: f32) -> Vec4 {
+        let out = match secondary {
+            Some(s) => sum_colors(primary, s),
+            None => primary,
+        };
+        match self.fog {
+            Some(f) => f.apply(out, fog),
+            None => out,
+        }
+    }
+}
+
+/// Four columns from `fx`, each one more than the last.
+#[inline(always)]
+fn columns(fx: f32) -> [f32; 4] {
+    let x1 = fx + 1.0;
+    let x2 = x1 + 1.0;
+    [fx, x1, x2, x2 + 1.0]
+}
+
+/// A span's colours for the fast span writer: the shader's at each fragment's column, in
+/// memory order. The column steps by 1.0 from the span's first (exact: `fits_fast`
+/// coordinates are far below 2^24), so each fragment is shaded at the (fx, fy) the general
+/// loop gives it.
+struct ShadedColors<'s, 'a, 'l> {
+    shader: &'s RefCell<FragmentShader<'a, 'l>>,
     order: MemoryOrder,
     fx: f32,
     fy: f32,
 }
 
-impl<F: FnMut(f32, f32) -> Vec4> SpanColors for ShadedColors<'_, F> {
+impl SpanColors for ShadedColors<'_, '_, '_> {
     #[inline(always)]
     fn pixel(&self) -> u32 {
         pack_in_order(self.color())
     }
     #[inline(always)]
     fn color(&self) -> Vec4 {
-        let c = (self.shade.borrow_mut())(self.fx, self.fy);
+        let c = self.shader.borrow_mut().shade(self.fx, self.fy);
         self.order.apply(c)
     }
     #[inline(always)]
     fn step(&mut self) {
         self.fx += 1.0;
+    }
+    #[inline(always)]
+    fn colors_four(&mut self) -> [Vec4; 4] {
+        let c = self.shader.borrow_mut().shade_four(self.fx, self.fy);
+        self.fx = columns(self.fx)[3] + 1.0;
+        c.map(|c| self.order.apply(c))
+    }
+    #[inline(always)]
+    fn pixels_four(&mut self) -> [u32; 4] {
+        self.colors_four().map(pack_in_order)
     }
 }
 
@@ -311,6 +412,37 @@ fn textured(
     }
     let c = t.shade(&coords, &lambdas, primary.to_array());
     Vec4::from_array(c)
+}
+
+/// `textured` of four fragments at columns `xs` of row `fy`: a single unit outside COMBINE
+/// samples the four together (`CompleteTexture::sample_four`), other set-ups go one by one.
+#[inline(never)]
+fn textured_four(
+    t: &TextureSnapshot,
+    planes: &[Option<Plane<Vec4>>; MAX_TEXTURE_UNITS],
+    sizes: &LodSizes,
+    xs: [f32; 4],
+    fy: f32,
+    primary: [Vec4; 4],
+) -> [Vec4; 4] {
+    let single = match t.units.as_slice() {
+        [u] if u.env.mode != EnvMode::Combine => planes[u.unit].map(|p| (u, p)),
+        _ => None,
+    };
+    let Some((u, p)) = single else {
+        return std::array::from_fn(|k| textured(t, planes, sizes, xs[k], fy, primary[k]));
+    };
+    let mut coords = [Vec4::ZERO; 4];
+    let mut lambdas = [0.0; 4];
+    for k in 0..4 {
+        coords[k] = p.at(xs[k], fy);
+        if let Some(size) = sizes[u.unit] {
+            let v = coords[k];
+            lambdas[k] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
+        }
+    }
+    let tex = u.texture.sample_four(coords, lambdas, u.env.lod_bias);
+    u.env.apply_four(u.texture.base, tex, primary)
 }
 
 /// The change of (s/q, t/q, r/q) where homogeneous coordinates `v` change by `dv`:

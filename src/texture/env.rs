@@ -1,6 +1,8 @@
 //! The texture environment of one unit (section 3.8.13, Tables 3.22/3.23 and the 1.3
 //! COMBINE functions with the ARB_texture_env_crossbar sources of 1.4).
 
+use glam::{BVec4A, Vec4};
+
 use super::format::BaseFormat;
 use crate::error::{GlError, GlResult};
 use crate::gl::*;
@@ -321,6 +323,34 @@ impl TexEnv {
         Some([c[0], c[1], c[2], a].map(|x| x.clamp(0.0, 1.0)))
     }
 
+    /// `apply` of one unit alone (no crossbar; the primary colour is `prev`) for four
+    /// fragments in vectors: MODULATE and REPLACE lane by lane — the same products and
+    /// clamps, NaN kept as the scalar clamp keeps it — the other modes through `apply`.
+    /// `prev` where `apply` gives None.
+    #[inline(always)]
+    pub fn apply_four(&self, base: BaseFormat, tex: [Vec4; 4], prev: [Vec4; 4]) -> [Vec4; 4] {
+        let (col, alp) = (base.has_color(), base.has_alpha());
+        let mask = BVec4A::new(col, col, col, alp);
+        let clamp = |c: Vec4| {
+            let low = Vec4::select(c.cmplt(Vec4::ZERO), Vec4::ZERO, c);
+            Vec4::select(low.cmpgt(Vec4::ONE), Vec4::ONE, low)
+        };
+        let mut out = prev;
+        for k in 0..4 {
+            out[k] = match self.mode {
+                // (x · 1 is x, so the channels a format lacks pass through.)
+                EnvMode::Modulate => clamp(prev[k] * Vec4::select(mask, tex[k], Vec4::ONE)),
+                EnvMode::Replace => clamp(Vec4::select(mask, tex[k], prev[k])),
+                _ => {
+                    let (t, p) = (tex[k].to_array(), prev[k].to_array());
+                    let c = self.apply(base, t, p, p, &[]);
+                    c.map_or(prev[k], Vec4::from_array)
+                }
+            };
+        }
+        out
+    }
+
     /// COMBINE (section 3.8.13, Table 3.24 and 3.25).
     fn combine(
         &self,
@@ -379,5 +409,67 @@ impl TexEnv {
             (f(self.combine_alpha, arg_a[0], arg_a[1], arg_a[2]) * self.alpha_scale).clamp(0.0, 1.0)
         };
         Some([rgb[0], rgb[1], rgb[2], a])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::Vec4;
+
+    use super::super::format::BaseFormat;
+    use super::{EnvMode, TexEnv};
+
+    /// `apply_four` is `apply` bit for bit (NaN for NaN): every mode but COMBINE (which `apply_vec` is not
+    /// asked for) on every base format, colours in and beyond [0, 1], −0, NaN and ±∞.
+    #[test]
+    fn the_vector_environment_is_the_scalar_one() {
+        use BaseFormat::*;
+        let values = [
+            0.0,
+            -0.0,
+            0.25,
+            1.0,
+            1.5,
+            -0.5,
+            f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+        ];
+        let modes = [
+            EnvMode::Modulate,
+            EnvMode::Replace,
+            EnvMode::Decal,
+            EnvMode::Blend,
+            EnvMode::Add,
+        ];
+        let mut checked = 0;
+        for mode in modes {
+            let env = TexEnv {
+                mode,
+                color: [0.2, 0.4, 0.6, 0.8],
+                ..TexEnv::default()
+            };
+            for base in [Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba] {
+                for (i, &a) in values.iter().enumerate() {
+                    for (j, &b) in values.iter().enumerate() {
+                        let tex = [a, b, values[(i + j) % 9], values[(i * 2 + j) % 9]];
+                        let prev = [b, values[(i + 3) % 9], a, values[(j + 5) % 9]];
+                        let scalar = env.apply(base, tex, prev, prev, &[]).unwrap_or(prev);
+                        let vector =
+                            env.apply_four(base, [Vec4::from(tex); 4], [Vec4::from(prev); 4]);
+                        // (Bit for bit but for which NaN: pixels read every NaN as 0.)
+                        let bits =
+                            |c: [f32; 4]| c.map(|x| if x.is_nan() { 1 } else { x.to_bits() });
+                        assert_eq!(
+                            bits(vector[3].to_array()),
+                            bits(scalar),
+                            "{mode:?} {base:?} tex {tex:?} prev {prev:?}"
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 5 * 6 * 81);
     }
 }

@@ -10,6 +10,7 @@
 //! params    per-object parameters (filters, wraps, border colour, LOD, levels)
 //! object    targets, texture objects, names, completeness (3.8.10)
 //! sampler   LOD, min/mag switch, mipmap selection, wrap, NEAREST/LINEAR, cube faces
+//! sampler_four  the same for four fragments of a span at once (2D, REPEAT/CLAMP_TO_EDGE)
 //! env       MODULATE, DECAL, BLEND, REPLACE, ADD, COMBINE (3.8.13)
 //! texgen    OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, REFLECTION_MAP, NORMAL_MAP (2.11.4)
 //! state     the units, active units and object table of a context
@@ -40,6 +41,7 @@ pub mod object;
 pub mod params;
 pub mod pixels;
 pub mod sampler;
+mod sampler_four;
 pub mod snapshot;
 pub mod state;
 pub mod target;

@@ -15,6 +15,16 @@ use super::image::TexImage;
 use super::params::{MagFilter, MinFilter, TexParams, Wrap, MAX_LOD_BIAS};
 use super::target::Target;
 
+/// The level or levels λ selects and the filter they are read with (`CompleteTexture::pick`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Pick {
+    /// Level `base + level`, filtered.
+    One { level: usize, linear: bool },
+    /// Levels `base + level` and the one above, filtered and mixed with weight `f` on the
+    /// upper (the *_MIPMAP_LINEAR filters).
+    Two { level: usize, f: f32, linear: bool },
+}
+
 /// A complete texture as a unit samples it: levels base … q of each face, its parameters.
 #[derive(Clone, Debug)]
 pub struct CompleteTexture {
@@ -28,6 +38,8 @@ pub struct CompleteTexture {
     border: [f32; 4],
     /// The min/mag switch point c (section 3.8.9).
     c: f32,
+    /// Whether `sample_four` takes four fragments in lanes (see `sampler_four`).
+    pub(super) lanes: bool,
 }
 
 /// Section 3.8.9: c = 0.5 when the magnification filter is LINEAR and the minification one
@@ -154,7 +166,7 @@ fn floor(x: f32) -> f32 {
 
 /// 1.5·2^23: a float of magnitude below 2^22 plus this has an ulp of 1, so the sum is the
 /// float rounded to an integer (ties to even), held in the low mantissa bits.
-const ROUND: f32 = 12_582_912.0;
+pub(super) const ROUND: f32 = 12_582_912.0;
 
 impl CompleteTexture {
     pub fn new(
@@ -169,6 +181,7 @@ impl CompleteTexture {
             base,
             border: base.texel_from_rgba(params.border_color, 0.0, 1.0),
             c: switch_point(params.min_filter, params.mag_filter),
+            lanes: Self::in_lanes(target, params.wrap),
             levels,
             level_count,
             params,
@@ -211,26 +224,61 @@ impl CompleteTexture {
     pub fn sample(&self, coord: [f32; 4], lambda: f32, unit_bias: f32) -> [f32; 4] {
         let [s, t, r, q] = coord;
         let (s, t, r) = (s / q, t / q, r / q);
-        let p = &self.params;
-        let bias = (p.lod_bias + unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
-        let lambda = if lambda.is_nan() { 0.0 } else { lambda };
-        let l = (lambda + bias).max(p.min_lod).min(p.max_lod);
-        let l = if l.is_nan() { 0.0 } else { l };
         let (face, st) = if self.target == Target::CubeMap {
             let (f, s, t) = cube_face(s, t, r);
             (f, [s, t, 0.0])
         } else {
             (0, [s, t, r])
         };
+        let level = |d: usize| self.level(face, d);
+        match self.pick(self.lod(lambda, unit_bias)) {
+            Pick::One { level: d, linear } => self.filter(level(d), linear, st),
+            Pick::Two {
+                level: d,
+                f,
+                linear,
+            } => {
+                let a = self.filter(level(d), linear, st);
+                let b = self.filter(level(d + 1), linear, st);
+                std::array::from_fn(|k| (1.0 - f) * a[k] + f * b[k])
+            }
+        }
+    }
+
+    /// λ of section 3.8.8 from λ_base: biased by the object's and the unit's bias (clamped
+    /// to ±MAX_LOD_BIAS), then clamped to [MIN_LOD, MAX_LOD]; NaN read as 0.
+    #[inline(always)]
+    pub(super) fn lod(&self, lambda: f32, unit_bias: f32) -> f32 {
+        let p = &self.params;
+        let bias = (p.lod_bias + unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
+        let lambda = if lambda.is_nan() { 0.0 } else { lambda };
+        let l = (lambda + bias).max(p.min_lod).min(p.max_lod);
+        if l.is_nan() {
+            0.0
+        } else {
+            l
+        }
+    }
+
+    /// Which levels (relative to the base) and filter λ selects (section 3.8.9–3.8.10).
+    #[inline(always)]
+    pub(super) fn pick(&self, l: f32) -> Pick {
+        let p = &self.params;
         let n = self.level_count;
-        let level = |d: usize| &*self.levels[face * n + d.min(n - 1)];
         if l <= self.c {
-            return self.filter(level(0), p.mag_filter == MagFilter::Linear, st);
+            let linear = p.mag_filter == MagFilter::Linear;
+            return Pick::One { level: 0, linear };
         }
         let top = (n - 1) as f32;
         match p.min_filter {
-            MinFilter::Nearest => self.filter(level(0), false, st),
-            MinFilter::Linear => self.filter(level(0), true, st),
+            MinFilter::Nearest => Pick::One {
+                level: 0,
+                linear: false,
+            },
+            MinFilter::Linear => Pick::One {
+                level: 0,
+                linear: true,
+            },
             MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => {
                 let linear = p.min_filter == MinFilter::LinearMipmapNearest;
                 // d = b for λ ≤ ½, b + ⌈λ + ½⌉ − 1 up to q.
@@ -239,18 +287,22 @@ impl CompleteTexture {
                 } else {
                     ((l + 0.5).ceil() - 1.0).min(top) as usize
                 };
-                self.filter(level(d), linear, st)
+                Pick::One { level: d, linear }
             }
             MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => {
                 let linear = p.min_filter == MinFilter::LinearMipmapLinear;
                 if l >= top {
-                    return self.filter(level(n - 1), linear, st);
+                    return Pick::One {
+                        level: n - 1,
+                        linear,
+                    };
                 }
                 let d1 = floor(l);
-                let f = l - d1;
-                let a = self.filter(level(d1 as usize), linear, st);
-                let b = self.filter(level(d1 as usize + 1), linear, st);
-                std::array::from_fn(|k| (1.0 - f) * a[k] + f * b[k])
+                Pick::Two {
+                    level: d1 as usize,
+                    f: l - d1,
+                    linear,
+                }
             }
         }
     }

@@ -1,0 +1,353 @@
+//! `CompleteTexture::sample` for four fragments at once, the span rasterizer's runs of four:
+//! the common textures — 2D, borderless, REPEAT or CLAMP_TO_EDGE on both axes — with the
+//! four fragments' coordinates reduced, scaled, floored and split into indices and weights
+//! in the lanes of one vector, and their texels read and filtered one fragment at a time.
+//!
+//! Each lane does `sample`'s operations in the same order, with no fused step (the q
+//! division, `finite`, `reduce`, `floor`, `floor_index`, the weights' products and the
+//! mipmap mix), so the colours are `sample`'s bit for bit; wherever a lane would leave the
+//! range those shortcuts hold for (|s| ≥ 2^22, levels that differ between the four, a
+//! border), the four go through `sample` one by one. The tests below compare the two.
+
+use glam::{BVec4A, Vec4};
+
+use super::image::TexImage;
+use super::params::Wrap;
+use super::sampler::{CompleteTexture, Pick, ROUND};
+use super::target::Target;
+
+/// 2^22: below it, adding `ROUND` rounds a float to an integer (see `sampler::floor`).
+const EXACT: f32 = 4_194_304.0;
+
+/// 2^23: a float in [2^23, 2^24) holds the integer it exceeds 2^23 by in its mantissa.
+const MANTISSA: f32 = 8_388_608.0;
+
+impl CompleteTexture {
+    /// Whether `sample_four` can take this texture four at a time (decided in `new`).
+    pub(super) fn in_lanes(target: Target, wrap: [Wrap; 3]) -> bool {
+        let wraps = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::ClampToEdge);
+        target == Target::Tex2D && wraps(wrap[0]) && wraps(wrap[1])
+    }
+
+    /// `sample` of four fragments: their coordinates `coords` (s, t, r, q) and λ_base
+    /// `lambdas`, with the unit's bias. The same colours as four calls of `sample`.
+    pub fn sample_four(&self, coords: [Vec4; 4], lambdas: [f32; 4], unit_bias: f32) -> [Vec4; 4] {
+        self.lanes_four(coords, lambdas, unit_bias)
+            .unwrap_or_else(|| {
+                std::array::from_fn(|k| {
+                    Vec4::from_array(self.sample(coords[k].to_array(), lambdas[k], unit_bias))
+                })
+            })
+    }
+
+    /// The four in lanes, or None where `sample_four` takes them one by one.
+    #[inline(always)]
+    fn lanes_four(&self, coords: [Vec4; 4], lambdas: [f32; 4], bias: f32) -> Option<[Vec4; 4]> {
+        if !self.lanes {
+            return None;
+        }
+        let (s, t) = quotients(coords);
+        if lambdas[1..] == lambdas[..3] || !self.lambda_matters() {
+            let pick = self.pick(self.lod(lambdas[0], bias));
+            return self.picked(pick, [pick_weight(pick); 4], s, t);
+        }
+        // Their own λ: in lanes if all four pick the same levels and filter.
+        let picks = lambdas.map(|l| self.pick(self.lod(l, bias)));
+        let same = |a: Pick, b: Pick| match (a, b) {
+            (
+                Pick::Two { level, linear, .. },
+                Pick::Two {
+                    level: l,
+                    linear: n,
+                    ..
+                },
+            ) => level == l && linear == n,
+            _ => a == b,
+        };
+        if !picks[1..].iter().all(|&p| same(p, picks[0])) {
+            return None;
+        }
+        self.picked(picks[0], picks.map(pick_weight), s, t)
+    }
+
+    /// The filtered colours of levels `pick` (the upper one weighted `f` per fragment).
+    #[inline(always)]
+    fn picked(&self, pick: Pick, f: [f32; 4], s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
+        match pick {
+            Pick::One { level, linear } => self.filter_four(self.level(0, level), linear, s, t),
+            Pick::Two { level, linear, .. } => {
+                let a = self.filter_four(self.level(0, level), linear, s, t)?;
+                let b = self.filter_four(self.level(0, level + 1), linear, s, t)?;
+                // (`sample`'s mix, component by component: (1 − f)·a + f·b.)
+                Some(std::array::from_fn(|k| {
+                    Vec4::splat(1.0 - f[k]) * a[k] + Vec4::splat(f[k]) * b[k]
+                }))
+            }
+        }
+    }
+
+    /// `filter` of four fragments on one level at the quotients (s, t): None for a level
+    /// with a border or coordinates beyond the lanes' range.
+    #[inline(always)]
+    fn filter_four(&self, img: &TexImage, linear: bool, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
+        if img.border != 0 {
+            return None;
+        }
+        let (w, h) = (img.width, img.height);
+        let texels = img.texels();
+        if texels.len() > 1 << 23 {
+            return None;
+        }
+        // Texel offsets j·w + i, computed in the lanes: integers below 2^23, held exactly,
+        // and after adding 2^23 held in the mantissa's low bits.
+        let row = Vec4::splat(w as f32);
+        let offsets = |i: Vec4, j: Vec4| {
+            let o = (j * row + i) + Vec4::splat(MANTISSA);
+            o.to_array()
+                .map(|o| (o.to_bits() & ((1 << 23) - 1)) as usize)
+        };
+        let at = |o: usize| texels.get(o).map(|&t| unorm_vec(t));
+        let [ws, wt, ..] = self.params.wrap;
+        let mut out = [Vec4::ZERO; 4];
+        if linear {
+            let (a, i0, i1) = linear_axis_four(s, w, ws)?;
+            let (b, j0, j1) = linear_axis_four(t, h, wt)?;
+            let (na, nb) = (Vec4::ONE - a, Vec4::ONE - b);
+            let w00 = (na * nb).to_array();
+            let w10 = (a * nb).to_array();
+            let w01 = (na * b).to_array();
+            let w11 = (a * b).to_array();
+            let (o00, o10) = (offsets(i0, j0), offsets(i1, j0));
+            let (o01, o11) = (offsets(i0, j1), offsets(i1, j1));
+            for k in 0..4 {
+                let (t00, t10, t01, t11) = (at(o00[k])?, at(o10[k])?, at(o01[k])?, at(o11[k])?);
+                out[k] = t00 * w00[k] + t10 * w10[k] + t01 * w01[k] + t11 * w11[k];
+            }
+        } else {
+            let i = nearest_axis_four(s, w, ws)?;
+            let j = nearest_axis_four(t, h, wt)?;
+            let o = offsets(i, j);
+            for k in 0..4 {
+                out[k] = at(o[k])?;
+            }
+        }
+        Some(out)
+    }
+}
+
+/// The weight of the upper level in a pick (0 for one level).
+#[inline(always)]
+fn pick_weight(p: Pick) -> f32 {
+    match p {
+        Pick::Two { f, .. } => f,
+        Pick::One { .. } => 0.0,
+    }
+}
+
+/// The four fragments' s/q and t/q, as lanes.
+#[inline(always)]
+fn quotients(c: [Vec4; 4]) -> (Vec4, Vec4) {
+    let q = Vec4::new(c[0].w, c[1].w, c[2].w, c[3].w);
+    let s = Vec4::new(c[0].x, c[1].x, c[2].x, c[3].x) / q;
+    let t = Vec4::new(c[0].y, c[1].y, c[2].y, c[3].y) / q;
+    (s, t)
+}
+
+/// `unorm_vec` of the sampler: the texel's bytes over 255.
+#[inline(always)]
+fn unorm_vec(t: [u8; 4]) -> Vec4 {
+    Vec4::from_array(t.map(f32::from)) / 255.0
+}
+
+/// `sampler::finite` and `sampler::reduce` (REPEAT or CLAMP_TO_EDGE) in lanes: None when a
+/// coordinate is too large for `floor`'s rounding.
+#[inline(always)]
+fn reduce_four(s: Vec4, wrap: Wrap) -> Option<Vec4> {
+    let s = Vec4::select(s.is_nan_mask(), Vec4::ZERO, s);
+    let s = s.clamp(Vec4::splat(-1e30), Vec4::splat(1e30));
+    if wrap == Wrap::ClampToEdge {
+        return Some(s.clamp(Vec4::splat(-1.0), Vec4::splat(2.0)));
+    }
+    if !all(s.abs().cmplt(Vec4::splat(EXACT))) {
+        return None;
+    }
+    // `sampler::floor` below 2^22: round, one lower where that went up, the sign of s.
+    let n = (s + Vec4::splat(ROUND)) - Vec4::splat(ROUND);
+    let f = Vec4::select(n.cmpgt(s), n - Vec4::ONE, n).copysign(s);
+    Some(s - f)
+}
+
+/// `sampler::linear_axis` in lanes: the weights and the two wrapped indices of each lane
+/// (integers, as floats).
+#[inline(always)]
+fn linear_axis_four(s: Vec4, size: usize, wrap: Wrap) -> Option<(Vec4, Vec4, Vec4)> {
+    let x = reduce_four(s, wrap)? * size as f32 - Vec4::splat(0.5);
+    let f = floor_four(x)?;
+    let (one, top) = (Vec4::ONE, Vec4::splat(size as f32 - 1.0));
+    let next = f + one;
+    let (i0, i1) = if wrap == Wrap::Repeat {
+        // ⌊x⌋ is at least −1 and at most size − 1 (see `linear_axis`).
+        (
+            Vec4::select(f.cmplt(Vec4::ZERO), top, f),
+            Vec4::select(next.cmpgt(top), Vec4::ZERO, next),
+        )
+    } else {
+        (f.clamp(Vec4::ZERO, top), next.clamp(Vec4::ZERO, top))
+    };
+    Some((x - f, i0, i1))
+}
+
+/// The NEAREST index of each lane (`filter_any`'s: ⌊reduce(s) · size⌋ wrapped), as floats.
+#[inline(always)]
+fn nearest_axis_four(s: Vec4, size: usize, wrap: Wrap) -> Option<Vec4> {
+    let f = floor_four(reduce_four(s, wrap)? * size as f32)?;
+    let top = Vec4::splat(size as f32 - 1.0);
+    // REPEAT's reduced u is in [0, size]: only `size` itself wraps (to 0).
+    let f = if wrap == Wrap::Repeat {
+        Vec4::select(f.cmpgt(top), Vec4::ZERO, f)
+    } else {
+        f
+    };
+    Some(f.clamp(Vec4::ZERO, top))
+}
+
+/// ⌊x⌋ of each lane as `sampler::floor_index` gives it, for |x| < 2^22 (None otherwise):
+/// x + 1.5·2^23 rounds to an integer, one less where that went up. (A ⌊x⌋ of 0 comes out
+/// +0, as there.)
+#[inline(always)]
+fn floor_four(x: Vec4) -> Option<Vec4> {
+    if !all(x.abs().cmplt(Vec4::splat(EXACT))) {
+        return None;
+    }
+    let n = (x + Vec4::splat(ROUND)) - Vec4::splat(ROUND);
+    Some(Vec4::select(n.cmpgt(x), n - Vec4::ONE, n))
+}
+
+#[inline(always)]
+fn all(m: BVec4A) -> bool {
+    m.all()
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use glam::Vec4;
+
+    use super::super::format::BaseFormat;
+    use super::super::image::TexImage;
+    use super::super::params::{MagFilter, MinFilter, TexParams, Wrap};
+    use super::super::sampler::CompleteTexture;
+    use super::super::target::Target;
+    use crate::test_rng::xorshift64;
+
+    /// A `w` × `h` RGBA texture with its whole mipmap chain of random texels.
+    fn texture(
+        w: usize,
+        h: usize,
+        params: TexParams,
+        next: &mut impl FnMut() -> u64,
+    ) -> CompleteTexture {
+        let mut levels = Vec::new();
+        let (mut lw, mut lh) = (w, h);
+        loop {
+            let rgba: Vec<[f32; 4]> = (0..lw * lh)
+                .map(|_| [0; 4].map(|_: i32| (next() % 256) as f32 / 255.0))
+                .collect();
+            let img = TexImage::from_rgba([lw, lh, 1], 2, 0, 0x1908, BaseFormat::Rgba, &rgba);
+            levels.push(Arc::new(img));
+            if lw == 1 && lh == 1 {
+                break;
+            }
+            (lw, lh) = ((lw / 2).max(1), (lh / 2).max(1));
+        }
+        let n = levels.len();
+        CompleteTexture::new(Target::Tex2D, levels, n, params)
+    }
+
+    /// Four fragments sampled at once give `sample`'s colours bit for bit: every filter pair,
+    /// REPEAT and CLAMP_TO_EDGE (and CLAMP, which goes one by one) on each axis, square,
+    /// oblong and 1-texel images, coordinates near texel centres and edges, far outside,
+    /// negative, tiny, huge, NaN and infinite, q of 1, −2, 0.5 and 0, and λ alike or not
+    /// within the four (crossing levels, magnified, minified past the last level, NaN).
+    #[test]
+    fn four_at_once_are_four_samples() {
+        let mut next = xorshift64(0x5eed_f00d);
+        let mins = [
+            MinFilter::Nearest,
+            MinFilter::Linear,
+            MinFilter::NearestMipmapNearest,
+            MinFilter::LinearMipmapNearest,
+            MinFilter::NearestMipmapLinear,
+            MinFilter::LinearMipmapLinear,
+        ];
+        let wraps = [Wrap::Repeat, Wrap::ClampToEdge, Wrap::Clamp];
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            1e-9,
+            -1e-9,
+            3e6,
+            -5e6,
+            1e30,
+            f32::NAN,
+            f32::INFINITY,
+        ];
+        let mut checked = 0;
+        for (w, h) in [(1, 1), (8, 2), (5, 3), (64, 64)] {
+            for min in mins {
+                for mag in [MagFilter::Nearest, MagFilter::Linear] {
+                    for ws in wraps {
+                        for wt in wraps {
+                            let params = TexParams {
+                                min_filter: min,
+                                mag_filter: mag,
+                                wrap: [ws, wt, Wrap::Repeat],
+                                lod_bias: 0.25,
+                                ..TexParams::default()
+                            };
+                            let tex = texture(w, h, params, &mut next);
+                            for case in 0..60 {
+                                let mut coord = |k: u64| -> f32 {
+                                    let r = next();
+                                    if (r + k).is_multiple_of(13) {
+                                        specials[(r >> 8) as usize % specials.len()]
+                                    } else {
+                                        ((r >> 11) % 40_000) as f32 / 8_000.0 - 2.0
+                                    }
+                                };
+                                let q = [1.0, -2.0, 0.5, 0.0][case % 4];
+                                let coords: [Vec4; 4] = std::array::from_fn(|k| {
+                                    let (s, t) = (coord(k as u64), coord(k as u64 + 5));
+                                    Vec4::new(s * q, t * q, 0.0, q)
+                                });
+                                let base = ((next() % 160) as f32 - 40.0) / 16.0;
+                                let lambdas: [f32; 4] = match case % 3 {
+                                    0 => [base; 4],
+                                    1 => std::array::from_fn(|k| base + k as f32 * 0.3),
+                                    _ => [base, f32::NAN, base + 9.0, -base],
+                                };
+                                let four = tex.sample_four(coords, lambdas, -0.5);
+                                for k in 0..4 {
+                                    let one = tex.sample(coords[k].to_array(), lambdas[k], -0.5);
+                                    assert_eq!(
+                                        four[k].to_array().map(f32::to_bits),
+                                        one.map(f32::to_bits),
+                                        "{w}x{h} {min:?}/{mag:?} {ws:?},{wt:?}: {:?} λ {}",
+                                        coords[k],
+                                        lambdas[k]
+                                    );
+                                    checked += 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 50_000);
+    }
+}
