@@ -2,8 +2,9 @@
 //! exactly representable in f32, bounded colours, shininess ≥ 1 — see `Plan::build`), a loop
 //! over lanes of `LANES` vertices in f32 that the compiler turns into SIMD, with each light's
 //! code chosen once per light (directional or positional, attenuated or not, spot or not,
-//! specular or not, one or two faces, local viewer or not). Colour material is handled by
-//! runs of vertices of one colour.
+//! specular or not, one or two faces, local viewer or not). Under colour material, runs of
+//! one colour (LANES vertices or more) light with their colour's faces; vertices whose colour
+//! changes more often light in lane groups with each lane's own products (`lane_faces`).
 //!
 //! `Accuracy::Exact` keeps `exact`'s promise (within one 8-bit level of the f64 oracle): every
 //! lane that lands in an f32 error band of a discontinuity — the sign of n·VP, the spot cone
@@ -32,13 +33,13 @@ use super::general::{
     clamp01, light_vertex, push_lit, shade_general_faces, SideColor, TrackedFaces, F32_TERMS_LIMIT,
 };
 use super::geometry::{Inputs, SPOT_BAND};
+use super::lane_faces::{LaneFaces, LaneProducts};
 use super::lit_colors::LitColors;
-use super::setup::{Face32, Face64, Light32, LightingSetup, Plan, Spot32, COORD_LIMIT};
+use super::setup::{Face32, Face64, Light32, LightingSetup, Plan, Products32, Spot32, COORD_LIMIT};
 use super::spec64::SATURATION;
 
-/// Vertices per lane group: two SSE registers per value, a good fit for baseline x86-64.
-pub const LANES: usize = 8;
-type Lanes = [f32; LANES];
+use super::lane_faces::Lanes;
+pub use super::lane_faces::LANES;
 
 /// How closely the kernel follows the oracle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,9 +63,9 @@ struct FaceSums {
 }
 
 impl FaceSums {
-    fn new(base: Vec3) -> Self {
+    fn new(base: [Lanes; 3]) -> Self {
         FaceSums {
-            primary: [[base.x; LANES], [base.y; LANES], [base.z; LANES]],
+            primary: base,
             specular: [[0.0; LANES]; 3],
         }
     }
@@ -89,7 +90,8 @@ struct Group {
 
 /// Lights `eye`/`normal`/`color` (same length) with `plan`, appending to `out` as
 /// `eval::shade` does. Under colour material the vertices go in runs of one colour, each
-/// with its material's faces (one run per object for the usual glColor per object).
+/// with its material's faces (one run per object for the usual glColor per object), and
+/// stretches of shorter runs (a colour a vertex) in lane groups of per-lane faces.
 #[allow(clippy::too_many_arguments)]
 pub fn shade_plan(
     plan: &Plan,
@@ -112,34 +114,80 @@ pub fn shade_plan(
     let mut tracked = TrackedFaces::new();
     // (Each used side is rebuilt whole for the run's colour before it is read.)
     let mut faces = TRACKED_FACES.take();
+    let mut lanes = LANE_FACES.take();
+    let run_end = |from: usize| {
+        let c = color[from];
+        from + color[from..].iter().take_while(|&&x| x == c).count().max(1)
+    };
     let mut start = 0;
     while start < eye.len() {
-        let c = color[start];
-        let end = start
-            + color[start..]
-                .iter()
-                .take_while(|&&x| x == c)
-                .count()
-                .max(1);
-        let general = tracked.faces(setup, c);
-        let sides = if plan.two_side { 2 } else { 1 };
-        let fits = (0..sides).all(|side| faces[side].rebuild(general[side], &plan.lights));
-        let (e, n) = (&eye[start..end], &normal[start..end]);
-        let inputs = inputs.from(start);
-        if fits {
-            run(plan, &faces, general, setup, &inputs, e, n, out);
-        } else {
-            shade_general_faces(setup, general, &inputs, e, n, out);
+        let end = run_end(start);
+        if end - start >= LANES {
+            // A run of one colour: its faces built once.
+            let general = tracked.faces(setup, color[start]);
+            let sides = if plan.two_side { 2 } else { 1 };
+            let fits = (0..sides).all(|side| faces[side].rebuild(general[side], &plan.lights));
+            let (e, n) = (&eye[start..end], &normal[start..end]);
+            let inputs = inputs.from(start);
+            if fits {
+                run(plan, &faces, general, setup, &inputs, e, n, out);
+            } else {
+                shade_general_faces(setup, general, &inputs, e, n, out);
+            }
+            start = end;
+            continue;
         }
-        start = end;
+        // Short runs, up to the next long one: lane groups with each lane's own material.
+        let mut stop = end;
+        while stop < eye.len() {
+            let next = run_end(stop);
+            if next - stop >= LANES {
+                break;
+            }
+            stop = next;
+        }
+        let inputs = inputs.from(start);
+        let span = start..stop;
+        let (e, n, c) = (&eye[span.clone()], &normal[span.clone()], &color[span]);
+        for (chunk, ((e, n), c)) in e
+            .chunks(LANES)
+            .zip(n.chunks(LANES))
+            .zip(c.chunks(LANES))
+            .enumerate()
+        {
+            lanes.fill(setup, plan, c);
+            let redo = |lane: usize| {
+                let general = tracked.faces(setup, c[lane]);
+                light_vertex(
+                    setup,
+                    general,
+                    e[lane],
+                    n[lane],
+                    &inputs,
+                    chunk * LANES + lane,
+                )
+            };
+            match accuracy {
+                Accuracy::Exact => {
+                    shade_group::<false, _>(plan, &lanes, setup, &inputs, e, n, redo, out)
+                }
+                Accuracy::Fast => {
+                    shade_group::<true, _>(plan, &lanes, setup, &inputs, e, n, redo, out)
+                }
+            }
+        }
+        start = stop;
     }
     TRACKED_FACES.set(faces);
+    LANE_FACES.set(lanes);
 }
 
 thread_local! {
     /// The f32 faces colour material rebuilds per colour, kept from draw to draw on each
     /// thread (a copy of the plan's per draw allocated two vectors).
     static TRACKED_FACES: RefCell<[Face32; 2]> = RefCell::default();
+    /// Likewise the lane-by-lane faces of colours that change from vertex to vertex.
+    static LANE_FACES: RefCell<LaneFaces> = RefCell::default();
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -153,50 +201,71 @@ fn shade_lanes<const FAST: bool>(
     normal: &[Vec3],
     out: &mut LitColors<'_>,
 ) {
+    for (chunk, (eye, normal)) in eye.chunks(LANES).zip(normal.chunks(LANES)).enumerate() {
+        let redo = |lane: usize| {
+            let index = chunk * LANES + lane;
+            light_vertex(setup, general, eye[lane], normal[lane], inputs, index)
+        };
+        shade_group::<FAST, _>(plan, faces, setup, inputs, eye, normal, redo, out);
+    }
+}
+
+/// Lights one lane group (up to LANES vertices) with `faces`, appending to `out`; `redo`
+/// lights a lane's vertex by the general path.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn shade_group<const FAST: bool, F: Faces>(
+    plan: &Plan,
+    faces: &F,
+    setup: &LightingSetup,
+    inputs: &Inputs,
+    eye: &[Vec4],
+    normal: &[Vec3],
+    mut redo: impl FnMut(usize) -> [SideColor; 2],
+    out: &mut LitColors<'_>,
+) {
     let near_light2 = inputs.near_light2();
     let spot_band = SPOT_BAND + inputs.direction_error();
-    for (chunk, (eye, normal)) in eye.chunks(LANES).zip(normal.chunks(LANES)).enumerate() {
-        let mut g = Group::load(eye, normal, plan.local_viewer, inputs);
-        let mut sums = [FaceSums::new(faces[0].base), FaceSums::new(faces[1].base)];
-        // (`i`: the light's products in the plan's faces.)
-        for (i, &(_, light)) in plan.lights.iter().enumerate() {
-            match light {
-                Light32::Directional {
-                    l,
-                    weight,
-                    half_infinite,
-                } => {
-                    // (No ĥ for L ≈ −z: the plan exists only if it is never used.)
-                    let half = half_infinite.unwrap_or(Vec3::ZERO);
-                    directional::<FAST>(plan, faces, i, l, weight, half, &mut g, &mut sums)
-                }
-                Light32::Positional {
-                    p,
-                    attenuation,
-                    spot,
-                } => {
-                    let light = (p, attenuation, spot, near_light2, spot_band);
-                    positional::<FAST>(plan, faces, i, light, &mut g, &mut sums)
-                }
+    let mut g = Group::load(eye, normal, plan.local_viewer, inputs);
+    faces.flag(&mut g.redo);
+    let mut sums = [FaceSums::new(faces.base(0)), FaceSums::new(faces.base(1))];
+    // (`i`: the light's products in the plan's faces.)
+    for (i, &(_, light)) in plan.lights.iter().enumerate() {
+        match light {
+            Light32::Directional {
+                l,
+                weight,
+                half_infinite,
+            } => {
+                // (No ĥ for L ≈ −z: the plan exists only if it is never used.)
+                let half = half_infinite.unwrap_or(Vec3::ZERO);
+                directional::<FAST, F>(plan, faces, i, l, weight, half, &mut g, &mut sums)
+            }
+            Light32::Positional {
+                p,
+                attenuation,
+                spot,
+            } => {
+                let light = (p, attenuation, spot, near_light2, spot_band);
+                positional::<FAST, F>(plan, faces, i, light, &mut g, &mut sums)
             }
         }
-        for lane in 0..eye.len() {
-            let unsure = g.terms[lane] > TERMS_LIMIT && !settled(plan, faces, &sums, lane);
-            let lit = if g.redo[lane] != 0.0 || unsure {
-                let index = chunk * LANES + lane;
-                light_vertex(setup, general, eye[lane], normal[lane], inputs, index)
+    }
+    for lane in 0..eye.len() {
+        let unsure = g.terms[lane] > TERMS_LIMIT && !faces.settled(plan, &sums, lane);
+        let lit = if g.redo[lane] != 0.0 || unsure {
+            redo(lane)
+        } else {
+            let front = finish(&sums[0], lane, faces.alpha(0, lane), plan.separate);
+            // (push_lit reads the back colour only when two-sided.)
+            let back = if plan.two_side {
+                finish(&sums[1], lane, faces.alpha(1, lane), plan.separate)
             } else {
-                let front = finish(&sums[0], lane, faces[0].alpha, plan.separate);
-                // (push_lit reads the back colour only when two-sided.)
-                let back = if plan.two_side {
-                    finish(&sums[1], lane, faces[1].alpha, plan.separate)
-                } else {
-                    front
-                };
-                [front, back]
+                front
             };
-            push_lit(setup, lit, out);
-        }
+            [front, back]
+        };
+        push_lit(setup, lit, out);
     }
 }
 
@@ -291,9 +360,9 @@ impl Group {
 /// A directional light: VP, att·spot and (infinite viewer) ĥ are constants.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn directional<const FAST: bool>(
+fn directional<const FAST: bool, F: Faces>(
     plan: &Plan,
-    faces: &[Face32; 2],
+    faces: &F,
     i: usize,
     l: Vec3,
     weight: f32,
@@ -318,7 +387,7 @@ fn directional<const FAST: bool>(
         }
         x
     };
-    accumulate::<FAST>(
+    accumulate::<FAST, F>(
         plan,
         faces,
         i,
@@ -338,15 +407,15 @@ type Positional = (Vec3, Option<[f32; 3]>, Option<Spot32>, f32, f32);
 /// A positional light (w = 1).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn positional<const FAST: bool>(
+fn positional<const FAST: bool, F: Faces>(
     plan: &Plan,
-    faces: &[Face32; 2],
+    faces: &F,
     i: usize,
     (p, attenuation, spot, near2, spot_band): Positional,
     g: &mut Group,
     sums: &mut [FaceSums; 2],
 ) {
-    let needs_half = faces[0].specular || (plan.two_side && faces[1].specular);
+    let needs_half = faces.specular(0) || (plan.two_side && faces.specular(1));
     let ToLight {
         l,
         dist,
@@ -389,7 +458,7 @@ fn positional<const FAST: bool>(
         };
         half_dot::<FAST>(&l, &e, g)
     };
-    accumulate::<FAST>(plan, faces, i, &weight, &n_dot_l, &n_dot_h, g, sums);
+    accumulate::<FAST, F>(plan, faces, i, &weight, &n_dot_l, &n_dot_h, g, sums);
 }
 
 /// Unit vectors, distances and squared distances from each lane's vertex to the point `p`;
@@ -516,9 +585,9 @@ fn flag_band(n_dot_l: &Lanes, band: &Lanes, redo: &mut Lanes) {
 /// f·(n⊙ĥ)^s·s_l·s_m), the back face with −n.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn accumulate<const FAST: bool>(
+fn accumulate<const FAST: bool, F: Faces>(
     plan: &Plan,
-    faces: &[Face32; 2],
+    faces: &F,
     i: usize,
     weight: &Lanes,
     n_dot_l: &Lanes,
@@ -528,8 +597,7 @@ fn accumulate<const FAST: bool>(
 ) {
     let sides = if plan.two_side { 2 } else { 1 };
     for (side, sum) in sums.iter_mut().enumerate().take(sides) {
-        let face = &faces[side];
-        let p = face.products[i];
+        let p = faces.products(side, i);
         let sign = if side == 0 { 1.0 } else { -1.0 };
         let mut diffuse = [0.0; LANES];
         let mut specular = [0.0; LANES];
@@ -537,7 +605,7 @@ fn accumulate<const FAST: bool>(
             let ndl = sign * n_dot_l[lane];
             diffuse[lane] = weight[lane] * max(ndl, 0.0);
         }
-        if face.specular {
+        if faces.specular(side) {
             let mut x = [0.0; LANES];
             for lane in 0..LANES {
                 x[lane] = max(sign * n_dot_h[lane], 0.0);
@@ -547,15 +615,16 @@ fn accumulate<const FAST: bool>(
             // with eight lights — and a group where every lane does skips the power (most
             // groups lie outside the highlights). Decided per lane, so a vertex's colour
             // does not depend on the vertices lit beside it.
+            let below = faces.negligible_below(side);
             let mut negligible = [false; LANES];
             let mut all = true;
             for lane in 0..LANES {
                 negligible[lane] =
-                    FAST & (x[lane] < face.negligible_below) & (weight[lane] * p.size.z <= 1.0);
+                    FAST & (x[lane] < below) & (weight[lane] * p.size(2, lane) <= 1.0);
                 all &= negligible[lane];
             }
             if !all {
-                let power = pow_lanes::<FAST>(&x, face.shininess);
+                let power = pow_lanes::<FAST>(&x, faces.shininess(side));
                 for lane in 0..LANES {
                     let ndl = sign * n_dot_l[lane];
                     specular[lane] = if ndl > 0.0 && !negligible[lane] {
@@ -569,14 +638,160 @@ fn accumulate<const FAST: bool>(
         // Specular terms sum apart, added to the primary colour at the end unless separate.
         for k in 0..3 {
             for lane in 0..LANES {
-                sum.primary[k][lane] += p.ambient[k] * weight[lane] + p.diffuse[k] * diffuse[lane];
-                sum.specular[k][lane] += p.specular[k] * specular[lane];
+                sum.primary[k][lane] +=
+                    p.ambient(k, lane) * weight[lane] + p.diffuse(k, lane) * diffuse[lane];
+                sum.specular[k][lane] += p.specular(k, lane) * specular[lane];
             }
         }
         for lane in 0..LANES {
-            g.terms[lane] +=
-                p.size.x * weight[lane] + p.size.y * diffuse[lane] + p.size.z * specular[lane];
+            g.terms[lane] += p.size(0, lane) * weight[lane]
+                + p.size(1, lane) * diffuse[lane]
+                + p.size(2, lane) * specular[lane];
         }
+    }
+}
+
+/// What the lane loops read of a group's two material sides: one material for every lane
+/// (`Face32`, the plan's or a colour run's) or each lane's own (`LaneFaces`, colour
+/// material with colours that change from vertex to vertex).
+trait Faces {
+    type Terms<'a>: Terms
+    where
+        Self: 'a;
+    /// e_m + a_global·a_m of side `side`, per lane.
+    fn base(&self, side: usize) -> [Lanes; 3];
+    fn alpha(&self, side: usize, lane: usize) -> f32;
+    /// Whether side `side` needs (n·ĥ)^s (on any lane).
+    fn specular(&self, side: usize) -> bool;
+    fn shininess(&self, side: usize) -> f32;
+    fn negligible_below(&self, side: usize) -> f32;
+    /// Light `i`'s products with side `side`.
+    fn products(&self, side: usize, i: usize) -> Self::Terms<'_>;
+    /// Flags the lanes the general path must light whatever the geometry.
+    fn flag(&self, redo: &mut Lanes);
+    /// `settled` for lane `lane`.
+    fn settled(&self, plan: &Plan, sums: &[FaceSums; 2], lane: usize) -> bool;
+}
+
+/// One light's products with one side, by channel `k` (or term `c` for the sizes:
+/// ambient, diffuse, specular) and lane.
+trait Terms {
+    fn ambient(&self, k: usize, lane: usize) -> f32;
+    fn diffuse(&self, k: usize, lane: usize) -> f32;
+    fn specular(&self, k: usize, lane: usize) -> f32;
+    fn size(&self, c: usize, lane: usize) -> f32;
+}
+
+impl Faces for [Face32; 2] {
+    type Terms<'a> = Products32;
+    #[inline(always)]
+    fn base(&self, side: usize) -> [Lanes; 3] {
+        let b = self[side].base;
+        [[b.x; LANES], [b.y; LANES], [b.z; LANES]]
+    }
+    #[inline(always)]
+    fn alpha(&self, side: usize, _lane: usize) -> f32 {
+        self[side].alpha
+    }
+    #[inline(always)]
+    fn specular(&self, side: usize) -> bool {
+        self[side].specular
+    }
+    #[inline(always)]
+    fn shininess(&self, side: usize) -> f32 {
+        self[side].shininess
+    }
+    #[inline(always)]
+    fn negligible_below(&self, side: usize) -> f32 {
+        self[side].negligible_below
+    }
+    #[inline(always)]
+    fn products(&self, side: usize, i: usize) -> Products32 {
+        self[side].products[i]
+    }
+    #[inline(always)]
+    fn flag(&self, _redo: &mut Lanes) {}
+    #[inline(always)]
+    fn settled(&self, plan: &Plan, sums: &[FaceSums; 2], lane: usize) -> bool {
+        settled(plan, self, sums, lane)
+    }
+}
+
+impl Terms for Products32 {
+    #[inline(always)]
+    fn ambient(&self, k: usize, _lane: usize) -> f32 {
+        self.ambient[k]
+    }
+    #[inline(always)]
+    fn diffuse(&self, k: usize, _lane: usize) -> f32 {
+        self.diffuse[k]
+    }
+    #[inline(always)]
+    fn specular(&self, k: usize, _lane: usize) -> f32 {
+        self.specular[k]
+    }
+    #[inline(always)]
+    fn size(&self, c: usize, _lane: usize) -> f32 {
+        self.size[c]
+    }
+}
+
+impl Faces for LaneFaces {
+    type Terms<'a> = &'a LaneProducts;
+    #[inline(always)]
+    fn base(&self, side: usize) -> [Lanes; 3] {
+        self.sides[side].base
+    }
+    #[inline(always)]
+    fn alpha(&self, side: usize, lane: usize) -> f32 {
+        self.sides[side].alpha[lane]
+    }
+    #[inline(always)]
+    fn specular(&self, side: usize) -> bool {
+        self.sides[side].specular
+    }
+    #[inline(always)]
+    fn shininess(&self, side: usize) -> f32 {
+        self.sides[side].shininess
+    }
+    #[inline(always)]
+    fn negligible_below(&self, side: usize) -> f32 {
+        self.sides[side].negligible_below
+    }
+    #[inline(always)]
+    fn products(&self, side: usize, i: usize) -> &LaneProducts {
+        &self.sides[side].products[i]
+    }
+    #[inline(always)]
+    fn flag(&self, redo: &mut Lanes) {
+        for lane in 0..LANES {
+            redo[lane] = max(redo[lane], self.misfit[lane]);
+        }
+    }
+    /// (Not worked out per lane: such a rare lane goes to the general path, which gives
+    /// the colours `settled` would have accepted.)
+    #[inline(always)]
+    fn settled(&self, _plan: &Plan, _sums: &[FaceSums; 2], _lane: usize) -> bool {
+        false
+    }
+}
+
+impl Terms for &LaneProducts {
+    #[inline(always)]
+    fn ambient(&self, k: usize, lane: usize) -> f32 {
+        self.ambient[k][lane]
+    }
+    #[inline(always)]
+    fn diffuse(&self, k: usize, lane: usize) -> f32 {
+        self.diffuse[k][lane]
+    }
+    #[inline(always)]
+    fn specular(&self, k: usize, lane: usize) -> f32 {
+        self.specular[k][lane]
+    }
+    #[inline(always)]
+    fn size(&self, c: usize, lane: usize) -> f32 {
+        self.size[c][lane]
     }
 }
 
@@ -798,7 +1013,8 @@ mod tests {
 
     /// Lane 0 summed to `primary` and `specular` per channel.
     fn sums(face: &Face32, primary: [f32; 3], specular: [f32; 3]) -> [FaceSums; 2] {
-        let mut s = FaceSums::new(face.base);
+        let b = face.base;
+        let mut s = FaceSums::new([[b.x; LANES], [b.y; LANES], [b.z; LANES]]);
         for c in 0..3 {
             s.primary[c][0] = primary[c];
             s.specular[c][0] = specular[c];

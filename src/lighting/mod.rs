@@ -14,6 +14,8 @@
 //! - `geometry`: att·spot, n·VP and n·ĥ of one light at one vertex: `geometry32`, with
 //!   `geometry64` wherever f32 could decide a discontinuity wrongly.
 //! - `general`: the general per-vertex path, for any state (f64 sums).
+//! - `lane_faces`: colour material's products lane by lane, for groups of vertices whose
+//!   colours differ (each lane's as its own colour's `Face32` has them).
 //! - `kernel`: the specialized lane kernel, for a `Plan`; falls back to `general` per vertex.
 //! - `shared_runs`: runs of vertices with one normal lit once where the lighting does not
 //!   depend on position (directional lights, infinite viewer).
@@ -33,6 +35,7 @@ pub mod eval;
 pub mod general;
 pub mod geometry;
 pub mod kernel;
+mod lane_faces;
 pub mod lit_colors;
 pub mod params;
 pub mod per_fragment;

@@ -487,7 +487,7 @@ pub fn sanitize(c: Vec4) -> Vec4 {
 }
 
 /// A light colour times a material colour, capped at ±2^60 (see `sanitize`).
-fn product(light: Vec3, material: DVec3) -> DVec3 {
+pub(super) fn product(light: Vec3, material: DVec3) -> DVec3 {
     (light.as_dvec3() * material).clamp(DVec3::splat(-SATURATION), DVec3::splat(SATURATION))
 }
 
@@ -584,7 +584,7 @@ pub struct Plan {
 }
 
 /// Colours and products up to this size keep f32 sums far inside one level.
-const COLOR_LIMIT: f32 = 1e6;
+pub(super) const COLOR_LIMIT: f32 = 1e6;
 /// Coordinates up to this size keep squared distances finite in f32 (the kernel's lanes).
 pub const COORD_LIMIT: f32 = 1e15;
 

@@ -459,6 +459,127 @@ mod tests {
         }
     }
 
+    /// Colour material with a colour a vertex (`lighting::lane_faces`): positional lights
+    /// (attenuated, a spot) and a directional one, two-sided, with and without separate
+    /// specular, every colour material mode on each face, colours changing from vertex to
+    /// vertex around a run of one colour, and colours the f32 sums refuse (2·10^6, NaN, a
+    /// negative one). In every quality the colours equal those of each vertex lit in a run
+    /// of its own colour (eight copies of it: the run path), bit for bit.
+    #[test]
+    fn per_vertex_colours_light_as_runs_of_one_colour() {
+        use crate::lighting::params::{
+            ColorControl, ColorMaterialMode, LightModelParam, LightParam, MaterialParam,
+        };
+        use crate::lighting::LightingState;
+        use crate::state::enums::Face;
+        let mut base = LightingState::default();
+        base.enabled = true;
+        let mv = DMat4::IDENTITY;
+        let lights = [
+            (0, Vec4::new(0.5, 1.0, 1.0, 1.0)),
+            (1, Vec4::new(-1.0, 0.2, 0.4, 0.0)),
+            (2, Vec4::new(0.0, -0.5, 2.0, 1.0)),
+        ];
+        for (l, p) in lights {
+            base.set_light_enabled(l, true);
+            base.set_light(l, LightParam::Position(p), &mv).unwrap();
+            base.set_light(l, LightParam::Specular(Vec4::new(1.0, 0.9, 0.8, 1.0)), &mv)
+                .unwrap();
+        }
+        base.set_light(0, LightParam::QuadraticAttenuation(0.2), &mv)
+            .unwrap();
+        base.set_light(2, LightParam::SpotDirection(Vec3::new(0.0, 0.2, -1.0)), &mv)
+            .unwrap();
+        base.set_light(2, LightParam::SpotCutoff(40.0), &mv)
+            .unwrap();
+        base.set_light(2, LightParam::SpotExponent(8.0), &mv)
+            .unwrap();
+        for p in [
+            MaterialParam::Specular(Vec4::new(0.9, 0.8, 0.7, 1.0)),
+            MaterialParam::Shininess(24.0),
+            MaterialParam::Emission(Vec4::new(0.05, 0.0, 0.1, 1.0)),
+        ] {
+            base.set_material(Face::FrontAndBack, p).unwrap();
+        }
+        base.set_light_model(LightModelParam::TwoSide(true));
+        let mut batch = VertexBatch::default();
+        let n_vertices = 45;
+        for i in 0..n_vertices {
+            let a = i as f32 * 0.37;
+            let p = Vec4::new(a.cos() * 0.8, a.sin() * 0.6, -2.0 + 0.01 * i as f32, 1.0);
+            let n = Vec3::new(a.sin(), 0.3, a.cos());
+            let c = match i {
+                // A run of one colour (the run path, inside a draw of changing colours).
+                12..=23 => Vec4::new(0.2, 0.7, 0.4, 1.0),
+                5 => Vec4::new(2e6, 0.5, 0.5, 1.0),
+                30 => Vec4::new(0.5, f32::NAN, 0.5, 1.0),
+                31 => Vec4::new(-0.5, 0.5, 0.25, 0.5),
+                _ => Vec4::new(0.5 + 0.5 * a.sin(), 0.5, 0.5 + 0.5 * (2.0 * a).cos(), 0.75),
+            };
+            batch.push(p, n, c, true);
+        }
+        let modes = [
+            ColorMaterialMode::AmbientAndDiffuse,
+            ColorMaterialMode::Diffuse,
+            ColorMaterialMode::Ambient,
+            ColorMaterialMode::Emission,
+            ColorMaterialMode::Specular,
+        ];
+        let mut checked = 0;
+        for (m, mode) in modes.into_iter().enumerate() {
+            for face in [Face::Front, Face::Back, Face::FrontAndBack] {
+                let mut s = base.clone();
+                let control = if m % 2 == 0 {
+                    ColorControl::SeparateSpecular
+                } else {
+                    ColorControl::SingleColor
+                };
+                s.set_light_model(LightModelParam::ColorControl(control));
+                s.set_color_material(face, mode);
+                s.set_color_material_enabled(true, Vec4::ONE);
+                let lit = LitState::new(s);
+                for quality in [Quality::Exact, Quality::Fast, Quality::Pixel] {
+                    let t = DrawTransform {
+                        quality,
+                        ..DrawTransform::new(&TransformState::default())
+                    };
+                    let mut whole = ShadedVertices::default();
+                    transform_and_shade(&t, &lit, &batch, 0..n_vertices, &mut whole);
+                    let mut runs = ShadedVertices::default();
+                    for i in 0..n_vertices {
+                        let mut copies = VertexBatch::default();
+                        for _ in 0..8 {
+                            copies.push(batch.position[i], batch.normal[i], batch.color[i], true);
+                        }
+                        let mut eight = ShadedVertices::default();
+                        transform_and_shade(&t, &lit, &copies, 0..8, &mut eight);
+                        runs.front.push(eight.front[0]);
+                        runs.back.push(eight.back[0]);
+                        if let Some(&c) = eight.front_secondary.first() {
+                            runs.front_secondary.push(c);
+                            runs.back_secondary.push(eight.back_secondary[0]);
+                        }
+                    }
+                    let bits = |v: &[Vec4]| {
+                        v.iter()
+                            .map(|c| c.to_array().map(f32::to_bits))
+                            .collect::<Vec<_>>()
+                    };
+                    for (a, b) in [
+                        (&whole.front, &runs.front),
+                        (&whole.front_secondary, &runs.front_secondary),
+                        (&whole.back, &runs.back),
+                        (&whole.back_secondary, &runs.back_secondary),
+                    ] {
+                        assert_eq!(bits(a), bits(b), "{quality:?} {mode:?} {face:?}");
+                        checked += a.len();
+                    }
+                }
+            }
+        }
+        assert!(checked > 5 * 3 * 3 * 2 * n_vertices);
+    }
+
     #[test]
     fn normal_matrix_is_inverse_transpose() {
         let mv = DMat4::from_scale(DVec3::new(2.0, 0.5, 1.0));
