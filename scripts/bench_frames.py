@@ -9,7 +9,7 @@ against softgl, timed in the same run, reported as ms per frame, ratios and peak
                                     [--mesa llvmpipe]
 
 The fill-bound programs (fill_quads: 48 lit full-viewport quads back to front, opaque, depth
-test; fill_quads_blend: the same blended) read their window size from BENCH_SIZE: --sizes runs
+test; fill_quads_blend: the same blended; fill_textured: 30 textured, blended ones) read their window size from BENCH_SIZE: --sizes runs
 each program that does (those calling `bench_size`, benches/frames/bench_common.h) once per size, as scene "name@size" — the
 resolution sweep. --threads N runs every renderer with SOFTGL_THREADS=N and LP_NUM_THREADS=N
 (llvmpipe's), for one-thread figures.
