@@ -432,12 +432,17 @@ fn textured_four(
     let Some((u, p)) = single else {
         return std::array::from_fn(|k| textured(t, planes, sizes, xs[k], fy, primary[k]));
     };
-    let mut coords = [Vec4::ZERO; 4];
+    // (s, t, r, q) by component, each lane `p.at` of its column: the row's value plus
+    // dx · fx, the same sums per lane.
+    let row = p.at0 + p.dy * fy;
+    let columns = Vec4::from_array(xs);
+    let (row, dx) = (row.to_array(), p.dx.to_array());
+    let coords: [Vec4; 4] =
+        std::array::from_fn(|c| Vec4::splat(row[c]) + Vec4::splat(dx[c]) * columns);
     let mut lambdas = [0.0; 4];
-    for k in 0..4 {
-        coords[k] = p.at(xs[k], fy);
-        if let Some(size) = sizes[u.unit] {
-            let v = coords[k];
+    if let Some(size) = sizes[u.unit] {
+        for k in 0..4 {
+            let v = Vec4::new(coords[0][k], coords[1][k], coords[2][k], coords[3][k]);
             lambdas[k] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
         }
     }

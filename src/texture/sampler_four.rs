@@ -29,13 +29,16 @@ impl CompleteTexture {
         target == Target::Tex2D && wraps(wrap[0]) && wraps(wrap[1])
     }
 
-    /// `sample` of four fragments: their coordinates `coords` (s, t, r, q) and λ_base
-    /// `lambdas`, with the unit's bias. The same colours as four calls of `sample`.
+    /// `sample` of four fragments: their coordinates `coords` by component (s, t, r and q
+    /// of the four, each a vector of four lanes) and λ_base `lambdas`, with the unit's
+    /// bias. The same colours as four calls of `sample`.
     pub fn sample_four(&self, coords: [Vec4; 4], lambdas: [f32; 4], unit_bias: f32) -> [Vec4; 4] {
         self.lanes_four(coords, lambdas, unit_bias)
             .unwrap_or_else(|| {
+                let [s, t, r, q] = coords;
                 std::array::from_fn(|k| {
-                    Vec4::from_array(self.sample(coords[k].to_array(), lambdas[k], unit_bias))
+                    let c = [s[k], t[k], r[k], q[k]];
+                    Vec4::from_array(self.sample(c, lambdas[k], unit_bias))
                 })
             })
     }
@@ -146,11 +149,8 @@ fn pick_weight(p: Pick) -> f32 {
 
 /// The four fragments' s/q and t/q, as lanes.
 #[inline(always)]
-fn quotients(c: [Vec4; 4]) -> (Vec4, Vec4) {
-    let q = Vec4::new(c[0].w, c[1].w, c[2].w, c[3].w);
-    let s = Vec4::new(c[0].x, c[1].x, c[2].x, c[3].x) / q;
-    let t = Vec4::new(c[0].y, c[1].y, c[2].y, c[3].y) / q;
-    (s, t)
+fn quotients([s, t, _, q]: [Vec4; 4]) -> (Vec4, Vec4) {
+    (s / q, t / q)
 }
 
 /// `unorm_vec` of the sampler: the texel's bytes over 255.
@@ -330,7 +330,9 @@ mod tests {
                                     1 => std::array::from_fn(|k| base + k as f32 * 0.3),
                                     _ => [base, f32::NAN, base + 9.0, -base],
                                 };
-                                let four = tex.sample_four(coords, lambdas, -0.5);
+                                let by_component =
+                                    [0, 1, 2, 3].map(|c| Vec4::from_array(coords.map(|v| v[c])));
+                                let four = tex.sample_four(by_component, lambdas, -0.5);
                                 for k in 0..4 {
                                     let one = tex.sample(coords[k].to_array(), lambdas[k], -0.5);
                                     assert_eq!(
