@@ -3,11 +3,11 @@
 //! per vertex) fills whole lane groups instead of lighting one-vertex runs of one colour.
 //!
 //! A lane's products are those `Face64::rebuild` and `Face32::rebuild` make for its colour:
-//! the same f64 products and sums, rounded to f32 the same way, so a vertex is lit the same
+//! the same products and f64 sums, rounded to f32 the same way, so a vertex is lit the same
 //! in a group of mixed colours as in a run of its own colour. What `Face32::rebuild` would
 //! refuse (a colour too large for f32 sums) is flagged per lane for the general path.
 
-use glam::{DVec3, Vec3, Vec4};
+use glam::{Vec3, Vec4};
 
 use super::setup::{product, LightingSetup, MaterialColors, Plan, COLOR_LIMIT};
 
@@ -78,7 +78,7 @@ impl LaneFaces {
     }
 }
 
-/// Lane `lane` of `face` for material `m`: `Face64::rebuild`'s products (f64) rounded as
+/// Lane `lane` of `face` for material `m`: `Face64::rebuild`'s products rounded as
 /// `Face32::rebuild` rounds them; false where those refuse f32 (colours beyond COLOR_LIMIT
 /// or not finite).
 fn lane_material(
@@ -90,34 +90,35 @@ fn lane_material(
 ) -> bool {
     let small = |v: Vec3| v.is_finite() && v.abs().max_element() <= COLOR_LIMIT;
     let [emission, ambient, diffuse, specular] =
-        [m.emission, m.ambient, m.diffuse, m.specular].map(|c| c.truncate().as_dvec3());
-    let base = (emission + product(setup.global_ambient, ambient)).as_vec3();
+        [m.emission, m.ambient, m.diffuse, m.specular].map(|c| c.truncate());
+    // The base as `Face64` sums it, in f64, then rounded.
+    let base = (emission.as_dvec3() + product(setup.global_ambient, ambient.as_dvec3())).as_vec3();
     put(&mut face.base, lane, base);
     face.alpha[lane] = m.diffuse.w;
     let mut fits = small(base);
     for (p, &(i, _)) in face.products.iter_mut().zip(&plan.lights) {
         let l = &setup.lights[i];
+        // A product of two f32 values is exact in f64, so `Face64`'s product rounded to f32
+        // is the f32 product — wherever it fits (beyond COLOR_LIMIT the lane is refused,
+        // and its values are not used). A dark light's products are zero.
         let (a, d, s) = if l.is_dark() {
-            (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO)
+            (Vec3::ZERO, Vec3::ZERO, Vec3::ZERO)
         } else {
             (
-                product(l.ambient, ambient),
-                product(l.diffuse, diffuse),
-                product(l.specular, specular),
+                l.ambient * ambient,
+                l.diffuse * diffuse,
+                l.specular * specular,
             )
         };
-        let size = |v: DVec3| v.abs().max_element();
-        let (a32, d32, s32) = (a.as_vec3(), d.as_vec3(), s.as_vec3());
-        put(&mut p.ambient, lane, a32);
-        put(&mut p.diffuse, lane, d32);
-        put(&mut p.specular, lane, s32);
-        put(
-            &mut p.size,
-            lane,
-            DVec3::new(size(a), size(d), size(s)).as_vec3(),
-        );
-        face.specular |= s != DVec3::ZERO;
-        fits &= small(a32) && small(d32) && small(s32);
+        let size = |v: Vec3| v.abs().max_element();
+        put(&mut p.ambient, lane, a);
+        put(&mut p.diffuse, lane, d);
+        put(&mut p.specular, lane, s);
+        put(&mut p.size, lane, Vec3::new(size(a), size(d), size(s)));
+        // (An f32 product can underflow to 0 where the f64 one does not: that only decides
+        // whether the power is computed, and a zero product adds zero either way.)
+        face.specular |= s != Vec3::ZERO;
+        fits &= small(a) && small(d) && small(s);
     }
     fits
 }
