@@ -19,7 +19,6 @@ use super::{ClipVertex, WinVertex};
 use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 use crate::lighting::setup::LightingSetup;
 use crate::state::fog::Fog;
-use crate::texture::env::EnvMode;
 use crate::texture::sampler::lambda;
 use crate::texture::{TextureSnapshot, MAX_TEXTURE_UNITS};
 use crate::vertex::batch::TexCoords;
@@ -425,10 +424,7 @@ fn textured_four(
     fy: f32,
     primary: [Vec4; 4],
 ) -> [Vec4; 4] {
-    let single = match t.units.as_slice() {
-        [u] if u.env.mode != EnvMode::Combine => planes[u.unit].map(|p| (u, p)),
-        _ => None,
-    };
+    let single = t.alone().and_then(|u| planes[u.unit].map(|p| (u, p)));
     let Some((u, p)) = single else {
         return std::array::from_fn(|k| textured(t, planes, sizes, xs[k], fy, primary[k]));
     };

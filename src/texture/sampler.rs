@@ -137,7 +137,7 @@ fn unorm(t: [u8; 4]) -> [f32; 4] {
 
 /// `unorm` in one vector: the same correctly rounded divisions by 255, four at once.
 #[inline(always)]
-fn unorm_vec(t: [u8; 4]) -> Vec4 {
+pub(super) fn unorm_vec(t: [u8; 4]) -> Vec4 {
     Vec4::from_array(t.map(f32::from)) / 255.0
 }
 

@@ -9,11 +9,11 @@
 //! range those shortcuts hold for (|s| ≥ 2^22, levels that differ between the four, a
 //! border), the four go through `sample` one by one. The tests below compare the two.
 
-use glam::{BVec4A, Vec4};
+use glam::Vec4;
 
 use super::image::TexImage;
 use super::params::Wrap;
-use super::sampler::{CompleteTexture, Pick, ROUND};
+use super::sampler::{unorm_vec, CompleteTexture, Pick, ROUND};
 use super::target::Target;
 
 /// 2^22: below it, adding `ROUND` rounds a float to an integer (see `sampler::floor`).
@@ -153,12 +153,6 @@ fn quotients([s, t, _, q]: [Vec4; 4]) -> (Vec4, Vec4) {
     (s / q, t / q)
 }
 
-/// `unorm_vec` of the sampler: the texel's bytes over 255.
-#[inline(always)]
-fn unorm_vec(t: [u8; 4]) -> Vec4 {
-    Vec4::from_array(t.map(f32::from)) / 255.0
-}
-
 /// `sampler::finite` and `sampler::reduce` (REPEAT or CLAMP_TO_EDGE) in lanes: None when a
 /// coordinate is too large for `floor`'s rounding.
 #[inline(always)]
@@ -168,13 +162,8 @@ fn reduce_four(s: Vec4, wrap: Wrap) -> Option<Vec4> {
     if wrap == Wrap::ClampToEdge {
         return Some(s.clamp(Vec4::splat(-1.0), Vec4::splat(2.0)));
     }
-    if !all(s.abs().cmplt(Vec4::splat(EXACT))) {
-        return None;
-    }
-    // `sampler::floor` below 2^22: round, one lower where that went up, the sign of s.
-    let n = (s + Vec4::splat(ROUND)) - Vec4::splat(ROUND);
-    let f = Vec4::select(n.cmpgt(s), n - Vec4::ONE, n).copysign(s);
-    Some(s - f)
+    // `sampler::floor` below 2^22: `floor_four`, with the sign of s.
+    Some(s - floor_four(s)?.copysign(s))
 }
 
 /// `sampler::linear_axis` in lanes: the weights and the two wrapped indices of each lane
@@ -216,16 +205,11 @@ fn nearest_axis_four(s: Vec4, size: usize, wrap: Wrap) -> Option<Vec4> {
 /// +0, as there.)
 #[inline(always)]
 fn floor_four(x: Vec4) -> Option<Vec4> {
-    if !all(x.abs().cmplt(Vec4::splat(EXACT))) {
+    if !x.abs().cmplt(Vec4::splat(EXACT)).all() {
         return None;
     }
     let n = (x + Vec4::splat(ROUND)) - Vec4::splat(ROUND);
     Some(Vec4::select(n.cmpgt(x), n - Vec4::ONE, n))
-}
-
-#[inline(always)]
-fn all(m: BVec4A) -> bool {
-    m.all()
 }
 
 #[cfg(test)]

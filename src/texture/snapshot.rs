@@ -72,6 +72,16 @@ impl TextureSnapshot {
         out
     }
 
+    /// The one textured unit when it reads no other unit's texture (its environment is not
+    /// COMBINE): then no table of unit textures is needed.
+    #[inline]
+    pub fn alone(&self) -> Option<&UnitSampler> {
+        match self.units.as_slice() {
+            [u] if u.env.mode != EnvMode::Combine => Some(u),
+            _ => None,
+        }
+    }
+
     /// Section 3.8.13 for one fragment: every unit's texture sampled at `coords[unit]` with
     /// `lambdas[unit]`, then the environments applied in unit order to the primary colour.
     /// Returns the textured colour (before colour sum and fog).
@@ -82,15 +92,12 @@ impl TextureSnapshot {
         lambdas: &[f32; MAX_TEXTURE_UNITS],
         primary: [f32; 4],
     ) -> [f32; 4] {
-        // One unit outside COMBINE reads no other unit's texture: no table of them.
-        if let [u] = self.units.as_slice() {
-            if u.env.mode != EnvMode::Combine {
-                let tex = u.sample(coords[u.unit], lambdas[u.unit]);
-                return u
-                    .env
-                    .apply(u.texture.base, tex, primary, primary, &[])
-                    .unwrap_or(primary);
-            }
+        if let Some(u) = self.alone() {
+            let tex = u.sample(coords[u.unit], lambdas[u.unit]);
+            return u
+                .env
+                .apply(u.texture.base, tex, primary, primary, &[])
+                .unwrap_or(primary);
         }
         let mut textures = [None; MAX_TEXTURE_UNITS];
         for u in &self.units {
