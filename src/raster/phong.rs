@@ -20,7 +20,7 @@ use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 use crate::lighting::setup::LightingSetup;
 use crate::state::fog::Fog;
 use crate::texture::sampler::lambda;
-use crate::texture::{TextureSnapshot, MAX_TEXTURE_UNITS};
+use crate::texture::{LevelChoice, TextureSnapshot, UnitSampler, MAX_TEXTURE_UNITS};
 use crate::vertex::batch::TexCoords;
 
 /// What per-fragment lighting interpolates from a vertex.
@@ -182,8 +182,10 @@ pub fn rasterize_phong(
             .any(|s| s.unit == u)
             .then(|| plane(pa.tex[u], pb.tex[u], pc.tex[u]))
     });
+    let alone = texture.and_then(|t| AloneUnit::new(t, &tex_planes, sizes.as_ref()?));
     lighter.begin();
     let mut shader = FragmentShader {
+        alone,
         qf_plane,
         perspective,
         setup,
@@ -262,6 +264,8 @@ struct FragmentShader<'a, 'l> {
     /// The texture and, per unit, the base level's size where λ matters.
     texture: Option<(&'a TextureSnapshot, LodSizes)>,
     tex_planes: [Option<Plane<Vec4>>; MAX_TEXTURE_UNITS],
+    /// The one unit, when `textured_four` samples it four fragments at a time.
+    alone: Option<AloneUnit<'a>>,
     fog: Option<Fog>,
     front: bool,
     lighter: &'l mut FragmentLighter,
@@ -297,7 +301,12 @@ impl FragmentShader<'_, '_> {
             let (p, s, f) = self.untextured(xs[k], fy);
             (primaries[k], rest[k]) = (p, (s, f));
         }
-        let primaries = textured_four(t, &self.tex_planes, &sizes, xs, fy, primaries);
+        let primaries = match &self.alone {
+            Some(alone) => alone.textured_four(xs, fy, primaries),
+            None => std::array::from_fn(|k| {
+                textured(t, &self.tex_planes, &sizes, xs[k], fy, primaries[k])
+            }),
+        };
         let mut out = [Vec4::ZERO; 4];
         for k in 0..4 {
             out[k] = self.finish(primaries[k], rest[k].0, rest[k].1);
@@ -413,37 +422,86 @@ fn textured(
     Vec4::from_array(c)
 }
 
-/// `textured` of four fragments at columns `xs` of row `fy`: a single unit outside COMBINE
-/// samples the four together (`CompleteTexture::sample_four`), other set-ups go one by one.
-#[inline(never)]
-fn textured_four(
-    t: &TextureSnapshot,
-    planes: &[Option<Plane<Vec4>>; MAX_TEXTURE_UNITS],
-    sizes: &LodSizes,
-    xs: [f32; 4],
-    fy: f32,
-    primary: [Vec4; 4],
-) -> [Vec4; 4] {
-    let single = t.alone().and_then(|u| planes[u.unit].map(|p| (u, p)));
-    let Some((u, p)) = single else {
-        return std::array::from_fn(|k| textured(t, planes, sizes, xs[k], fy, primary[k]));
-    };
-    // (s, t, r, q) by component, each lane `p.at` of its column: the row's value plus
-    // dx · fx, the same sums per lane.
-    let row = p.at0 + p.dy * fy;
-    let columns = Vec4::from_array(xs);
-    let (row, dx) = (row.to_array(), p.dx.to_array());
-    let coords: [Vec4; 4] =
-        std::array::from_fn(|c| Vec4::splat(row[c]) + Vec4::splat(dx[c]) * columns);
-    let mut lambdas = [0.0; 4];
-    if let Some(size) = sizes[u.unit] {
-        for k in 0..4 {
-            let v = Vec4::new(coords[0][k], coords[1][k], coords[2][k], coords[3][k]);
-            lambdas[k] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
-        }
+/// A triangle's one textured unit when it reads no other unit's texture (outside COMBINE):
+/// its four fragments sampled together (`CompleteTexture::sample_four`).
+#[derive(Clone, Copy)]
+struct AloneUnit<'a> {
+    unit: &'a UnitSampler,
+    plane: Plane<Vec4>,
+    /// The base level's size, where λ matters.
+    size: Option<[f32; 3]>,
+    /// The levels every fragment's λ picks, where that λ is the same at all of them.
+    levels: Option<LevelChoice>,
+}
+
+impl<'a> AloneUnit<'a> {
+    fn new(
+        t: &'a TextureSnapshot,
+        planes: &[Option<Plane<Vec4>>; MAX_TEXTURE_UNITS],
+        sizes: &LodSizes,
+    ) -> Option<Self> {
+        let unit = t.alone()?;
+        let plane = planes[unit.unit]?;
+        let size = sizes[unit.unit];
+        let levels = shared_lambda(&plane, size).map(|l| unit.texture.choose(l, unit.env.lod_bias));
+        Some(AloneUnit {
+            unit,
+            plane,
+            size,
+            levels,
+        })
     }
-    let tex = u.texture.sample_four(coords, lambdas, u.env.lod_bias);
-    u.env.apply_four(u.texture.base, tex, primary)
+
+    /// `textured` of the four fragments at columns `xs` of row `fy`.
+    #[inline(never)]
+    fn textured_four(&self, xs: [f32; 4], fy: f32, primary: [Vec4; 4]) -> [Vec4; 4] {
+        let (u, p) = (self.unit, &self.plane);
+        // (s, t, r, q) by component, each lane `p.at` of its column: the row's value plus
+        // dx · fx, the same sums per lane.
+        let row = p.at0 + p.dy * fy;
+        let columns = Vec4::from_array(xs);
+        let (row, dx) = (row.to_array(), p.dx.to_array());
+        let coords: [Vec4; 4] =
+            std::array::from_fn(|c| Vec4::splat(row[c]) + Vec4::splat(dx[c]) * columns);
+        let tex = match (self.levels, self.size) {
+            (Some(levels), _) => u.texture.sample_four_chosen(coords, levels),
+            (None, size) => {
+                let mut lambdas = [0.0; 4];
+                if let Some(size) = size {
+                    for k in 0..4 {
+                        let v = Vec4::new(coords[0][k], coords[1][k], coords[2][k], coords[3][k]);
+                        lambdas[k] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
+                    }
+                }
+                u.texture.sample_four(coords, lambdas, u.env.lod_bias)
+            }
+        };
+        u.env.apply_four(u.texture.base, tex, primary)
+    }
+}
+
+/// The λ_base every fragment of a triangle gets from texture-coordinate plane `p`, when that
+/// is one value: 0 where λ does not matter (`size` None, as `textured` leaves it), and
+/// where q is the same at every fragment (a plane with no change in q: an affine mapping),
+/// `textured`'s λ, whose derivatives of s/q, t/q, r/q then do not depend on the fragment.
+/// (At a fragment, q is `at0.w` plus zero changes and `ratio_change` subtracts (s, t, r)
+/// times a zero change, a zero whatever their finite values: the same numbers, but for the
+/// sign of zeros, which λ squares away. The plane is required small enough to keep (s, t, r)
+/// finite at any pixel, as a product of ∞ and zero would not be zero.)
+fn shared_lambda(p: &Plane<Vec4>, size: Option<[f32; 3]>) -> Option<f32> {
+    let Some(size) = size else {
+        return Some(0.0);
+    };
+    let q = p.at0.w;
+    let bounded = (p.at0.abs() + (p.dx.abs() + p.dy.abs()) * 16_777_216.0)
+        .truncate()
+        .cmple(glam::Vec3::splat(1e38))
+        .all();
+    if p.dx.w != 0.0 || p.dy.w != 0.0 || q == 0.0 || !q.is_finite() || !bounded {
+        return None;
+    }
+    let v = Vec4::new(0.0, 0.0, 0.0, q);
+    Some(lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size))
 }
 
 /// The change of (s/q, t/q, r/q) where homogeneous coordinates `v` change by `dv`:
@@ -517,5 +575,59 @@ pub fn renormalized(nl: Vec4) -> Vec3 {
         dir * (nl.w / len)
     } else {
         Vec3::ZERO
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_rng::xorshift64;
+
+    /// Where `shared_lambda` gives a triangle one λ, that is `textured`'s λ at every fragment,
+    /// bit for bit: planes of every scale, q of either sign and far from 1, derivatives that
+    /// are zero or −0; a plane whose q changes, or large enough to overflow at some pixel,
+    /// gets none.
+    #[test]
+    fn a_shared_lambda_is_every_fragments_lambda() {
+        let mut next = xorshift64(0x001a_3bda);
+        let mut value = || -> f32 {
+            let r = next();
+            match r % 9 {
+                0 => 0.0,
+                1 => -0.0,
+                _ => {
+                    let m = ((r >> 8) % 20_000) as f32 / 100.0 - 100.0;
+                    m * 10f32.powi(((r >> 40) % 13) as i32 - 6)
+                }
+            }
+        };
+        let sizes = [[64.0, 32.0, 0.0], [1.0, 1.0, 0.0], [128.0, 128.0, 8.0]];
+        let mut checked = 0;
+        for case in 0..3000 {
+            let q = [1.0, 0.5, -2.0, 3e-20, 1e20][case % 5];
+            let zero = if case % 2 == 0 { 0.0 } else { -0.0 };
+            let p = Plane {
+                at0: Vec4::new(value(), value(), value(), q),
+                dx: Vec4::new(value(), value(), value(), zero),
+                dy: Vec4::new(value(), value(), value(), zero),
+            };
+            let size = sizes[case % 3];
+            let shared = shared_lambda(&p, Some(size)).expect("q does not change");
+            for k in 0..16u32 {
+                let (fx, fy) = ((k * 37 % 16) as f32 * 255.0, (k * 91 % 16) as f32 * 130.0);
+                let v = p.at(fx, fy);
+                let each = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
+                assert_eq!(each.to_bits(), shared.to_bits(), "{p:?} at ({fx}, {fy})");
+                checked += 1;
+            }
+            let mut changing = p;
+            changing.dy.w = 1e-7;
+            assert_eq!(shared_lambda(&changing, Some(size)), None);
+            let mut huge = p;
+            huge.dx.x = 1e33;
+            assert_eq!(shared_lambda(&huge, Some(size)), None);
+            assert_eq!(shared_lambda(&p, None), Some(0.0));
+        }
+        assert_eq!(checked, 48_000);
     }
 }

@@ -186,7 +186,7 @@ impl Edge {
 
 /// A quantity varying linearly over the triangle in window space: value at the anchor pixel
 /// (the bounding box's first) and its derivatives per pixel in x and y.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Debug)]
 pub(super) struct Plane<T> {
     pub(super) at0: T,
     pub(super) dx: T,

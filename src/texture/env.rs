@@ -335,20 +335,19 @@ impl TexEnv {
             let low = Vec4::select(c.cmplt(Vec4::ZERO), Vec4::ZERO, c);
             Vec4::select(low.cmpgt(Vec4::ONE), Vec4::ONE, low)
         };
-        let mut out = prev;
-        for k in 0..4 {
-            out[k] = match self.mode {
-                // (x · 1 is x, so the channels a format lacks pass through.)
-                EnvMode::Modulate => clamp(prev[k] * Vec4::select(mask, tex[k], Vec4::ONE)),
-                EnvMode::Replace => clamp(Vec4::select(mask, tex[k], prev[k])),
-                _ => {
-                    let (t, p) = (tex[k].to_array(), prev[k].to_array());
-                    let c = self.apply(base, t, p, p, &[]);
-                    c.map_or(prev[k], Vec4::from_array)
-                }
-            };
+        // (The mode decided once for the four, each arm a loop of its own.)
+        match self.mode {
+            // (x · 1 is x, so the channels a format lacks pass through.)
+            EnvMode::Modulate => {
+                std::array::from_fn(|k| clamp(prev[k] * Vec4::select(mask, tex[k], Vec4::ONE)))
+            }
+            EnvMode::Replace => std::array::from_fn(|k| clamp(Vec4::select(mask, tex[k], prev[k]))),
+            _ => std::array::from_fn(|k| {
+                let (t, p) = (tex[k].to_array(), prev[k].to_array());
+                let c = self.apply(base, t, p, p, &[]);
+                c.map_or(prev[k], Vec4::from_array)
+            }),
         }
-        out
     }
 
     /// COMBINE (section 3.8.13, Table 3.24 and 3.25).

@@ -52,5 +52,6 @@ mod reference;
 #[cfg(test)]
 mod tests;
 
+pub use sampler_four::LevelChoice;
 pub use snapshot::{TextureSnapshot, UnitSampler};
 pub use state::{TextureState, MAX_TEXTURE_UNITS};

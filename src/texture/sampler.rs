@@ -384,14 +384,36 @@ impl CompleteTexture {
         if !(inside(i0, w) && inside(i1, w) && inside(j0, h) && inside(j1, h)) {
             return None;
         }
-        let texels = img.texels();
-        let at = |i: i64, j: i64| texels.get((j * w + i) as usize).map(|&t| unorm_vec(t));
-        let (t00, t10, t01, t11) = (at(i0, j0)?, at(i1, j0)?, at(i0, j1)?, at(i1, j1)?);
-        let (na, nb) = (1.0 - a, 1.0 - b);
-        // (Every product is ≥ 0, so starting the sum at the first one is starting it at 0.)
-        let sum = t00 * (na * nb) + t10 * (a * nb) + t01 * (na * b) + t11 * (a * b);
-        Some(sum.to_array())
+        let offsets = [j0 * w + i0, j0 * w + i1, j1 * w + i0, j1 * w + i1].map(|o| o as usize);
+        let weights = (a, b);
+        match img.unorm_texels() {
+            Some(u) => bilinear(offsets, weights, |o| u.get(o).copied()),
+            None => {
+                let texels = img.texels();
+                bilinear(offsets, weights, |o| texels.get(o).map(|&t| unorm_vec(t)))
+            }
+        }
     }
+}
+
+/// The weighted sum of the texels at `offsets` (i0j0, i1j0, i0j1, i1j1) as `at` reads
+/// them, with weights (α, β): ((1 − α)(1 − β), α(1 − β), (1 − α)β, αβ).
+#[inline(always)]
+fn bilinear(
+    offsets: [usize; 4],
+    (a, b): (f32, f32),
+    at: impl Fn(usize) -> Option<Vec4>,
+) -> Option<[f32; 4]> {
+    let [t00, t10, t01, t11] = [
+        at(offsets[0])?,
+        at(offsets[1])?,
+        at(offsets[2])?,
+        at(offsets[3])?,
+    ];
+    let (na, nb) = (1.0 - a, 1.0 - b);
+    // (Every product is ≥ 0, so starting the sum at the first one is starting it at 0.)
+    let sum = t00 * (na * nb) + t10 * (a * nb) + t01 * (na * b) + t11 * (a * b);
+    Some(sum.to_array())
 }
 
 /// One dimension of a LINEAR filter (section 3.8.8): the weight α = frac(u − ½) and the

@@ -22,6 +22,15 @@ const EXACT: f32 = 4_194_304.0;
 /// 2^23: a float in [2^23, 2^24) holds the integer it exceeds 2^23 by in its mantissa.
 const MANTISSA: f32 = 8_388_608.0;
 
+/// The levels and filter one λ_base picks (`CompleteTexture::choose`), with that λ_base and
+/// the unit's bias for the fragments that go through `sample`.
+#[derive(Clone, Copy, Debug)]
+pub struct LevelChoice {
+    pick: Pick,
+    lambda: f32,
+    bias: f32,
+}
+
 impl CompleteTexture {
     /// Whether `sample_four` can take this texture four at a time (decided in `new`).
     pub(super) fn in_lanes(target: Target, wrap: [Wrap; 3]) -> bool {
@@ -34,13 +43,44 @@ impl CompleteTexture {
     /// bias. The same colours as four calls of `sample`.
     pub fn sample_four(&self, coords: [Vec4; 4], lambdas: [f32; 4], unit_bias: f32) -> [Vec4; 4] {
         self.lanes_four(coords, lambdas, unit_bias)
-            .unwrap_or_else(|| {
-                let [s, t, r, q] = coords;
-                std::array::from_fn(|k| {
-                    let c = [s[k], t[k], r[k], q[k]];
-                    Vec4::from_array(self.sample(c, lambdas[k], unit_bias))
-                })
-            })
+            .unwrap_or_else(|| self.one_by_one(coords, lambdas, unit_bias))
+    }
+
+    /// The levels λ_base `lambda` picks with the unit's bias, for `sample_four_chosen`: what
+    /// a triangle whose fragments share one λ chooses once.
+    pub fn choose(&self, lambda: f32, unit_bias: f32) -> LevelChoice {
+        LevelChoice {
+            pick: self.pick(self.lod(lambda, unit_bias)),
+            lambda,
+            bias: unit_bias,
+        }
+    }
+
+    /// `sample_four` of four fragments whose λ_base is the one `levels` was chosen for.
+    pub fn sample_four_chosen(&self, coords: [Vec4; 4], levels: LevelChoice) -> [Vec4; 4] {
+        let lanes = || {
+            if !self.lanes {
+                return None;
+            }
+            // (s / 1 is s: a q of 1 needs no division.)
+            let (s, t) = if coords[3] == Vec4::ONE {
+                (coords[0], coords[1])
+            } else {
+                quotients(coords)
+            };
+            let f = pick_weight(levels.pick);
+            self.picked(levels.pick, [f; 4], s, t)
+        };
+        lanes().unwrap_or_else(|| self.one_by_one(coords, [levels.lambda; 4], levels.bias))
+    }
+
+    /// `sample` of each of the four.
+    fn one_by_one(&self, coords: [Vec4; 4], lambdas: [f32; 4], unit_bias: f32) -> [Vec4; 4] {
+        let [s, t, r, q] = coords;
+        std::array::from_fn(|k| {
+            let c = [s[k], t[k], r[k], q[k]];
+            Vec4::from_array(self.sample(c, lambdas[k], unit_bias))
+        })
     }
 
     /// The four in lanes, or None where `sample_four` takes them one by one.
@@ -93,14 +133,29 @@ impl CompleteTexture {
     /// with a border or coordinates beyond the lanes' range.
     #[inline(always)]
     fn filter_four(&self, img: &TexImage, linear: bool, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
-        if img.border != 0 {
+        if img.border != 0 || img.texels().len() > 1 << 23 {
             return None;
         }
+        match img.unorm_texels() {
+            Some(unorm) => self.filter_texels(img, linear, s, t, |o| unorm.get(o).copied()),
+            None => {
+                let texels = img.texels();
+                self.filter_texels(img, linear, s, t, |o| texels.get(o).map(|&t| unorm_vec(t)))
+            }
+        }
+    }
+
+    /// `filter_four` reading texel `o` (j·width + i) of `img` as `at(o)` gives it.
+    #[inline(always)]
+    fn filter_texels(
+        &self,
+        img: &TexImage,
+        linear: bool,
+        s: Vec4,
+        t: Vec4,
+        at: impl Fn(usize) -> Option<Vec4>,
+    ) -> Option<[Vec4; 4]> {
         let (w, h) = (img.width, img.height);
-        let texels = img.texels();
-        if texels.len() > 1 << 23 {
-            return None;
-        }
         // Texel offsets j·w + i, computed in the lanes: integers below 2^23, held exactly,
         // and after adding 2^23 held in the mantissa's low bits.
         let row = Vec4::splat(w as f32);
@@ -109,7 +164,6 @@ impl CompleteTexture {
             o.to_array()
                 .map(|o| (o.to_bits() & ((1 << 23) - 1)) as usize)
         };
-        let at = |o: usize| texels.get(o).map(|&t| unorm_vec(t));
         let [ws, wt, ..] = self.params.wrap;
         let mut out = [Vec4::ZERO; 4];
         if linear {
@@ -281,7 +335,8 @@ mod tests {
             f32::INFINITY,
         ];
         let mut checked = 0;
-        for (w, h) in [(1, 1), (8, 2), (5, 3), (64, 64)] {
+        // (300 × 220 is past `image::UNORM_LIMIT`: its texels are read from their bytes.)
+        for (w, h) in [(1, 1), (8, 2), (5, 3), (64, 64), (300, 220)] {
             for min in mins {
                 for mag in [MagFilter::Nearest, MagFilter::Linear] {
                     for ws in wraps {
@@ -317,15 +372,23 @@ mod tests {
                                 let by_component =
                                     [0, 1, 2, 3].map(|c| Vec4::from_array(coords.map(|v| v[c])));
                                 let four = tex.sample_four(by_component, lambdas, -0.5);
+                                // One λ for the four: levels chosen once give the same.
+                                let chosen = (case % 3 == 0).then(|| {
+                                    let levels = tex.choose(base, -0.5);
+                                    tex.sample_four_chosen(by_component, levels)
+                                });
                                 for k in 0..4 {
                                     let one = tex.sample(coords[k].to_array(), lambdas[k], -0.5);
-                                    assert_eq!(
-                                        four[k].to_array().map(f32::to_bits),
-                                        one.map(f32::to_bits),
-                                        "{w}x{h} {min:?}/{mag:?} {ws:?},{wt:?}: {:?} λ {}",
-                                        coords[k],
-                                        lambdas[k]
-                                    );
+                                    let bits = |c: Vec4| c.to_array().map(f32::to_bits);
+                                    for got in [Some(four), chosen].into_iter().flatten() {
+                                        assert_eq!(
+                                            bits(got[k]),
+                                            one.map(f32::to_bits),
+                                            "{w}x{h} {min:?}/{mag:?} {ws:?},{wt:?}: {:?} λ {}",
+                                            coords[k],
+                                            lambdas[k]
+                                        );
+                                    }
                                     checked += 1;
                                 }
                             }
@@ -334,6 +397,6 @@ mod tests {
                 }
             }
         }
-        assert!(checked > 50_000);
+        assert!(checked > 60_000);
     }
 }
