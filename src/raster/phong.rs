@@ -153,8 +153,6 @@ pub fn rasterize_phong(
     let weights = perspective_q([a, b, c]);
     let perspective = weights.is_some();
     let plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], weights);
-    let eye_plane = plane(pa.eye, pb.eye, pc.eye);
-    let normal_plane = plane(pa.normal, pb.normal, pc.normal);
     // q and the fog coordinate share one plane (x: q, y: fog·q).
     let qf_plane = plane(
         Vec4::new(1.0, a.fog, 0.0, 0.0),
@@ -162,6 +160,13 @@ pub fn rasterize_phong(
         Vec4::new(1.0, c.fog, 0.0, 0.0),
     );
     let setup = lighting.map(|l| l.for_facing(prim.front));
+    // (Eye position and normal only where fragments are lit: a textured triangle lit per
+    // vertex interpolates neither.)
+    let lit = setup.map(|setup| LitPlanes {
+        setup,
+        eye: plane(pa.eye, pb.eye, pc.eye),
+        normal: plane(pa.normal, pb.normal, pc.normal),
+    });
     let tracked = setup.is_some_and(|s| s.tracked != [None, None]);
     let color_plane = tracked.then(|| plane(pa.color, pb.color, pc.color));
     let separate = setup.is_some_and(|s| s.separate_specular);
@@ -188,9 +193,7 @@ pub fn rasterize_phong(
         alone,
         qf_plane,
         perspective,
-        setup,
-        eye_plane,
-        normal_plane,
+        lit,
         color_plane,
         separate,
         vertex_colors,
@@ -254,9 +257,7 @@ struct FragmentShader<'a, 'l> {
     qf_plane: Plane<Vec4>,
     perspective: bool,
     /// Per-fragment lighting: its set-up and interpolated inputs.
-    setup: Option<&'a LightingSetup>,
-    eye_plane: Plane<Vec4>,
-    normal_plane: Plane<Vec4>,
+    lit: Option<LitPlanes<'a>>,
     color_plane: Option<Plane<Vec4>>,
     separate: bool,
     /// Lit per vertex: the primary and secondary colour planes.
@@ -269,6 +270,15 @@ struct FragmentShader<'a, 'l> {
     fog: Option<Fog>,
     front: bool,
     lighter: &'l mut FragmentLighter,
+}
+
+/// Per-fragment lighting: its set-up and the planes of its interpolated eye position and
+/// normal.
+#[derive(Clone, Copy)]
+struct LitPlanes<'a> {
+    setup: &'a LightingSetup,
+    eye: Plane<Vec4>,
+    normal: Plane<Vec4>,
 }
 
 /// `TextureSnapshot::lod_sizes`.
@@ -319,10 +329,10 @@ impl FragmentShader<'_, '_> {
     fn untextured(&mut self, fx: f32, fy: f32) -> (Vec4, Option<Vec4>, f32) {
         let qf = self.qf_plane.at(fx, fy);
         let inv_q = if self.perspective { 1.0 / qf.x } else { 1.0 };
-        let (primary, secondary) = match (self.setup, self.vertex_colors) {
-            (Some(setup), _) => {
-                let eye = self.eye_plane.at(fx, fy) * inv_q;
-                let nl = self.normal_plane.at(fx, fy) * inv_q;
+        let (primary, secondary) = match (self.lit, self.vertex_colors) {
+            (Some(LitPlanes { setup, eye, normal }), _) => {
+                let eye = eye.at(fx, fy) * inv_q;
+                let nl = normal.at(fx, fy) * inv_q;
                 let color = self.color_plane.map_or(Vec4::ONE, |p| p.at(fx, fy) * inv_q);
                 let lit = self
                     .lighter
