@@ -289,9 +289,10 @@ impl FragmentShader<'_, '_> {
     #[inline(always)]
     fn shade(&mut self, fx: f32, fy: f32) -> Vec4 {
         let (primary, secondary, fog) = self.untextured(fx, fy);
-        let primary = match self.texture {
-            Some((t, sizes)) => textured(t, &self.tex_planes, &sizes, fx, fy, primary),
-            None => primary,
+        let primary = match (&self.alone, self.texture) {
+            (Some(alone), _) => alone.textured_one(fx, fy, primary),
+            (None, Some((t, sizes))) => textured(t, &self.tex_planes, &sizes, fx, fy, primary),
+            (None, None) => primary,
         };
         self.finish(primary, secondary, fog)
     }
@@ -460,6 +461,27 @@ impl<'a> AloneUnit<'a> {
             size,
             levels,
         })
+    }
+
+    /// `textured` of the fragment at (fx, fy): its coordinates and λ as `textured` computes
+    /// them (λ not at all where the levels are chosen), the unit's colour as
+    /// `TextureSnapshot::shade` gives it for a unit alone.
+    #[inline(never)]
+    fn textured_one(&self, fx: f32, fy: f32, primary: Vec4) -> Vec4 {
+        let (u, p) = (self.unit, &self.plane);
+        let v = p.at(fx, fy);
+        let tex = match (self.levels, self.size) {
+            (Some(levels), _) => u.texture.sample_chosen(v.to_array(), levels),
+            (None, size) => {
+                let l = size.map_or(0.0, |size| {
+                    lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size)
+                });
+                u.sample(v.to_array(), l)
+            }
+        };
+        let primary = primary.to_array();
+        let c = u.env.apply(u.texture.base, tex, primary, primary, &[]);
+        Vec4::from_array(c.unwrap_or(primary))
     }
 
     /// `textured` of the four fragments at columns `xs` of row `fy`.

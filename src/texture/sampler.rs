@@ -222,6 +222,12 @@ impl CompleteTexture {
     /// The texture colour (Rt, Gt, Bt, At) at (s, t, r, q) for λ_base = `lambda`, with the
     /// unit's TEXTURE_LOD_BIAS `unit_bias` (section 3.8.8's λ').
     pub fn sample(&self, coord: [f32; 4], lambda: f32, unit_bias: f32) -> [f32; 4] {
+        self.sample_picked(coord, self.pick(self.lod(lambda, unit_bias)))
+    }
+
+    /// `sample` with the levels and filter `pick` (what λ selects) already chosen.
+    #[inline(always)]
+    pub(super) fn sample_picked(&self, coord: [f32; 4], pick: Pick) -> [f32; 4] {
         let [s, t, r, q] = coord;
         let (s, t, r) = (s / q, t / q, r / q);
         let (face, st) = if self.target == Target::CubeMap {
@@ -231,7 +237,7 @@ impl CompleteTexture {
             (0, [s, t, r])
         };
         let level = |d: usize| self.level(face, d);
-        match self.pick(self.lod(lambda, unit_bias)) {
+        match pick {
             Pick::One { level: d, linear } => self.filter(level(d), linear, st),
             Pick::Two {
                 level: d,

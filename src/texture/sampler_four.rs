@@ -74,6 +74,11 @@ impl CompleteTexture {
         lanes().unwrap_or_else(|| self.one_by_one(coords, [levels.lambda; 4], levels.bias))
     }
 
+    /// `sample` of one fragment whose λ_base is the one `levels` was chosen for.
+    pub fn sample_chosen(&self, coord: [f32; 4], levels: LevelChoice) -> [f32; 4] {
+        self.sample_picked(coord, levels.pick)
+    }
+
     /// `sample` of each of the four.
     fn one_by_one(&self, coords: [Vec4; 4], lambdas: [f32; 4], unit_bias: f32) -> [Vec4; 4] {
         let [s, t, r, q] = coords;
