@@ -272,6 +272,38 @@ struct FragmentShader<'a, 'l> {
     lighter: &'l mut FragmentLighter,
 }
 
+/// A plane on one row: its value at the row's column 0 (`at0 + dy · fy`, the first sum of
+/// `Plane::at`) and its change per column, so that `at(fx)` is `Plane::at(fx, fy)` to the bit.
+#[derive(Clone, Copy)]
+struct OnRow {
+    base: Vec4,
+    dx: Vec4,
+}
+
+impl OnRow {
+    #[inline(always)]
+    fn new(p: &Plane<Vec4>, fy: f32) -> Self {
+        OnRow {
+            base: p.at0 + p.dy * fy,
+            dx: p.dx,
+        }
+    }
+
+    #[inline(always)]
+    fn at(self, fx: f32) -> Vec4 {
+        self.base + self.dx * fx
+    }
+}
+
+/// `FragmentShader`'s untextured inputs on one row (`FragmentShader::rows`): q and fog, the
+/// lighting set-up with eye position and normal, the tracked colour, the vertex colours.
+struct ShaderRows<'a> {
+    qf: OnRow,
+    lit: Option<(&'a LightingSetup, OnRow, OnRow)>,
+    color: Option<OnRow>,
+    vertex: Option<(OnRow, OnRow)>,
+}
+
 /// Per-fragment lighting: its set-up and the planes of its interpolated eye position and
 /// normal.
 #[derive(Clone, Copy)]
@@ -284,7 +316,7 @@ struct LitPlanes<'a> {
 /// `TextureSnapshot::lod_sizes`.
 type LodSizes = [Option<[f32; 3]>; MAX_TEXTURE_UNITS];
 
-impl FragmentShader<'_, '_> {
+impl<'a> FragmentShader<'a, '_> {
     /// The fragment's colour at (fx, fy).
     #[inline(always)]
     fn shade(&mut self, fx: f32, fy: f32) -> Vec4 {
@@ -305,11 +337,12 @@ impl FragmentShader<'_, '_> {
             return columns(fx).map(|x| self.shade(x, fy));
         };
         let xs = columns(fx);
+        let rows = self.rows(fy);
         // (Loops, not array maps: those left their per-fragment closure out of line.)
         let mut primaries = [Vec4::ZERO; 4];
         let mut rest = [(None, 0.0); 4];
         for k in 0..4 {
-            let (p, s, f) = self.untextured(xs[k], fy);
+            let (p, s, f) = self.untextured_on(&rows, xs[k]);
             (primaries[k], rest[k]) = (p, (s, f));
         }
         let primaries = match &self.alone {
@@ -328,19 +361,41 @@ impl FragmentShader<'_, '_> {
     /// The primary and secondary colour before texturing, and the fog coordinate.
     #[inline(always)]
     fn untextured(&mut self, fx: f32, fy: f32) -> (Vec4, Option<Vec4>, f32) {
-        let qf = self.qf_plane.at(fx, fy);
+        let rows = self.rows(fy);
+        self.untextured_on(&rows, fx)
+    }
+
+    /// The untextured inputs' planes on row `fy` (what `untextured_on` takes).
+    #[inline(always)]
+    fn rows(&self, fy: f32) -> ShaderRows<'a> {
+        ShaderRows {
+            qf: OnRow::new(&self.qf_plane, fy),
+            lit: self
+                .lit
+                .map(|l| (l.setup, OnRow::new(&l.eye, fy), OnRow::new(&l.normal, fy))),
+            color: self.color_plane.map(|p| OnRow::new(&p, fy)),
+            vertex: self
+                .vertex_colors
+                .map(|(p, s)| (OnRow::new(&p, fy), OnRow::new(&s, fy))),
+        }
+    }
+
+    /// `untextured` at column `fx` of the row `rows` are on.
+    #[inline(always)]
+    fn untextured_on(&mut self, rows: &ShaderRows, fx: f32) -> (Vec4, Option<Vec4>, f32) {
+        let qf = rows.qf.at(fx);
         let inv_q = if self.perspective { 1.0 / qf.x } else { 1.0 };
-        let (primary, secondary) = match (self.lit, self.vertex_colors) {
-            (Some(LitPlanes { setup, eye, normal }), _) => {
-                let eye = eye.at(fx, fy) * inv_q;
-                let nl = normal.at(fx, fy) * inv_q;
-                let color = self.color_plane.map_or(Vec4::ONE, |p| p.at(fx, fy) * inv_q);
+        let (primary, secondary) = match (rows.lit, rows.vertex) {
+            (Some((setup, eye, normal)), _) => {
+                let eye = eye.at(fx) * inv_q;
+                let nl = normal.at(fx) * inv_q;
+                let color = rows.color.map_or(Vec4::ONE, |p| p.at(fx) * inv_q);
                 let lit = self
                     .lighter
                     .light(setup, self.front, eye, renormalized(nl), color);
                 (lit.primary, self.separate.then_some(lit.secondary))
             }
-            (None, Some((p, s))) => (p.at(fx, fy) * inv_q, Some(s.at(fx, fy) * inv_q)),
+            (None, Some((p, s))) => (p.at(fx) * inv_q, Some(s.at(fx) * inv_q)),
             (None, None) => (Vec4::ONE, None),
         };
         (primary, secondary, qf.y * inv_q)

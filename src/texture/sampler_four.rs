@@ -57,21 +57,28 @@ impl CompleteTexture {
     }
 
     /// `sample_four` of four fragments whose λ_base is the one `levels` was chosen for.
+    #[inline(always)]
     pub fn sample_four_chosen(&self, coords: [Vec4; 4], levels: LevelChoice) -> [Vec4; 4] {
-        let lanes = || {
-            if !self.lanes {
-                return None;
-            }
-            // (s / 1 is s: a q of 1 needs no division.)
-            let (s, t) = if coords[3] == Vec4::ONE {
-                (coords[0], coords[1])
-            } else {
-                quotients(coords)
-            };
-            let f = pick_weight(levels.pick);
-            self.picked(levels.pick, [f; 4], s, t)
+        match self.chosen_four(coords, levels) {
+            Some(c) => c,
+            None => self.one_by_one(coords, [levels.lambda; 4], levels.bias),
+        }
+    }
+
+    /// `sample_four_chosen` in lanes, or None where it takes the four one by one.
+    #[inline(always)]
+    fn chosen_four(&self, coords: [Vec4; 4], levels: LevelChoice) -> Option<[Vec4; 4]> {
+        if !self.lanes {
+            return None;
+        }
+        // (s / 1 is s: a q of 1 needs no division.)
+        let (s, t) = if coords[3] == Vec4::ONE {
+            (coords[0], coords[1])
+        } else {
+            quotients(coords)
         };
-        lanes().unwrap_or_else(|| self.one_by_one(coords, [levels.lambda; 4], levels.bias))
+        let f = pick_weight(levels.pick);
+        self.picked(levels.pick, [f; 4], s, t)
     }
 
     /// `sample` of one fragment whose λ_base is the one `levels` was chosen for.
@@ -80,6 +87,7 @@ impl CompleteTexture {
     }
 
     /// `sample` of each of the four.
+    #[inline(never)]
     fn one_by_one(&self, coords: [Vec4; 4], lambdas: [f32; 4], unit_bias: f32) -> [Vec4; 4] {
         let [s, t, r, q] = coords;
         std::array::from_fn(|k| {
