@@ -6,7 +6,7 @@
 //! ```text
 //! format    base internal formats, Table 3.15's mapping (8 bits per component for all)
 //! pixels    client pixel data → RGBA (formats, types incl. packed, unpack state), and back
-//! image     one level's texels, border included
+//! image     one level's texels, border included (and, up to 256², as floats)
 //! params    per-object parameters (filters, wraps, border colour, LOD, levels)
 //! object    targets, texture objects, names, completeness (3.8.10)
 //! sampler   LOD, min/mag switch, mipmap selection, wrap, NEAREST/LINEAR, cube faces
@@ -18,7 +18,7 @@
 //! reference the f64 transcription of 3.8.8–3.8.13 the tests compare against
 //! ```
 //!
-//! # How the rasterizer uses it (not yet wired in)
+//! # How the rasterizer uses it (`raster::phong` for triangles, `LineTexture` for lines)
 //!
 //! 1. When a draw is recorded: `TextureSnapshot::build(&ctx.texture)`. None means no unit
 //!    textures: the draw takes the untextured path and nothing below happens.
@@ -31,7 +31,9 @@
 //!    the q-divided coordinates in window space: a triangle's are constant for affine
 //!    coordinates, per fragment or per span otherwise; points and lines may pass their own);
 //!    then `snapshot.shade(&coords, &lambdas, primary)` gives the textured colour, to which
-//!    the colour sum (secondary colour) and fog are applied after.
+//!    the colour sum (secondary colour) and fog are applied after. A unit alone (outside
+//!    COMBINE) is sampled four fragments at a time (`CompleteTexture::sample_four`), and a
+//!    triangle whose λ is one value chooses its levels once (`choose`, `sample_four_chosen`).
 
 pub mod env;
 pub mod format;
