@@ -365,6 +365,17 @@ pub fn transform_and_shade(
 mod tests {
     use super::*;
 
+    /// The bits of shaded colours: front, front secondary, back, back secondary.
+    fn colour_bits(v: &ShadedVertices) -> [Vec<[u32; 4]>; 4] {
+        let bits = |c: &[Vec4]| c.iter().map(|c| c.to_array().map(f32::to_bits)).collect();
+        [
+            bits(&v.front),
+            bits(&v.front_secondary),
+            bits(&v.back),
+            bits(&v.back_secondary),
+        ]
+    }
+
     /// Directional lights, the infinite viewer: runs of one normal are lit once
     /// (`shared_runs`). A cube's faces (runs of four, two of them split by the same normal
     /// with -0.0, one by a colour change under colour material, one by a homogeneous
@@ -441,19 +452,10 @@ mod tests {
                 for i in 0..24 {
                     transform_and_shade(&t, &lit, &batch, i..i + 1, &mut alone);
                 }
-                let bits = |v: &[Vec4]| {
-                    v.iter()
-                        .map(|c| c.to_array().map(f32::to_bits))
-                        .collect::<Vec<_>>()
-                };
-                for (a, b) in [
-                    (&whole.front, &alone.front),
-                    (&whole.front_secondary, &alone.front_secondary),
-                    (&whole.back, &alone.back),
-                    (&whole.back_secondary, &alone.back_secondary),
-                ] {
+                let (whole, alone) = (colour_bits(&whole), colour_bits(&alone));
+                for (a, b) in whole.iter().zip(&alone) {
                     assert_eq!(a.len(), 24, "{quality:?} tracking {tracking}");
-                    assert_eq!(bits(a), bits(b), "{quality:?} tracking {tracking}");
+                    assert_eq!(a, b, "{quality:?} tracking {tracking}");
                 }
             }
         }
@@ -560,18 +562,9 @@ mod tests {
                             runs.back_secondary.push(eight.back_secondary[0]);
                         }
                     }
-                    let bits = |v: &[Vec4]| {
-                        v.iter()
-                            .map(|c| c.to_array().map(f32::to_bits))
-                            .collect::<Vec<_>>()
-                    };
-                    for (a, b) in [
-                        (&whole.front, &runs.front),
-                        (&whole.front_secondary, &runs.front_secondary),
-                        (&whole.back, &runs.back),
-                        (&whole.back_secondary, &runs.back_secondary),
-                    ] {
-                        assert_eq!(bits(a), bits(b), "{quality:?} {mode:?} {face:?}");
+                    let (whole, runs) = (colour_bits(&whole), colour_bits(&runs));
+                    for (a, b) in whole.iter().zip(&runs) {
+                        assert_eq!(a, b, "{quality:?} {mode:?} {face:?}");
                         checked += a.len();
                     }
                 }

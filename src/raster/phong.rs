@@ -481,7 +481,7 @@ fn textured(
         coords[u] = v.to_array();
         // (A unit whose filter is the same at every λ leaves it 0.)
         if let Some(size) = sizes[u] {
-            lambdas[u] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
+            lambdas[u] = lambda_at(p, v, size);
         }
     }
     let c = t.shade(&coords, &lambdas, primary.to_array());
@@ -528,15 +528,11 @@ impl<'a> AloneUnit<'a> {
         let tex = match (self.levels, self.size) {
             (Some(levels), _) => u.texture.sample_chosen(v.to_array(), levels),
             (None, size) => {
-                let l = size.map_or(0.0, |size| {
-                    lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size)
-                });
+                let l = size.map_or(0.0, |size| lambda_at(p, v, size));
                 u.sample(v.to_array(), l)
             }
         };
-        let primary = primary.to_array();
-        let c = u.env.apply(u.texture.base, tex, primary, primary, &[]);
-        Vec4::from_array(c.unwrap_or(primary))
+        Vec4::from_array(u.apply_alone(tex, primary.to_array()))
     }
 
     /// `textured` of the four fragments at columns `xs` of row `fy`.
@@ -545,9 +541,9 @@ impl<'a> AloneUnit<'a> {
         let (u, p) = (self.unit, &self.plane);
         // (s, t, r, q) by component, each lane `p.at` of its column: the row's value plus
         // dx · fx, the same sums per lane.
-        let row = p.at0 + p.dy * fy;
+        let row = OnRow::new(p, fy);
         let columns = Vec4::from_array(xs);
-        let (row, dx) = (row.to_array(), p.dx.to_array());
+        let (row, dx) = (row.base.to_array(), row.dx.to_array());
         let coords: [Vec4; 4] =
             std::array::from_fn(|c| Vec4::splat(row[c]) + Vec4::splat(dx[c]) * columns);
         let tex = match (self.levels, self.size) {
@@ -557,7 +553,7 @@ impl<'a> AloneUnit<'a> {
                 if let Some(size) = size {
                     for k in 0..4 {
                         let v = Vec4::new(coords[0][k], coords[1][k], coords[2][k], coords[3][k]);
-                        lambdas[k] = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
+                        lambdas[k] = lambda_at(p, v, size);
                     }
                 }
                 u.texture.sample_four(coords, lambdas, u.env.lod_bias)
@@ -588,7 +584,14 @@ fn shared_lambda(p: &Plane<Vec4>, size: Option<[f32; 3]>) -> Option<f32> {
         return None;
     }
     let v = Vec4::new(0.0, 0.0, 0.0, q);
-    Some(lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size))
+    Some(lambda_at(p, v, size))
+}
+
+/// λ_base where a unit's coordinate plane `p` has the value `v` (section 3.8.8): from the
+/// exact window-space derivatives of its q-divided coordinates, for a base level `size`.
+#[inline]
+fn lambda_at(p: &Plane<Vec4>, v: Vec4, size: [f32; 3]) -> f32 {
+    lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size)
 }
 
 /// The change of (s/q, t/q, r/q) where homogeneous coordinates `v` change by `dv`:
@@ -703,7 +706,7 @@ mod tests {
             for k in 0..16u32 {
                 let (fx, fy) = ((k * 37 % 16) as f32 * 255.0, (k * 91 % 16) as f32 * 130.0);
                 let v = p.at(fx, fy);
-                let each = lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size);
+                let each = lambda_at(&p, v, size);
                 assert_eq!(each.to_bits(), shared.to_bits(), "{p:?} at ({fx}, {fy})");
                 checked += 1;
             }

@@ -23,6 +23,15 @@ impl UnitSampler {
     pub fn sample(&self, coord: [f32; 4], lambda: f32) -> [f32; 4] {
         self.texture.sample(coord, lambda, self.env.lod_bias)
     }
+
+    /// The environment applied to the unit's texture colour `tex` when the unit is alone
+    /// (`TextureSnapshot::alone`): over the primary colour, reading no other unit.
+    #[inline]
+    pub fn apply_alone(&self, tex: [f32; 4], primary: [f32; 4]) -> [f32; 4] {
+        self.env
+            .apply(self.texture.base, tex, primary, primary, &[])
+            .unwrap_or(primary)
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -93,11 +102,7 @@ impl TextureSnapshot {
         primary: [f32; 4],
     ) -> [f32; 4] {
         if let Some(u) = self.alone() {
-            let tex = u.sample(coords[u.unit], lambdas[u.unit]);
-            return u
-                .env
-                .apply(u.texture.base, tex, primary, primary, &[])
-                .unwrap_or(primary);
+            return u.apply_alone(u.sample(coords[u.unit], lambdas[u.unit]), primary);
         }
         let mut textures = [None; MAX_TEXTURE_UNITS];
         for u in &self.units {
