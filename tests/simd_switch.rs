@@ -3,7 +3,9 @@
 //! a time (SOFTGL_SIMD=0), byte for byte, in every quality mode, on scenes made of spans of
 //! every length: depth-tested smooth quads and triangles over each other (GL_LESS, GL_LEQUAL
 //! with ties, GL_GREATER, depth writes off), blended in three ways, with 16- and 24-bit depth;
-//! every other quad textured (mipmapped, modulated: the per-fragment triangle path's spans).
+//! every other quad textured (mipmapped, modulated: the per-fragment triangle path's spans),
+//! and a perspective mesh of small textured triangles (span tails gathered across rows,
+//! `raster::gathered`).
 
 #[path = "common/offscreen.rs"]
 mod offscreen;
@@ -62,6 +64,37 @@ fn layers(func: u32, blend: Option<(u32, u32)>, write: bool) {
         glVertex3f(f * 5.0 + 2.5, 50.0, 0.1);
         glEnd();
     }
+    perspective_mesh();
+}
+
+/// A wave of small textured triangles in perspective (strips of a 20 × 20 grid, a colour per
+/// vertex): spans of a few fragments with their own λ at each, whose tails the fast path
+/// gathers across rows and shades four at a time.
+fn perspective_mesh() {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -0.8, 0.8, 1.5, 12.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.2, -0.3, -4.0);
+    glRotatef(-58.0, 1.0, 0.0, 0.0);
+    glRotatef(23.0, 0.0, 0.0, 1.0);
+    glEnable(GL_TEXTURE_2D);
+    let n = 20;
+    for j in 0..n {
+        glBegin(GL_TRIANGLE_STRIP);
+        for i in 0..=n {
+            for jj in [j, j + 1] {
+                let (u, v) = (i as f32 / n as f32, jj as f32 / n as f32);
+                let z = 0.25 * (u * 9.0).sin() * (v * 7.0).cos();
+                glColor4f(0.5 + 0.5 * u, 0.9 - 0.6 * v, 0.4 + z, 0.8);
+                glTexCoord2f(u * 3.0, v * 2.5);
+                glVertex3f(u * 4.0 - 2.0, v * 4.0 - 2.0, z);
+            }
+        }
+        glEnd();
+    }
+    glDisable(GL_TEXTURE_2D);
 }
 
 /// A 16×16 checker with mipmaps built by GLU, sampled GL_LINEAR_MIPMAP_LINEAR, modulating.

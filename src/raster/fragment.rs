@@ -12,6 +12,7 @@
 use glam::{Vec4, Vec4Swizzles};
 
 use super::four_lanes::{runs_of_four, Depths, Lanes, Mask, DEPTH_LANE_MAX};
+use super::gathered::Gathered;
 use super::logic_op::logic_op_pixel;
 use super::over_four::over_four;
 use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand, StencilBand};
@@ -326,6 +327,27 @@ pub trait SpanColors {
         }
         out
     }
+
+    /// Whether `fill_span` may hold this span's tail fragments back and shade them four at
+    /// a time, with fragments of other rows (`gathered`): colours that cost much one at a
+    /// time. Where it is false, `spot` and `colors_at` are never asked.
+    #[inline(always)]
+    fn gathers(&self) -> bool {
+        false
+    }
+
+    /// The current fragment's column and row, as `colors_at` takes them.
+    #[inline(always)]
+    fn spot(&self) -> (f32, f32) {
+        (0.0, 0.0)
+    }
+
+    /// The colours (in memory order, unclamped) of the first `n` fragments at columns `xs`
+    /// of rows `ys` (the others repeat the first): for each, what `color` gives there.
+    #[inline(always)]
+    fn colors_at(&self, _xs: [f32; 4], _ys: [f32; 4], _n: usize) -> [Vec4; 4] {
+        [Vec4::ZERO; 4]
+    }
 }
 
 /// The colour and depth buffers of a band as the fast span path writes them, positioned on
@@ -346,6 +368,17 @@ pub struct SpanTarget<'b> {
     color_step: usize,
     depth_row: usize,
     depth_step: usize,
+    /// Tail fragments waiting for their colours (`finish` writes them).
+    gathered: Gathered,
+}
+
+impl Drop for SpanTarget<'_> {
+    fn drop(&mut self) {
+        debug_assert!(
+            self.gathered.is_empty(),
+            "held-back fragments left unwritten"
+        );
+    }
 }
 
 impl SpanTarget<'_> {
@@ -416,6 +449,20 @@ impl SpanTarget<'_> {
             }
             pass
         };
+        if done < n && self.runs != 0 && colors.gathers() {
+            // The tail held back, to be shaded four at a time with other rows' tails.
+            let d = self.depth_row.wrapping_add(x);
+            for k in done..n {
+                if !TEST || pass(&mut self.depth[d + k], z) {
+                    self.gathered.add(self.pixels, c + k, colors, blend);
+                }
+                if TEST {
+                    z += dz;
+                }
+                colors.step();
+            }
+            return;
+        }
         if TEST {
             for (px, stored) in pixels[done..].iter_mut().zip(&mut depth[done..]) {
                 if pass(stored, z) {
@@ -429,6 +476,15 @@ impl SpanTarget<'_> {
                 write_one(blend, colors, px);
                 colors.step();
             }
+        }
+    }
+
+    /// The tail fragments still held back (`fill_span` with colours that gather) written:
+    /// before the primitive's rasterizer returns.
+    #[inline(always)]
+    pub fn finish<C: SpanColors, B: BlendOp>(&mut self, colors: impl FnOnce() -> C, blend: B) {
+        if !self.gathered.is_empty() {
+            self.gathered.write(self.pixels, &colors(), blend);
         }
     }
 
@@ -789,6 +845,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
             color_step,
             depth_row,
             depth_step,
+            gathered: Gathered::default(),
         })
     }
 

@@ -7,6 +7,7 @@ pub mod clip;
 pub mod coverage;
 pub mod four_lanes;
 pub mod fragment;
+pub mod gathered;
 pub mod line;
 pub mod logic_op;
 pub mod over_four;

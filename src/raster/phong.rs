@@ -213,6 +213,7 @@ pub fn rasterize_phong(
             dx: dzdx,
             dy: dzdy,
         });
+        let gathers = shader.alone.is_some();
         let shader = RefCell::new(shader);
         let order = fast.order;
         fast_rows(&rows, ops, fast, |fy, fx| ShadedColors {
@@ -220,6 +221,7 @@ pub fn rasterize_phong(
             order,
             fx,
             fy,
+            gathers,
         });
         return;
     }
@@ -329,26 +331,31 @@ impl<'a> FragmentShader<'a, '_> {
         self.finish(primary, secondary, fog)
     }
 
-    /// `shade` of the four fragments from (fx, fy) rightwards (the columns stepped by 1.0,
-    /// as `ShadedColors` steps), their textures sampled together.
+    /// `shade` of the four fragments at columns `xs` of rows `ys`, their textures sampled
+    /// together.
     #[inline(always)]
-    fn shade_four(&mut self, fx: f32, fy: f32) -> [Vec4; 4] {
+    fn shade_four(&mut self, xs: [f32; 4], ys: LaneRows) -> [Vec4; 4] {
         let Some((t, sizes)) = self.texture else {
-            return columns(fx).map(|x| self.shade(x, fy));
+            return std::array::from_fn(|k| self.shade(xs[k], ys.row(k)));
         };
-        let xs = columns(fx);
-        let rows = self.rows(fy);
         // (Loops, not array maps: those left their per-fragment closure out of line.)
         let mut primaries = [Vec4::ZERO; 4];
         let mut rest = [(None, 0.0); 4];
+        let one_row = match ys {
+            LaneRows::One(fy) => Some(self.rows(fy)),
+            LaneRows::Each(_) => None,
+        };
         for k in 0..4 {
-            let (p, s, f) = self.untextured_on(&rows, xs[k]);
+            let (p, s, f) = match &one_row {
+                Some(rows) => self.untextured_on(rows, xs[k]),
+                None => self.untextured(xs[k], ys.row(k)),
+            };
             (primaries[k], rest[k]) = (p, (s, f));
         }
         let primaries = match &self.alone {
-            Some(alone) => alone.textured_four(xs, fy, primaries),
+            Some(alone) => alone.textured_four(xs, ys, primaries),
             None => std::array::from_fn(|k| {
-                textured(t, &self.tex_planes, &sizes, xs[k], fy, primaries[k])
+                textured(t, &self.tex_planes, &sizes, xs[k], ys.row(k), primaries[k])
             }),
         };
         let mut out = [Vec4::ZERO; 4];
@@ -415,6 +422,24 @@ impl<'a> FragmentShader<'a, '_> {
     }
 }
 
+/// The rows of four fragments `FragmentShader::shade_four` shades: one row (a span's run of
+/// four) or each its own (tails gathered across rows).
+#[derive(Clone, Copy)]
+enum LaneRows {
+    One(f32),
+    Each([f32; 4]),
+}
+
+impl LaneRows {
+    #[inline(always)]
+    fn row(self, k: usize) -> f32 {
+        match self {
+            LaneRows::One(fy) => fy,
+            LaneRows::Each(ys) => ys[k],
+        }
+    }
+}
+
 /// Four columns from `fx`, each one more than the last.
 #[inline(always)]
 fn columns(fx: f32) -> [f32; 4] {
@@ -432,6 +457,8 @@ struct ShadedColors<'s, 'a, 'l> {
     order: MemoryOrder,
     fx: f32,
     fy: f32,
+    /// Whether span tails are gathered across rows (a unit alone samples four at once).
+    gathers: bool,
 }
 
 impl SpanColors for ShadedColors<'_, '_, '_> {
@@ -450,13 +477,40 @@ impl SpanColors for ShadedColors<'_, '_, '_> {
     }
     #[inline(always)]
     fn colors_four(&mut self) -> [Vec4; 4] {
-        let c = self.shader.borrow_mut().shade_four(self.fx, self.fy);
-        self.fx = columns(self.fx)[3] + 1.0;
+        let xs = columns(self.fx);
+        let c = self
+            .shader
+            .borrow_mut()
+            .shade_four(xs, LaneRows::One(self.fy));
+        self.fx = xs[3] + 1.0;
         c.map(|c| self.order.apply(c))
     }
     #[inline(always)]
     fn pixels_four(&mut self) -> [u32; 4] {
         self.colors_four().map(pack_in_order)
+    }
+    #[inline(always)]
+    fn gathers(&self) -> bool {
+        self.gathers
+    }
+    #[inline(always)]
+    fn spot(&self) -> (f32, f32) {
+        (self.fx, self.fy)
+    }
+    #[inline(always)]
+    fn colors_at(&self, xs: [f32; 4], ys: [f32; 4], n: usize) -> [Vec4; 4] {
+        let mut shader = self.shader.borrow_mut();
+        // (One or two fragments cost less one by one than four lanes do.)
+        let c = if n <= 2 {
+            let mut c = [Vec4::ZERO; 4];
+            for k in 0..n {
+                c[k] = shader.shade(xs[k], ys[k]);
+            }
+            c
+        } else {
+            shader.shade_four(xs, LaneRows::Each(ys))
+        };
+        c.map(|c| self.order.apply(c))
     }
 }
 
@@ -535,17 +589,22 @@ impl<'a> AloneUnit<'a> {
         Vec4::from_array(u.apply_alone(tex, primary.to_array()))
     }
 
-    /// `textured` of the four fragments at columns `xs` of row `fy`.
+    /// `textured` of the four fragments at columns `xs` of rows `ys`.
     #[inline(never)]
-    fn textured_four(&self, xs: [f32; 4], fy: f32, primary: [Vec4; 4]) -> [Vec4; 4] {
+    fn textured_four(&self, xs: [f32; 4], ys: LaneRows, primary: [Vec4; 4]) -> [Vec4; 4] {
         let (u, p) = (self.unit, &self.plane);
-        // (s, t, r, q) by component, each lane `p.at` of its column: the row's value plus
-        // dx · fx, the same sums per lane.
-        let row = OnRow::new(p, fy);
+        // (s, t, r, q) by component, each lane `p.at` of its spot: the row's value
+        // (at0 + dy · fy) plus dx · fx, the same sums per lane.
         let columns = Vec4::from_array(xs);
-        let (row, dx) = (row.base.to_array(), row.dx.to_array());
-        let coords: [Vec4; 4] =
-            std::array::from_fn(|c| Vec4::splat(row[c]) + Vec4::splat(dx[c]) * columns);
+        let dx = p.dx.to_array();
+        let rows: [Vec4; 4] = match ys {
+            LaneRows::One(fy) => OnRow::new(p, fy).base.to_array().map(Vec4::splat),
+            LaneRows::Each(ys) => {
+                let (at0, dy, ys) = (p.at0.to_array(), p.dy.to_array(), Vec4::from_array(ys));
+                std::array::from_fn(|c| Vec4::splat(at0[c]) + Vec4::splat(dy[c]) * ys)
+            }
+        };
+        let coords: [Vec4; 4] = std::array::from_fn(|c| rows[c] + Vec4::splat(dx[c]) * columns);
         let tex = match (self.levels, self.size) {
             (Some(levels), _) => u.texture.sample_four_chosen(coords, levels),
             (None, size) => {

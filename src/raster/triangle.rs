@@ -824,6 +824,7 @@ fn rows_with<D: DepthCompare, const TEST: bool, const WRITE: bool, C: SpanColors
             e.row_start += e.step_y;
         }
     }
+    target.finish(|| start(0.0, 0.0), blend);
 }
 
 /// The colour sum (section 3.9): primary + secondary RGB, primary alpha, clamped.

@@ -236,6 +236,16 @@ impl CompleteTexture {
         } else {
             (0, [s, t, r])
         };
+        match self.one_in_lanes(st[0], st[1], pick) {
+            Some(c) => c,
+            None => self.filtered(face, st, pick),
+        }
+    }
+
+    /// `sample_picked` at the reduced coordinates `st` of `face`, level by level and axis by
+    /// axis (what `one_in_lanes` does in lanes where it can).
+    #[inline(always)]
+    pub(super) fn filtered(&self, face: usize, st: [f32; 3], pick: Pick) -> [f32; 4] {
         let level = |d: usize| self.level(face, d);
         match pick {
             Pick::One { level: d, linear } => self.filter(level(d), linear, st),
@@ -405,7 +415,7 @@ impl CompleteTexture {
 /// The weighted sum of the texels at `offsets` (i0j0, i1j0, i0j1, i1j1) as `at` reads
 /// them, with weights (α, β): ((1 − α)(1 − β), α(1 − β), (1 − α)β, αβ).
 #[inline(always)]
-fn bilinear(
+pub(super) fn bilinear(
     offsets: [usize; 4],
     (a, b): (f32, f32),
     at: impl Fn(usize) -> Option<Vec4>,

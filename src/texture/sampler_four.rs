@@ -1,7 +1,9 @@
 //! `CompleteTexture::sample` for four fragments at once, the span rasterizer's runs of four:
 //! the common textures — 2D, borderless, REPEAT or CLAMP_TO_EDGE on both axes — with the
 //! four fragments' coordinates reduced, scaled, floored and split into indices and weights
-//! in the lanes of one vector, and their texels read and filtered one fragment at a time.
+//! in the lanes of one vector, and their texels read and filtered one fragment at a time;
+//! and one fragment of those textures with its two axes on its two levels in the lanes
+//! (`one_in_lanes`, which `sample` uses).
 //!
 //! Each lane does `sample`'s operations in the same order, with no fused step (the q
 //! division, `finite`, `reduce`, `floor`, `floor_index`, the weights' products and the
@@ -13,7 +15,7 @@ use glam::Vec4;
 
 use super::image::TexImage;
 use super::params::Wrap;
-use super::sampler::{unorm_vec, CompleteTexture, Pick, ROUND};
+use super::sampler::{bilinear, unorm_vec, CompleteTexture, Pick, ROUND};
 use super::target::Target;
 
 /// 2^22: below it, adding `ROUND` rounds a float to an integer (see `sampler::floor`).
@@ -178,10 +180,11 @@ impl CompleteTexture {
                 .map(|o| (o.to_bits() & ((1 << 23) - 1)) as usize)
         };
         let [ws, wt, ..] = self.params.wrap;
+        let (sw, sh) = (Vec4::splat(w as f32), Vec4::splat(h as f32));
         let mut out = [Vec4::ZERO; 4];
         if linear {
-            let (a, i0, i1) = linear_axis_four(s, w, ws)?;
-            let (b, j0, j1) = linear_axis_four(t, h, wt)?;
+            let (a, i0, i1) = linear_axis_four(s, sw, ws)?;
+            let (b, j0, j1) = linear_axis_four(t, sh, wt)?;
             let (na, nb) = (Vec4::ONE - a, Vec4::ONE - b);
             let w00 = (na * nb).to_array();
             let w10 = (a * nb).to_array();
@@ -194,14 +197,102 @@ impl CompleteTexture {
                 out[k] = t00 * w00[k] + t10 * w10[k] + t01 * w01[k] + t11 * w11[k];
             }
         } else {
-            let i = nearest_axis_four(s, w, ws)?;
-            let j = nearest_axis_four(t, h, wt)?;
+            let i = nearest_axis_four(s, sw, ws)?;
+            let j = nearest_axis_four(t, sh, wt)?;
             let o = offsets(i, j);
             for k in 0..4 {
                 out[k] = at(o[k])?;
             }
         }
         Some(out)
+    }
+}
+
+impl CompleteTexture {
+    /// `sample_picked` of one fragment at the quotients (s, t) with its axes and levels in
+    /// the lanes of one vector — (s, t) on the lower level and on the upper — reduced,
+    /// scaled, floored and wrapped together, for a texture `sample_four` takes whose two
+    /// axes wrap alike: None where it is not that texture, a level has a border or a
+    /// coordinate is beyond the lanes' range (`sample_picked` then filters it itself).
+    /// Each lane does `linear_axis`' (or NEAREST's) operations, so the colour is the same.
+    #[inline(always)]
+    pub(super) fn one_in_lanes(&self, s: f32, t: f32, pick: Pick) -> Option<[f32; 4]> {
+        let [ws, wt, ..] = self.params.wrap;
+        if !self.lanes || ws != wt {
+            return None;
+        }
+        let (d, upper, linear) = match pick {
+            Pick::One { level, linear } => (level, None, linear),
+            Pick::Two { level, f, linear } => (level, Some(f), linear),
+        };
+        let lower = self.level(0, d);
+        let higher = self.level(0, d + upper.is_some() as usize);
+        let size = |img: &TexImage| (img.width as f32, img.height as f32);
+        let ((w0, h0), (w1, h1)) = (size(lower), size(higher));
+        let sizes = Vec4::new(w0, h0, w1, h1);
+        let coords = Vec4::new(s, t, s, t);
+        // Each level's taps: its texel offsets (j·width + i) and weights.
+        let taps: [Taps; 2] = if linear {
+            let (a, i0, i1) = linear_axis_four(coords, sizes, ws)?;
+            let (a, i0, i1) = (a.to_array(), i0.to_array(), i1.to_array());
+            let (wa, wb) = (lower.width, higher.width);
+            std::array::from_fn(|l| {
+                let (k, w) = (2 * l, [wa, wb][l]);
+                let o = |i: f32, j: f32| j as usize * w + i as usize;
+                let (i, j) = ([i0[k], i1[k]], [i0[k + 1], i1[k + 1]]);
+                let offsets = [o(i[0], j[0]), o(i[1], j[0]), o(i[0], j[1]), o(i[1], j[1])];
+                Taps::Linear(offsets, (a[k], a[k + 1]))
+            })
+        } else {
+            let i = nearest_axis_four(coords, sizes, ws)?.to_array();
+            let (wa, wb) = (lower.width, higher.width);
+            [
+                Taps::Nearest(i[1] as usize * wa + i[0] as usize),
+                Taps::Nearest(i[3] as usize * wb + i[2] as usize),
+            ]
+        };
+        let c0 = taps[0].read(lower)?;
+        match upper {
+            None => Some(c0),
+            Some(f) => {
+                let c1 = taps[1].read(higher)?;
+                Some(std::array::from_fn(|k| (1.0 - f) * c0[k] + f * c1[k]))
+            }
+        }
+    }
+}
+
+/// Where one level is read for one fragment: a NEAREST texel or LINEAR's four with their
+/// weights (α, β), as offsets j·width + i.
+#[derive(Clone, Copy)]
+enum Taps {
+    Nearest(usize),
+    Linear([usize; 4], (f32, f32)),
+}
+
+impl Taps {
+    /// The filtered colour of `img` at these taps: None for an image with a border or too
+    /// many texels for the lanes' offsets.
+    #[inline(always)]
+    fn read(self, img: &TexImage) -> Option<[f32; 4]> {
+        if img.border != 0 || img.texels().len() > 1 << 23 {
+            return None;
+        }
+        match img.unorm_texels() {
+            Some(unorm) => self.read_with(|o| unorm.get(o).copied()),
+            None => {
+                let texels = img.texels();
+                self.read_with(|o| texels.get(o).map(|&t| unorm_vec(t)))
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn read_with(self, at: impl Fn(usize) -> Option<Vec4>) -> Option<[f32; 4]> {
+        match self {
+            Taps::Nearest(o) => at(o).map(|c| c.to_array()),
+            Taps::Linear(offsets, weights) => bilinear(offsets, weights, at),
+        }
     }
 }
 
@@ -234,12 +325,12 @@ fn reduce_four(s: Vec4, wrap: Wrap) -> Option<Vec4> {
 }
 
 /// `sampler::linear_axis` in lanes: the weights and the two wrapped indices of each lane
-/// (integers, as floats).
+/// (integers, as floats), lane k's image `size[k]` texels along its axis.
 #[inline(always)]
-fn linear_axis_four(s: Vec4, size: usize, wrap: Wrap) -> Option<(Vec4, Vec4, Vec4)> {
-    let x = reduce_four(s, wrap)? * size as f32 - Vec4::splat(0.5);
+fn linear_axis_four(s: Vec4, size: Vec4, wrap: Wrap) -> Option<(Vec4, Vec4, Vec4)> {
+    let x = reduce_four(s, wrap)? * size - Vec4::splat(0.5);
     let f = floor_four(x)?;
-    let (one, top) = (Vec4::ONE, Vec4::splat(size as f32 - 1.0));
+    let (one, top) = (Vec4::ONE, size - Vec4::ONE);
     let next = f + one;
     let (i0, i1) = if wrap == Wrap::Repeat {
         // ⌊x⌋ is at least −1 and at most size − 1 (see `linear_axis`).
@@ -255,9 +346,9 @@ fn linear_axis_four(s: Vec4, size: usize, wrap: Wrap) -> Option<(Vec4, Vec4, Vec
 
 /// The NEAREST index of each lane (`filter_any`'s: ⌊reduce(s) · size⌋ wrapped), as floats.
 #[inline(always)]
-fn nearest_axis_four(s: Vec4, size: usize, wrap: Wrap) -> Option<Vec4> {
-    let f = floor_four(reduce_four(s, wrap)? * size as f32)?;
-    let top = Vec4::splat(size as f32 - 1.0);
+fn nearest_axis_four(s: Vec4, size: Vec4, wrap: Wrap) -> Option<Vec4> {
+    let f = floor_four(reduce_four(s, wrap)? * size)?;
+    let top = size - Vec4::ONE;
     // REPEAT's reduced u is in [0, size]: only `size` itself wraps (to 0).
     let f = if wrap == Wrap::Repeat {
         Vec4::select(f.cmpgt(top), Vec4::ZERO, f)
@@ -411,5 +502,82 @@ mod tests {
             }
         }
         assert!(checked > 60_000);
+    }
+
+    /// One fragment with its axes and levels in lanes gives the colour of the level-by-level
+    /// filter bit for bit, for every filter pair, both wraps alike on the two axes (unlike
+    /// wraps and CLAMP are refused), square, oblong, 1-texel and byte-read images, and
+    /// coordinates near texel edges, far out, tiny, huge, NaN and infinite.
+    #[test]
+    fn one_in_lanes_is_the_filter() {
+        let mut next = xorshift64(0x0de1_1a7e);
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e-9,
+            3e6,
+            -5e6,
+            1e30,
+            f32::NAN,
+            f32::INFINITY,
+        ];
+        let (mut lanes, mut refused) = (0, 0);
+        for (w, h) in [(1, 1), (8, 2), (5, 3), (64, 64), (300, 220)] {
+            for min in [
+                MinFilter::Nearest,
+                MinFilter::LinearMipmapNearest,
+                MinFilter::NearestMipmapLinear,
+                MinFilter::LinearMipmapLinear,
+            ] {
+                for mag in [MagFilter::Nearest, MagFilter::Linear] {
+                    for wrap in [
+                        [Wrap::Repeat; 2],
+                        [Wrap::ClampToEdge; 2],
+                        [Wrap::Repeat, Wrap::ClampToEdge],
+                        [Wrap::Clamp; 2],
+                    ] {
+                        let params = TexParams {
+                            min_filter: min,
+                            mag_filter: mag,
+                            wrap: [wrap[0], wrap[1], Wrap::Repeat],
+                            ..TexParams::default()
+                        };
+                        let tex = texture(w, h, params, &mut next);
+                        for _ in 0..200 {
+                            let mut coord = || {
+                                let r = next();
+                                if r.is_multiple_of(11) {
+                                    specials[(r >> 8) as usize % specials.len()]
+                                } else {
+                                    ((r >> 11) % 64_000) as f32 / 8_000.0 - 4.0
+                                }
+                            };
+                            let (s, t) = (coord(), coord());
+                            let lambda = ((next() % 200) as f32 - 50.0) / 16.0;
+                            let pick = tex.pick(tex.lod(lambda, 0.0));
+                            let by_filter = tex.filtered(0, [s, t, 0.0], pick);
+                            match tex.one_in_lanes(s, t, pick) {
+                                Some(c) => {
+                                    let bits = |c: [f32; 4]| c.map(f32::to_bits);
+                                    assert_eq!(
+                                        bits(c),
+                                        bits(by_filter),
+                                        "{w}x{h} {min:?}/{mag:?} {wrap:?} ({s}, {t}) {pick:?}"
+                                    );
+                                    lanes += 1;
+                                }
+                                None => refused += 1,
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            lanes > 15_000 && refused > 8_000,
+            "{lanes} in lanes, {refused} not"
+        );
     }
 }
