@@ -234,15 +234,32 @@ const FETCHED_BYTES: usize = 128;
 /// # Safety
 /// The application must have made those elements readable (it did, by enabling the array
 /// and issuing a draw that references them); NULL and overflow are refused before reading.
+#[inline(always)]
 unsafe fn view<'a>(
     a: &ArrayState,
     ctx: &'a Context,
     first: usize,
     last: usize,
 ) -> GlResult<Option<ArrayView<'a>>> {
+    // (Most arrays of a draw are disabled: that answer costs no call.)
     if !a.enabled {
         return Ok(None);
     }
+    // SAFETY: forwarded from the caller.
+    unsafe { enabled_view(a, ctx, first, last) }.map(Some)
+}
+
+/// `view` of an enabled array.
+///
+/// # Safety
+/// As for `view`.
+#[inline(never)]
+unsafe fn enabled_view<'a>(
+    a: &ArrayState,
+    ctx: &'a Context,
+    first: usize,
+    last: usize,
+) -> GlResult<ArrayView<'a>> {
     let bytes = if a.buffer != 0 {
         buffer_elements(a, &ctx.buffers, first, last)?
     } else {
@@ -250,7 +267,7 @@ unsafe fn view<'a>(
         // SAFETY: see above; `element_span` checked that the range is non-NULL and fits.
         unsafe { c_slice(addr as *const u8, len) }.map_err(|e| e.gl("an array"))?
     };
-    Ok(Some(ArrayView::new(bytes, first, a)))
+    Ok(ArrayView::new(bytes, first, a))
 }
 
 /// The enabled arrays as views of elements `first..=last`. `all`: colour indices too
