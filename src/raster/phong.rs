@@ -189,7 +189,9 @@ pub fn rasterize_phong(
     });
     let alone = texture.and_then(|t| AloneUnit::new(t, &tex_planes, sizes.as_ref()?));
     lighter.begin();
-    let mut shader = FragmentShader {
+    // (Made in its cell: moving a shader into one had cost a copy of it per triangle.)
+    let gathers = alone.is_some();
+    let shader = RefCell::new(FragmentShader {
         alone,
         qf_plane,
         perspective,
@@ -202,7 +204,7 @@ pub fn rasterize_phong(
         fog: ops.fog,
         front: prim.front,
         lighter,
-    };
+    });
 
     // Plain per-fragment state (`FastSpans`: no stencil, alpha test, fog, stipple, …): the
     // spans go through the ordinary path's span writer — depths tested four at a time, the
@@ -213,8 +215,6 @@ pub fn rasterize_phong(
             dx: dzdx,
             dy: dzdy,
         });
-        let gathers = shader.alone.is_some();
-        let shader = RefCell::new(shader);
         let order = fast.order;
         fast_rows(&rows, ops, fast, |fy, fx| ShadedColors {
             shader: &shader,
@@ -226,6 +226,7 @@ pub fn rasterize_phong(
         return;
     }
 
+    let mut shader = shader.borrow_mut();
     for py in py0..=py1 {
         let row = py - by0;
         let (mut lo, mut hi) = (0, px1 - px0);
