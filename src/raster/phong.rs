@@ -609,13 +609,7 @@ impl<'a> AloneUnit<'a> {
         let tex = match (self.levels, self.size) {
             (Some(levels), _) => u.texture.sample_four_chosen(coords, levels),
             (None, size) => {
-                let mut lambdas = [0.0; 4];
-                if let Some(size) = size {
-                    for k in 0..4 {
-                        let v = Vec4::new(coords[0][k], coords[1][k], coords[2][k], coords[3][k]);
-                        lambdas[k] = lambda_at(p, v, size);
-                    }
-                }
+                let lambdas = size.map_or([0.0; 4], |size| lambdas_four(p, coords, size));
                 u.texture.sample_four(coords, lambdas, u.env.lod_bias)
             }
         };
@@ -652,6 +646,28 @@ fn shared_lambda(p: &Plane<Vec4>, size: Option<[f32; 3]>) -> Option<f32> {
 #[inline]
 fn lambda_at(p: &Plane<Vec4>, v: Vec4, size: [f32; 3]) -> f32 {
     lambda(ratio_change(v, p.dx), ratio_change(v, p.dy), size)
+}
+
+/// `lambda_at` of four fragments whose coordinates are `coords` (s, t, r and q of the four,
+/// by component), in the lanes of vectors: each lane does `ratio_change`'s and `lambda`'s
+/// operations in their order (f32::max's choice of the number over a NaN included), then
+/// its own `log2`, so the λ are `lambda_at`'s bit for bit.
+#[inline(always)]
+fn lambdas_four(p: &Plane<Vec4>, coords: [Vec4; 4], size: [f32; 3]) -> [f32; 4] {
+    let [s, t, r, q] = coords;
+    let inv = Vec4::ONE / (q * q);
+    let length = |d: Vec4| {
+        let [dv, dw] = [d.truncate().to_array(), [d.w; 3]];
+        let change = |c: usize, v: Vec4| {
+            (Vec4::splat(dv[c]) * q - v * Vec4::splat(dw[c])) * inv * Vec4::splat(size[c])
+        };
+        let (u, v, w) = (change(0, s), change(1, t), change(2, r));
+        Vec4::from_array((u * u + v * v + w * w).to_array().map(f32::sqrt))
+    };
+    let (x, y) = (length(p.dx), length(p.dy));
+    let larger = Vec4::select(x.cmplt(y), y, x);
+    let larger = Vec4::select(x.is_nan_mask(), y, Vec4::select(y.is_nan_mask(), x, larger));
+    larger.to_array().map(f32::log2)
 }
 
 /// The change of (s/q, t/q, r/q) where homogeneous coordinates `v` change by `dv`:
@@ -779,5 +795,50 @@ mod tests {
             assert_eq!(shared_lambda(&p, None), Some(0.0));
         }
         assert_eq!(checked, 48_000);
+    }
+
+    /// Four fragments' λ in lanes are `lambda_at`'s bit for bit: planes of every scale and
+    /// sign, q changing across the triangle, zeros of both signs, NaN and infinite inputs.
+    #[test]
+    fn four_lambdas_are_each_lambda() {
+        let mut next = xorshift64(0x4a3b_da00);
+        let mut value = || -> f32 {
+            let r = next();
+            match r % 23 {
+                0 => 0.0,
+                1 => -0.0,
+                2 => f32::NAN,
+                3 => f32::INFINITY,
+                4 => -1e-30,
+                _ => {
+                    let m = ((r >> 8) % 20_000) as f32 / 100.0 - 100.0;
+                    m * 10f32.powi(((r >> 40) % 17) as i32 - 8)
+                }
+            }
+        };
+        let sizes = [[64.0, 32.0, 0.0], [1.0, 1.0, 0.0], [128.0, 128.0, 8.0]];
+        for case in 0..4000 {
+            let p = Plane {
+                at0: Vec4::new(value(), value(), value(), value()),
+                dx: Vec4::new(value(), value(), value(), value()),
+                dy: Vec4::new(value(), value(), value(), value()),
+            };
+            let size = sizes[case % 3];
+            let fy = (case % 7) as f32 * 3.0;
+            let xs = [0.0, 1.0, 2.0, 3.0].map(|x| x + (case % 5) as f32 * 40.0);
+            let at: [Vec4; 4] = xs.map(|fx| p.at(fx, fy));
+            let by_component: [Vec4; 4] =
+                std::array::from_fn(|c| Vec4::from_array(at.map(|v| v[c])));
+            let four = lambdas_four(&p, by_component, size);
+            for k in 0..4 {
+                let each = lambda_at(&p, at[k], size);
+                assert!(
+                    each.to_bits() == four[k].to_bits() || (each.is_nan() && four[k].is_nan()),
+                    "{p:?} at {}: {each} against {}",
+                    xs[k],
+                    four[k]
+                );
+            }
+        }
     }
 }
