@@ -778,7 +778,12 @@ impl PrimitiveRasterizer<'_, '_> {
             return true;
         }
         let mask = codes[0] | codes[1] | codes[2];
-        let attr = v.map(|i| self.phong_vertex(i));
+        // (Spelled out: `map`'s closure stayed a call per vertex.)
+        let attr = [
+            self.phong_vertex(v[0]),
+            self.phong_vertex(v[1]),
+            self.phong_vertex(v[2]),
+        ];
         let textured = self.pixel.as_ref().is_some_and(|p| p.texture.is_some());
         let src = Source {
             v,

@@ -180,13 +180,12 @@ pub fn rasterize_phong(
     // Per textured unit: the plane of (s, t, r, q) (weighted like the colours) and, where
     // λ matters, the base level's size for it.
     let sizes = texture.map(|t| t.lod_sizes());
-    let tex_planes: [Option<Plane<Vec4>>; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| {
-        let t = texture?;
-        t.units
-            .iter()
-            .any(|s| s.unit == u)
-            .then(|| plane(pa.tex[u], pb.tex[u], pc.tex[u]))
-    });
+    // (A loop over the units sampled: `from_fn`'s closure stayed a call per unit.)
+    let mut tex_planes: [Option<Plane<Vec4>>; MAX_TEXTURE_UNITS] = [None; MAX_TEXTURE_UNITS];
+    for s in texture.iter().flat_map(|t| &t.units) {
+        let u = s.unit;
+        tex_planes[u] = Some(plane(pa.tex[u], pb.tex[u], pc.tex[u]));
+    }
     let alone = texture.and_then(|t| AloneUnit::new(t, &tex_planes, sizes.as_ref()?));
     lighter.begin();
     // (Made in its cell: moving a shader into one had cost a copy of it per triangle.)
@@ -608,12 +607,21 @@ impl<'a> AloneUnit<'a> {
         let coords: [Vec4; 4] = std::array::from_fn(|c| rows[c] + Vec4::splat(dx[c]) * columns);
         let tex = match (self.levels, self.size) {
             (Some(levels), _) => u.texture.sample_four_chosen(coords, levels),
-            (None, size) => {
-                let lambdas = size.map_or([0.0; 4], |size| lambdas_four(p, coords, size));
-                u.texture.sample_four(coords, lambdas, u.env.lod_bias)
-            }
+            (None, _) => self.sampled_four(coords),
         };
         u.env.apply_four(u.texture.base, tex, primary)
+    }
+
+    /// The four fragments at `coords` sampled with their own λ (out of line, so that the
+    /// chosen-levels path above stays as lean as an affine triangle's spans need).
+    #[inline(never)]
+    fn sampled_four(&self, coords: [Vec4; 4]) -> [Vec4; 4] {
+        let lambdas = self
+            .size
+            .map_or([0.0; 4], |size| lambdas_four(&self.plane, coords, size));
+        self.unit
+            .texture
+            .sample_four(coords, lambdas, self.unit.env.lod_bias)
     }
 }
 

@@ -110,7 +110,14 @@ impl CompleteTexture {
             return self.picked(pick, [pick_weight(pick); 4], s, t);
         }
         // Their own λ: in lanes if all four pick the same levels and filter.
-        let picks = lambdas.map(|l| self.pick(self.lod(l, bias)));
+        // (Spelled out: `map`'s closure stayed a call per fragment.)
+        let pick = |l: f32| self.pick(self.lod(l, bias));
+        let picks = [
+            pick(lambdas[0]),
+            pick(lambdas[1]),
+            pick(lambdas[2]),
+            pick(lambdas[3]),
+        ];
         let same = |a: Pick, b: Pick| match (a, b) {
             (
                 Pick::Two { level, linear, .. },
