@@ -12,8 +12,7 @@
 
 use glam::Vec4;
 
-use super::fragment::{BlendOp, SpanColors};
-use crate::raster::fragment::pack_in_order;
+use super::fragment::{pack_in_order, BlendOp, SpanColors};
 
 /// Up to four fragments waiting for their colours: where they are written (pixel indices
 /// into the band's colour rows) and where they are shaded (columns and rows from the

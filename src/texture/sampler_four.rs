@@ -278,11 +278,11 @@ enum Taps {
 }
 
 impl Taps {
-    /// The filtered colour of `img` at these taps: None for an image with a border or too
-    /// many texels for the lanes' offsets.
+    /// The filtered colour of `img` at these taps: None for an image with a border. (The
+    /// offsets are integers, not `filter_texels`' mantissa bits: no limit on the size.)
     #[inline(always)]
     fn read(self, img: &TexImage) -> Option<[f32; 4]> {
-        if img.border != 0 || img.texels().len() > 1 << 23 {
+        if img.border != 0 {
             return None;
         }
         match img.unorm_texels() {
