@@ -172,7 +172,10 @@ impl DrawSnapshot {
         let t = s.transform;
         s.texture
             .any_enabled()
-            .then(|| DrawTexture::new(s.texture, std::array::from_fn(|u| *t.textures[u].top())))
+            .then(|| {
+                let matrices = std::array::from_fn(|u| *t.textures[u].top());
+                DrawTexture::new(s.texture, matrices, s.quality == Quality::Fast)
+            })
             .flatten()
     }
 

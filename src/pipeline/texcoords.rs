@@ -27,9 +27,14 @@ pub struct DrawTexture {
 }
 
 impl DrawTexture {
-    /// None when no unit textures (the draw takes the untextured path).
-    pub fn new(state: &TextureState, matrices: [DMat4; MAX_TEXTURE_UNITS]) -> Option<DrawTexture> {
-        let units = TextureSnapshot::build(state)?;
+    /// None when no unit textures (the draw takes the untextured path). `fixed_point`:
+    /// `fast` quality's LINEAR filter (`texture::fixed_point`).
+    pub fn new(
+        state: &TextureState,
+        matrices: [DMat4; MAX_TEXTURE_UNITS],
+        fixed_point: bool,
+    ) -> Option<DrawTexture> {
+        let units = TextureSnapshot::build_with(state, fixed_point)?;
         let used = |u: usize| units.units.iter().any(|s| s.unit == u);
         let gens: [[CoordGen; 4]; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| state.units[u].gen);
         let generates =

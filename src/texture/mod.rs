@@ -36,6 +36,7 @@
 //!    triangle whose λ is one value chooses its levels once (`choose`, `sample_four_chosen`).
 
 pub mod env;
+mod fixed_point;
 pub mod format;
 pub mod image;
 pub mod mipmap;

@@ -25,6 +25,15 @@ pub(super) enum Pick {
     Two { level: usize, f: f32, linear: bool },
 }
 
+impl Pick {
+    /// Whether the pick filters LINEAR.
+    pub(super) fn linear(self) -> bool {
+        match self {
+            Pick::One { linear, .. } | Pick::Two { linear, .. } => linear,
+        }
+    }
+}
+
 /// A complete texture as a unit samples it: levels base … q of each face, its parameters.
 #[derive(Clone, Debug)]
 pub struct CompleteTexture {
@@ -40,6 +49,8 @@ pub struct CompleteTexture {
     c: f32,
     /// Whether `sample_four` takes four fragments in lanes (see `sampler_four`).
     pub(super) lanes: bool,
+    /// Whether LINEAR filters in fixed point (`fixed_point`: `fast` quality, where it serves).
+    pub(super) fixed: bool,
 }
 
 /// Section 3.8.9: c = 0.5 when the magnification filter is LINEAR and the minification one
@@ -182,10 +193,18 @@ impl CompleteTexture {
             border: base.texel_from_rgba(params.border_color, 0.0, 1.0),
             c: switch_point(params.min_filter, params.mag_filter),
             lanes: Self::in_lanes(target, params.wrap),
+            fixed: false,
             levels,
             level_count,
             params,
         }
+    }
+
+    /// This texture as `fast` quality samples it: LINEAR in fixed point where that serves
+    /// (`fixed_point`).
+    pub fn fixed_point(mut self) -> Self {
+        self.fixed = self.fixed_serves();
+        self
     }
 
     /// The base level's (width, height, depth) for `lambda`, 0 for missing dimensions.
@@ -236,6 +255,11 @@ impl CompleteTexture {
         } else {
             (0, [s, t, r])
         };
+        if self.fixed {
+            if let Some(c) = self.fixed_one(st[0], st[1], pick) {
+                return c;
+            }
+        }
         match self.one_in_lanes(st[0], st[1], pick) {
             Some(c) => c,
             None => self.filtered(face, st, pick),

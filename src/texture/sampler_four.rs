@@ -138,6 +138,11 @@ impl CompleteTexture {
     /// The filtered colours of levels `pick` (the upper one weighted `f` per fragment).
     #[inline(always)]
     fn picked(&self, pick: Pick, f: [f32; 4], s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
+        if self.fixed && pick.linear() {
+            // (None where one of the four is out of the fixed range: one by one then, each
+            // as `sample` filters it.)
+            return self.fixed_four(pick, f, s, t);
+        }
         match pick {
             Pick::One { level, linear } => self.filter_four(self.level(0, level), linear, s, t),
             Pick::Two { level, linear, .. } => {
@@ -377,17 +382,37 @@ fn floor_four(x: Vec4) -> Option<Vec4> {
     Some(Vec4::select(n.cmpgt(x), n - Vec4::ONE, n))
 }
 
+/// A `w` × `h` RGBA texture with its whole mipmap chain, each texel `texel()` (for tests).
+#[cfg(test)]
+pub(super) fn mipmapped(
+    w: usize,
+    h: usize,
+    params: super::params::TexParams,
+    mut texel: impl FnMut() -> [f32; 4],
+) -> CompleteTexture {
+    use super::format::BaseFormat;
+    use std::sync::Arc;
+    let mut levels = Vec::new();
+    let (mut lw, mut lh) = (w, h);
+    loop {
+        let rgba: Vec<[f32; 4]> = (0..lw * lh).map(|_| texel()).collect();
+        let img = TexImage::from_rgba([lw, lh, 1], 2, 0, 0x1908, BaseFormat::Rgba, &rgba);
+        levels.push(Arc::new(img));
+        if lw == 1 && lh == 1 {
+            break;
+        }
+        (lw, lh) = ((lw / 2).max(1), (lh / 2).max(1));
+    }
+    let n = levels.len();
+    CompleteTexture::new(Target::Tex2D, levels, n, params)
+}
+
 #[cfg(test)]
 mod tests {
-    use std::sync::Arc;
-
     use glam::Vec4;
 
-    use super::super::format::BaseFormat;
-    use super::super::image::TexImage;
     use super::super::params::{MagFilter, MinFilter, TexParams, Wrap};
     use super::super::sampler::CompleteTexture;
-    use super::super::target::Target;
     use crate::test_rng::xorshift64;
 
     /// A `w` × `h` RGBA texture with its whole mipmap chain of random texels.
@@ -397,21 +422,9 @@ mod tests {
         params: TexParams,
         next: &mut impl FnMut() -> u64,
     ) -> CompleteTexture {
-        let mut levels = Vec::new();
-        let (mut lw, mut lh) = (w, h);
-        loop {
-            let rgba: Vec<[f32; 4]> = (0..lw * lh)
-                .map(|_| [0; 4].map(|_: i32| (next() % 256) as f32 / 255.0))
-                .collect();
-            let img = TexImage::from_rgba([lw, lh, 1], 2, 0, 0x1908, BaseFormat::Rgba, &rgba);
-            levels.push(Arc::new(img));
-            if lw == 1 && lh == 1 {
-                break;
-            }
-            (lw, lh) = ((lw / 2).max(1), (lh / 2).max(1));
-        }
-        let n = levels.len();
-        CompleteTexture::new(Target::Tex2D, levels, n, params)
+        super::mipmapped(w, h, params, || {
+            [0; 4].map(|_: i32| (next() % 256) as f32 / 255.0)
+        })
     }
 
     /// Four fragments sampled at once give `sample`'s colours bit for bit: every filter pair,

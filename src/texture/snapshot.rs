@@ -45,12 +45,23 @@ impl TextureSnapshot {
     /// None when no unit textures (every unit disabled, or enabled with an incomplete
     /// texture, which section 3.8.16 of 2.1 treats as disabled).
     pub fn build(state: &TextureState) -> Option<Arc<TextureSnapshot>> {
+        Self::build_with(state, false)
+    }
+
+    /// `build`, the textures filtering LINEAR in fixed point where `fixed_point` (`fast`
+    /// quality; see `texture::fixed_point`).
+    pub fn build_with(state: &TextureState, fixed_point: bool) -> Option<Arc<TextureSnapshot>> {
         if !state.any_enabled() {
             return None;
         }
         let units: Vec<UnitSampler> = (0..MAX_TEXTURE_UNITS)
             .filter_map(|u| {
                 let texture = state.unit_object(u)?.complete()?;
+                let texture = if fixed_point {
+                    texture.fixed_point()
+                } else {
+                    texture
+                };
                 Some(UnitSampler {
                     unit: u,
                     texture,
