@@ -213,6 +213,7 @@ impl Context {
                     lines: self.raster.line_smooth,
                     polygons: self.raster.polygon_smooth,
                 },
+                fixed_blend: self.quality == crate::quality::Quality::Fast,
                 ..self.fragment
             },
             clip_planes: self.user_clip_planes(),

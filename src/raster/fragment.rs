@@ -14,6 +14,7 @@ use glam::{Vec4, Vec4Swizzles};
 use super::four_lanes::{runs_of_four, Depths, Lanes, Mask, DEPTH_LANE_MAX};
 use super::gathered::Gathered;
 use super::logic_op::logic_op_pixel;
+use super::over_fixed;
 use super::over_four::over_four;
 use crate::framebuffer::{quantize_depth, Band, ColorBand, DepthBand, StencilBand};
 use crate::gl::GL_NONE;
@@ -161,6 +162,9 @@ pub struct FastSpans {
     /// as their own cases: decided once per state, so a triangle permutes its colour planes
     /// with a swizzle (or not at all) instead of indexing by a runtime layout.
     pub order: MemoryOrder,
+    /// `fast` quality: GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA blends in integers
+    /// (`BlendOverFixed`).
+    pub fixed_blend: bool,
 }
 
 /// The channel of each byte of a stored pixel (`lanes[byte] = channel`, see `memory_lanes`).
@@ -264,6 +268,30 @@ impl BlendOp for BlendOver {
     #[inline(always)]
     fn blend_four(self, src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
         over_four(src, dst)
+    }
+}
+
+/// `BlendOver` in integers, `fast` quality's (`over_fixed`): the colour and alpha rounded to
+/// bytes, the blend of bytes rounded to a byte.
+#[derive(Clone, Copy, Debug)]
+pub struct BlendOverFixed;
+
+impl BlendOp for BlendOverFixed {
+    const BLENDS: bool = true;
+    #[inline(always)]
+    fn blend(self, src: Vec4, dst: Vec4) -> Vec4 {
+        // (The span path asks `blend_pixel`; this is its value, for completeness.)
+        let dst = (dst * 255.0).round().to_array().map(|c| c as u8);
+        unpack_pixel(over_fixed::over_pixel(src, dst))
+    }
+    #[inline(always)]
+    fn blend_pixel(self, src: Vec4, dst: [u8; 4]) -> [u8; 4] {
+        over_fixed::over_pixel(src, dst)
+    }
+    const IN_FOURS: bool = true;
+    #[inline(always)]
+    fn blend_four(self, src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
+        over_fixed::over_four(src, dst)
     }
 }
 
@@ -589,6 +617,7 @@ impl FastSpans {
     pub fn run(self, l: impl FastLoop) {
         match self.blend {
             None => self.run_blending(l, NoBlend),
+            Some(b) if b.is_over() && self.fixed_blend => self.run_blending(l, BlendOverFixed),
             Some(b) if b.is_over() => self.run_blending(l, BlendOver),
             Some(b) => self.run_blending(l, b),
         }
@@ -797,6 +826,7 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
                     depth: self.depth_test,
                     blend,
                     order,
+                    fixed_blend: s.fixed_blend,
                 })
             }),
             _ => None,

@@ -10,6 +10,7 @@ pub mod fragment;
 pub mod gathered;
 pub mod line;
 pub mod logic_op;
+pub mod over_fixed;
 pub mod over_four;
 pub mod phong;
 pub mod pixels;

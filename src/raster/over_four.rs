@@ -48,6 +48,33 @@ fn channel_over(s: Vec4, alpha: Vec4, dst: UVec4) -> UVec4 {
     UVec4::from_array(v.to_array().map(f32::to_bits))
 }
 
+/// Four colours and four stored pixels a round, for the blends' tests: the colours from a
+/// pseudo-random sequence (`seed`) and, every `period` values, the six of `ends`; the stored
+/// bytes every value in every lane over the rounds.
+#[cfg(test)]
+pub(crate) fn blend_cases(
+    seed: u32,
+    rounds: u32,
+    ends: [f32; 6],
+    period: u32,
+) -> impl Iterator<Item = ([Vec4; 4], [[u8; 4]; 4])> {
+    let mut rnd = crate::test_rng::xorshift32(seed);
+    (0..rounds).map(move |round| {
+        let mut value = |j: u32| match (round + j) % period {
+            k @ 0..=5 => ends[k as usize],
+            _ => rnd() as f32 / u32::MAX as f32,
+        };
+        let src =
+            [0, 1, 2, 3].map(|i| Vec4::new(value(i), value(i + 1), value(i + 2), value(i + 3)));
+        let base = (round % 64) as u8 * 4;
+        let dst = [0u8, 1, 2, 3].map(|i| {
+            let b = base.wrapping_add(i);
+            [b, b.wrapping_add(85), b.wrapping_add(170), rnd() as u8]
+        });
+        (src, dst)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -61,7 +88,6 @@ mod tests {
     /// sequence plus the ends of [0, 1] and values one ulp inside them.
     #[test]
     fn over_four_writes_what_one_at_a_time_writes() {
-        let mut rnd = crate::test_rng::xorshift32(0x2545_f491);
         let ends = [
             0.0,
             1.0,
@@ -70,18 +96,7 @@ mod tests {
             1.0 - f32::EPSILON / 2.0,
             1.0 / 255.0,
         ];
-        for round in 0..4000u32 {
-            let mut value = |j: u32| match (round + j) % 11 {
-                k @ 0..=5 => ends[k as usize],
-                _ => rnd() as f32 / u32::MAX as f32,
-            };
-            let src =
-                [0, 1, 2, 3].map(|i| Vec4::new(value(i), value(i + 1), value(i + 2), value(i + 3)));
-            let base = (round % 64) as u8 * 4;
-            let dst = [0u8, 1, 2, 3].map(|i| {
-                let b = base.wrapping_add(i);
-                [b, b.wrapping_add(85), b.wrapping_add(170), rnd() as u8]
-            });
+        for (src, dst) in blend_cases(0x2545_f491, 4000, ends, 11) {
             assert_eq!(
                 over_four(src, dst),
                 one_at_a_time(src, dst),

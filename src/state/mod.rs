@@ -248,6 +248,9 @@ pub struct FragmentState {
     /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH (taken from `RasterState` when a
     /// draw is recorded): the rasterizers then weigh each fragment's alpha by its coverage.
     pub antialias: Antialias,
+    /// `fast` quality (taken from the context's quality when a draw is recorded): the span
+    /// path blends GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA in integers (`raster::over_fixed`).
+    pub fixed_blend: bool,
 }
 
 /// Which primitives are antialiased (sections 3.3, 3.4.2, 3.5.6): `raster::antialias`
@@ -306,6 +309,7 @@ impl Default for FragmentState {
             index_logic_op: false,
             count_samples: false,
             antialias: Antialias::default(),
+            fixed_blend: false,
         }
     }
 }
