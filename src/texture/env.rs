@@ -331,17 +331,15 @@ impl TexEnv {
     pub fn apply_four(&self, base: BaseFormat, tex: [Vec4; 4], prev: [Vec4; 4]) -> [Vec4; 4] {
         let (col, alp) = (base.has_color(), base.has_alpha());
         let mask = BVec4A::new(col, col, col, alp);
-        let clamp = |c: Vec4| {
-            let low = Vec4::select(c.cmplt(Vec4::ZERO), Vec4::ZERO, c);
-            Vec4::select(low.cmpgt(Vec4::ONE), Vec4::ONE, low)
-        };
         // (The mode decided once for the four, each arm a loop of its own.)
         match self.mode {
             // (x · 1 is x, so the channels a format lacks pass through.)
-            EnvMode::Modulate => {
-                std::array::from_fn(|k| clamp(prev[k] * Vec4::select(mask, tex[k], Vec4::ONE)))
+            EnvMode::Modulate => std::array::from_fn(|k| {
+                clamp_keeping_nan(prev[k] * Vec4::select(mask, tex[k], Vec4::ONE))
+            }),
+            EnvMode::Replace => {
+                std::array::from_fn(|k| clamp_keeping_nan(Vec4::select(mask, tex[k], prev[k])))
             }
-            EnvMode::Replace => std::array::from_fn(|k| clamp(Vec4::select(mask, tex[k], prev[k]))),
             _ => std::array::from_fn(|k| {
                 let (t, p) = (tex[k].to_array(), prev[k].to_array());
                 let c = self.apply(base, t, p, p, &[]);
@@ -409,6 +407,22 @@ impl TexEnv {
         };
         Some([rgb[0], rgb[1], rgb[2], a])
     }
+}
+
+/// `f32::clamp(x, 0.0, 1.0)` in each lane, NaN kept (and −0 kept): on SSE2 two instructions,
+/// as MAXPS and MINPS return their second operand where either is NaN or both are zeros.
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[inline(always)]
+fn clamp_keeping_nan(c: Vec4) -> Vec4 {
+    Vec4::ONE.min(Vec4::ZERO.max(c))
+}
+
+/// `f32::clamp(x, 0.0, 1.0)` in each lane, NaN kept (where glam's min and max are not SSE's).
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+#[inline(always)]
+fn clamp_keeping_nan(c: Vec4) -> Vec4 {
+    let low = Vec4::select(c.cmplt(Vec4::ZERO), Vec4::ZERO, c);
+    Vec4::select(low.cmpgt(Vec4::ONE), Vec4::ONE, low)
 }
 
 #[cfg(test)]
