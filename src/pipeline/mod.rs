@@ -898,16 +898,16 @@ impl PrimitiveRasterizer<'_, '_> {
             }
             None => win,
         };
-        let shading = TriangleShading::Smooth {
-            secondary: self.secondary,
-            linear: false,
-        };
+        // `fast`: the colours linearly where that keeps them within half a level (the
+        // texture coordinates stay perspective-correct; `rasterize_phong` decides the rest).
+        let affine = self.affine && lighting == PhongPrim::NONE && self.fog.is_none();
         for k in 1..win.len() - 1 {
-            let prim = RasterPrim::Triangle {
-                v: [win[0], win[k], win[k + 1]],
-                shading,
-                offset,
+            let v = [win[0], win[k], win[k + 1]];
+            let shading = TriangleShading::Smooth {
+                secondary: self.secondary,
+                linear: affine && nearly_affine_weights([&v[0], &v[1], &v[2]]),
             };
+            let prim = RasterPrim::Triangle { v, shading, offset };
             let attrs = PhongPrim {
                 v: [attr[0], attr[k], attr[k + 1]],
                 lighting,

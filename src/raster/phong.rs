@@ -117,9 +117,15 @@ impl PhongPrim {
 /// Rasterizes one triangle with per-fragment inputs into `ops`: each fragment that passes
 /// the depth test is lit with `lighting` (or takes the interpolated vertex colours), then
 /// textured with `texture`, then gets the secondary colour and fog.
+///
+/// `linear_colors` (`fast`, where `nearly_affine` allows it for the triangle): the vertex
+/// colours interpolated linearly in window space, the texture coordinates still
+/// perspective-correct.
+#[allow(clippy::too_many_arguments)]
 pub fn rasterize_phong(
     verts: [&WinVertex; 3],
     prim: &PhongPrim,
+    linear_colors: bool,
     lighting: Option<&PixelLighting>,
     texture: Option<&TextureSnapshot>,
     offset: Option<DepthOffset>,
@@ -151,10 +157,15 @@ pub fn rasterize_phong(
 
     // Lighting inputs: attribute/w and 1/w (relative to the first vertex's), as colours are.
     let weights = perspective_q([a, b, c]);
-    let perspective = weights.is_some();
     let plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], weights);
+    // The colours' weights: none where they go linearly (never for a fragment-lit triangle,
+    // whose eye position and normal take the weights; nor with fog, whose coordinate does).
+    let linear_colors = linear_colors && lighting.is_none() && ops.fog.is_none();
+    let color_weights = if linear_colors { None } else { weights };
+    let perspective = color_weights.is_some();
+    let color_plane_of = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], color_weights);
     // q and the fog coordinate share one plane (x: q, y: fog·q).
-    let qf_plane = plane(
+    let qf_plane = color_plane_of(
         Vec4::new(1.0, a.fog, 0.0, 0.0),
         Vec4::new(1.0, b.fog, 0.0, 0.0),
         Vec4::new(1.0, c.fog, 0.0, 0.0),
@@ -173,11 +184,11 @@ pub fn rasterize_phong(
     // Lit per vertex: the window vertices' colours, interpolated as the ordinary path does.
     let vertex_colors = setup.is_none().then(|| {
         (
-            plane(a.color, b.color, c.color),
-            plane(a.secondary, b.secondary, c.secondary),
+            color_plane_of(a.color, b.color, c.color),
+            color_plane_of(a.secondary, b.secondary, c.secondary),
         )
     });
-    // Per textured unit: the plane of (s, t, r, q) (weighted like the colours) and, where
+    // Per textured unit: the plane of (s, t, r, q) (perspective-weighted always) and, where
     // λ matters, the base level's size for it.
     let sizes = texture.map(|t| t.lod_sizes());
     // (A loop over the units sampled: `from_fn`'s closure stayed a call per unit.)

@@ -899,10 +899,12 @@ fn draw_band<P: FragmentProbe>(
             let p = &tables.prims[q.phong as usize];
             let t = tables.textures.get(p.texture as usize).map(|t| &**t);
             match (prim, t) {
-                (RasterPrim::Triangle { v, offset, .. }, _) => {
+                (RasterPrim::Triangle { v, offset, shading }, _) => {
                     let l = tables.lightings.get(p.lighting as usize);
                     let lighter = lighter.get_or_insert_with(Default::default);
-                    rasterize_phong([&v[0], &v[1], &v[2]], p, l, t, *offset, lighter, &mut ops);
+                    let linear = matches!(shading, TriangleShading::Smooth { linear: true, .. });
+                    let v = [&v[0], &v[1], &v[2]];
+                    rasterize_phong(v, p, linear, l, t, *offset, lighter, &mut ops);
                     continue;
                 }
                 (
