@@ -118,9 +118,10 @@ impl PhongPrim {
 /// the depth test is lit with `lighting` (or takes the interpolated vertex colours), then
 /// textured with `texture`, then gets the secondary colour and fog.
 ///
-/// `linear_colors` (`fast`, where `nearly_affine` allows it for the triangle): the vertex
-/// colours interpolated linearly in window space, the texture coordinates still
-/// perspective-correct.
+/// `linear_colors` (`fast`, where `nearly_affine` allows it for the triangle; decided by
+/// `phong_fan`, as `rasterize_triangle`'s linear shading is, only for triangles lit per
+/// vertex and without fog): the vertex colours interpolated linearly in window space, the
+/// texture coordinates still perspective-correct.
 #[allow(clippy::too_many_arguments)]
 pub fn rasterize_phong(
     verts: [&WinVertex; 3],
@@ -158,9 +159,9 @@ pub fn rasterize_phong(
     // Lighting inputs: attribute/w and 1/w (relative to the first vertex's), as colours are.
     let weights = perspective_q([a, b, c]);
     let plane = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], weights);
-    // The colours' weights: none where they go linearly (never for a fragment-lit triangle,
-    // whose eye position and normal take the weights; nor with fog, whose coordinate does).
-    let linear_colors = linear_colors && lighting.is_none() && ops.fog.is_none();
+    // The colours' weights: none where they go linearly (a fragment-lit triangle's eye
+    // position and normal, and a fog coordinate, need the weights: never linear).
+    debug_assert!(!linear_colors || (lighting.is_none() && ops.fog.is_none()));
     let color_weights = if linear_colors { None } else { weights };
     let perspective = color_weights.is_some();
     let color_plane_of = |v0: Vec4, v1: Vec4, v2: Vec4| t.planes.vec4([v0, v1, v2], color_weights);
