@@ -20,8 +20,13 @@ use crate::lighting::per_fragment::{FragmentLighter, PixelLighting};
 use crate::lighting::setup::LightingSetup;
 use crate::state::fog::Fog;
 use crate::texture::sampler::lambda;
-use crate::texture::{LevelChoice, TextureSnapshot, UnitSampler, MAX_TEXTURE_UNITS};
+use crate::texture::{
+    LevelChoice, PreparedLevels, TextureSnapshot, UnitSampler, MAX_TEXTURE_UNITS,
+};
 use crate::vertex::batch::TexCoords;
+
+mod vertex_textured;
+use vertex_textured::VertexTextured;
 
 /// What per-fragment lighting interpolates from a vertex.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -227,13 +232,19 @@ pub fn rasterize_phong(
             dy: dzdy,
         });
         let order = fast.order;
-        fast_rows(&rows, ops, fast, |fy, fx| ShadedColors {
+        let general = |fy, fx| ShadedColors {
             shader: &shader,
             order,
             fx,
             fy,
             gathers,
-        });
+        };
+        // (The commonest textured triangle's runs of four in a lean loop of their own.)
+        let lean = VertexTextured::new(&shader.borrow());
+        match &lean {
+            Some(lean) => fast_rows(&rows, ops, fast, |fy, fx| lean.on_row(general(fy, fx))),
+            None => fast_rows(&rows, ops, fast, general),
+        }
         return;
     }
 
@@ -564,6 +575,8 @@ struct AloneUnit<'a> {
     size: Option<[f32; 3]>,
     /// The levels every fragment's λ picks, where that λ is the same at all of them.
     levels: Option<LevelChoice>,
+    /// Those levels resolved for `sample_four_prepared`, where it takes them.
+    prepared: Option<PreparedLevels<'a>>,
 }
 
 impl<'a> AloneUnit<'a> {
@@ -576,11 +589,13 @@ impl<'a> AloneUnit<'a> {
         let plane = planes[unit.unit]?;
         let size = sizes[unit.unit];
         let levels = shared_lambda(&plane, size).map(|l| unit.texture.choose(l, unit.env.lod_bias));
+        let prepared = levels.and_then(|l| unit.texture.prepare(l));
         Some(AloneUnit {
             unit,
             plane,
             size,
             levels,
+            prepared,
         })
     }
 
@@ -604,7 +619,7 @@ impl<'a> AloneUnit<'a> {
     /// `textured` of the four fragments at columns `xs` of rows `ys`.
     #[inline(never)]
     fn textured_four(&self, xs: [f32; 4], ys: LaneRows, primary: [Vec4; 4]) -> [Vec4; 4] {
-        let (u, p) = (self.unit, &self.plane);
+        let p = &self.plane;
         // (s, t, r, q) by component, each lane `p.at` of its spot: the row's value
         // (at0 + dy · fy) plus dx · fx, the same sums per lane.
         let columns = Vec4::from_array(xs);
@@ -617,8 +632,19 @@ impl<'a> AloneUnit<'a> {
             }
         };
         let coords: [Vec4; 4] = std::array::from_fn(|c| rows[c] + Vec4::splat(dx[c]) * columns);
-        let tex = match (self.levels, self.size) {
-            (Some(levels), _) => u.texture.sample_four_chosen(coords, levels),
+        self.textured_at(coords, primary)
+    }
+
+    /// The four fragments whose coordinates are `coords` (by component) textured over
+    /// `primary`: sampled, the environment applied.
+    #[inline(always)]
+    fn textured_at(&self, coords: [Vec4; 4], primary: [Vec4; 4]) -> [Vec4; 4] {
+        let u = self.unit;
+        let tex = match (self.levels, &self.prepared) {
+            (Some(levels), Some(prepared)) => {
+                u.texture.sample_four_prepared(coords, prepared, levels)
+            }
+            (Some(levels), None) => u.texture.sample_four_chosen(coords, levels),
             (None, _) => self.sampled_four(coords),
         };
         u.env.apply_four(u.texture.base, tex, primary)

@@ -55,6 +55,6 @@ mod reference;
 #[cfg(test)]
 mod tests;
 
-pub use sampler_four::LevelChoice;
+pub use sampler_four::{LevelChoice, PreparedLevels};
 pub use snapshot::{TextureSnapshot, UnitSampler};
 pub use state::{TextureState, MAX_TEXTURE_UNITS};

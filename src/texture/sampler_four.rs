@@ -220,6 +220,199 @@ impl CompleteTexture {
     }
 }
 
+/// The levels a triangle's shared λ chose, resolved once for its fragments
+/// (`CompleteTexture::prepare`): each level's texels and size, the filter, the wraps. What
+/// `chosen_four` looks up and checks per four fragments, looked up and checked once.
+#[derive(Clone, Copy)]
+pub struct PreparedLevels<'a> {
+    lower: LaneLevel<'a>,
+    /// The upper level and its weight (the *_MIPMAP_LINEAR filters).
+    upper: Option<(LaneLevel<'a>, f32)>,
+    linear: bool,
+    wrap: [Wrap; 2],
+}
+
+/// One level of `PreparedLevels`: borderless, below 2^20 texels across and 2^23 in all
+/// (`filter_texels`' offsets in the mantissa), its texels as floats or bytes.
+#[derive(Clone, Copy)]
+struct LaneLevel<'a> {
+    texels: LaneTexels<'a>,
+    width: usize,
+    /// The width and the height, in every lane.
+    size: (Vec4, Vec4),
+}
+
+#[derive(Clone, Copy)]
+enum LaneTexels<'a> {
+    Unorm(&'a [Vec4]),
+    Bytes(&'a [super::image::Texel]),
+}
+
+/// `PreparedLevels`' limit on a level's width and height: any coordinate reduced, scaled to
+/// the level and less ½ is then below 2^22, where `floor_four` holds without its check.
+const PREPARED_SIZE: usize = 1 << 20;
+
+impl CompleteTexture {
+    /// `levels` resolved for `sample_four_prepared`: None where `chosen_four` would not
+    /// take them in float lanes (a texture not in lanes, a fixed-point LINEAR filter, a
+    /// level with a border or too large).
+    pub fn prepare(&self, levels: LevelChoice) -> Option<PreparedLevels<'_>> {
+        let pick = levels.pick;
+        if !self.lanes || (self.fixed && pick.linear()) {
+            return None;
+        }
+        let level = |d: usize| {
+            let img = self.level(0, d);
+            let large = img.width > PREPARED_SIZE || img.height > PREPARED_SIZE;
+            if img.border != 0 || large || img.texels().len() > 1 << 23 {
+                return None;
+            }
+            let texels = match img.unorm_texels() {
+                Some(unorm) => LaneTexels::Unorm(unorm),
+                None => LaneTexels::Bytes(img.texels()),
+            };
+            let (w, h) = (img.width as f32, img.height as f32);
+            Some(LaneLevel {
+                texels,
+                width: img.width,
+                size: (Vec4::splat(w), Vec4::splat(h)),
+            })
+        };
+        let [ws, wt, ..] = self.params.wrap;
+        let (lower, upper, linear) = match pick {
+            Pick::One { level: d, linear } => (level(d)?, None, linear),
+            Pick::Two {
+                level: d,
+                f,
+                linear,
+            } => (level(d)?, Some((level(d + 1)?, f)), linear),
+        };
+        Some(PreparedLevels {
+            lower,
+            upper,
+            linear,
+            wrap: [ws, wt],
+        })
+    }
+
+    /// `sample_four_chosen` of the levels `prepared` resolved (`prepare(levels)`): the same
+    /// colours bit for bit.
+    #[inline(always)]
+    pub fn sample_four_prepared(
+        &self,
+        coords: [Vec4; 4],
+        prepared: &PreparedLevels,
+        levels: LevelChoice,
+    ) -> [Vec4; 4] {
+        let (s, t) = if coords[3] == Vec4::ONE {
+            (coords[0], coords[1])
+        } else {
+            quotients(coords)
+        };
+        let filtered = (|| {
+            let [ws, wt] = prepared.wrap;
+            let (us, ut) = (reduce_prepared(s, ws)?, reduce_prepared(t, wt)?);
+            let a = prepared
+                .lower
+                .filter(prepared.linear, us, ut, prepared.wrap)?;
+            match prepared.upper {
+                None => Some(a),
+                Some((upper, f)) => {
+                    let b = upper.filter(prepared.linear, us, ut, prepared.wrap)?;
+                    // (`picked`'s mix.)
+                    Some(std::array::from_fn(|k| {
+                        Vec4::splat(1.0 - f) * a[k] + Vec4::splat(f) * b[k]
+                    }))
+                }
+            }
+        })();
+        filtered.unwrap_or_else(|| self.one_by_one(coords, [levels.lambda; 4], levels.bias))
+    }
+}
+
+impl LaneLevel<'_> {
+    /// `filter_four` of this level at the reduced coordinates (us, ut): None where a texel
+    /// offset is beyond the texels (never, as the indices are wrapped into the level).
+    #[inline(always)]
+    fn filter(self, linear: bool, us: Vec4, ut: Vec4, wrap: [Wrap; 2]) -> Option<[Vec4; 4]> {
+        match self.texels {
+            LaneTexels::Unorm(unorm) => self.filter_with(
+                linear,
+                (us, ut),
+                wrap,
+                |o| unorm.get(o).copied(),
+                |o| unorm.get(o..o + 2).map(|p| [p[0], p[1]]),
+            ),
+            LaneTexels::Bytes(texels) => self.filter_with(
+                linear,
+                (us, ut),
+                wrap,
+                |o| texels.get(o).map(|&t| unorm_vec(t)),
+                |o| {
+                    texels
+                        .get(o..o + 2)
+                        .map(|p| [unorm_vec(p[0]), unorm_vec(p[1])])
+                },
+            ),
+        }
+    }
+
+    /// `filter_texels` at reduced coordinates, reading texel `o` as `at(o)` gives it and
+    /// texels `o` and `o + 1` as `pair(o)` does.
+    #[inline(always)]
+    fn filter_with(
+        self,
+        linear: bool,
+        (us, ut): (Vec4, Vec4),
+        [ws, wt]: [Wrap; 2],
+        at: impl Fn(usize) -> Option<Vec4>,
+        pair: impl Fn(usize) -> Option<[Vec4; 2]>,
+    ) -> Option<[Vec4; 4]> {
+        let (sw, sh) = self.size;
+        let offsets = |i: Vec4, j: Vec4| -> [u32; 4] {
+            let o = (j * sw + i) + Vec4::splat(MANTISSA);
+            bytemuck::cast(o.to_array().map(|o| o.to_bits() & ((1 << 23) - 1)))
+        };
+        let mut out = [Vec4::ZERO; 4];
+        if linear {
+            let (a, i0, i1) = linear_axis_reduced(us, sw, ws);
+            let (b, j0, j1) = linear_axis_reduced(ut, sh, wt);
+            let (na, nb) = (Vec4::ONE - a, Vec4::ONE - b);
+            let w00 = (na * nb).to_array();
+            let w10 = (a * nb).to_array();
+            let w01 = (na * b).to_array();
+            let w11 = (a * b).to_array();
+            // Where every fragment's four texels are a 2×2 block (no wrap, no clamp to the
+            // edge between them: i1 = i0 + 1, j1 = j0 + 1), two pairs from its corner.
+            let one = Vec4::ONE;
+            if ((i1 - i0).cmpeq(one) & (j1 - j0).cmpeq(one)).all() {
+                let corner = offsets(i0, j0);
+                for k in 0..4 {
+                    let o = corner[k] as usize;
+                    let ([t00, t10], [t01, t11]) = (pair(o)?, pair(o + self.width)?);
+                    out[k] = t00 * w00[k] + t10 * w10[k] + t01 * w01[k] + t11 * w11[k];
+                }
+                return Some(out);
+            }
+            let (o00, o10) = (offsets(i0, j0), offsets(i1, j0));
+            let (o01, o11) = (offsets(i0, j1), offsets(i1, j1));
+            for k in 0..4 {
+                let tap = |o: [u32; 4]| at(o[k] as usize);
+                let (t00, t10, t01, t11) = (tap(o00)?, tap(o10)?, tap(o01)?, tap(o11)?);
+                out[k] = t00 * w00[k] + t10 * w10[k] + t01 * w01[k] + t11 * w11[k];
+            }
+        } else {
+            let i = nearest_axis_reduced(us, sw, ws);
+            let j = nearest_axis_reduced(ut, sh, wt);
+            let o = offsets(i, j);
+            for k in 0..4 {
+                out[k] = at(o[k] as usize)?;
+            }
+        }
+        Some(out)
+    }
+}
+
 impl CompleteTexture {
     /// `sample_picked` of one fragment at the quotients (s, t) with its axes and levels in
     /// the lanes of one vector — (s, t) on the lower level and on the upper — reduced,
@@ -336,12 +529,47 @@ fn reduce_four(s: Vec4, wrap: Wrap) -> Option<Vec4> {
     Some(s - floor_four(s)?.copysign(s))
 }
 
+/// `reduce_four` where the levels are prepared: None for a coordinate `floor_four` would
+/// refuse (|s| ≥ 2^22, NaN), which `reduce_four` takes finite and clamped first (REPEAT);
+/// NaN made 0 and the clamp to [−1, 2] alone (CLAMP_TO_EDGE: clamping to ±10^30 first
+/// changes no finite s's clamp).
+#[inline(always)]
+fn reduce_prepared(s: Vec4, wrap: Wrap) -> Option<Vec4> {
+    if wrap == Wrap::ClampToEdge {
+        let s = Vec4::select(s.is_nan_mask(), Vec4::ZERO, s);
+        return Some(s.clamp(Vec4::splat(-1.0), Vec4::splat(2.0)));
+    }
+    if !s.abs().cmplt(Vec4::splat(EXACT)).all() {
+        return None;
+    }
+    Some(s - floor_unchecked(s).copysign(s))
+}
+
+/// `linear_axis_four` of a reduced coordinate `u` on a prepared level (below 2^20 texels
+/// across, so that u · size − ½ needs no range check).
+#[inline(always)]
+fn linear_axis_reduced(u: Vec4, size: Vec4, wrap: Wrap) -> (Vec4, Vec4, Vec4) {
+    let x = u * size - Vec4::splat(0.5);
+    linear_taps(x, floor_unchecked(x), size, wrap)
+}
+
+/// `nearest_axis_four` of a reduced coordinate `u` on a prepared level.
+#[inline(always)]
+fn nearest_axis_reduced(u: Vec4, size: Vec4, wrap: Wrap) -> Vec4 {
+    nearest_wrapped(floor_unchecked(u * size), size, wrap)
+}
+
 /// `sampler::linear_axis` in lanes: the weights and the two wrapped indices of each lane
 /// (integers, as floats), lane k's image `size[k]` texels along its axis.
 #[inline(always)]
 fn linear_axis_four(s: Vec4, size: Vec4, wrap: Wrap) -> Option<(Vec4, Vec4, Vec4)> {
     let x = reduce_four(s, wrap)? * size - Vec4::splat(0.5);
-    let f = floor_four(x)?;
+    Some(linear_taps(x, floor_four(x)?, size, wrap))
+}
+
+/// The weight x − ⌊x⌋ and the wrapped indices ⌊x⌋, ⌊x⌋ + 1 of a LINEAR axis, ⌊x⌋ being `f`.
+#[inline(always)]
+fn linear_taps(x: Vec4, f: Vec4, size: Vec4, wrap: Wrap) -> (Vec4, Vec4, Vec4) {
     let (one, top) = (Vec4::ONE, size - Vec4::ONE);
     let next = f + one;
     let (i0, i1) = if wrap == Wrap::Repeat {
@@ -353,13 +581,22 @@ fn linear_axis_four(s: Vec4, size: Vec4, wrap: Wrap) -> Option<(Vec4, Vec4, Vec4
     } else {
         (f.clamp(Vec4::ZERO, top), next.clamp(Vec4::ZERO, top))
     };
-    Some((x - f, i0, i1))
+    (x - f, i0, i1)
 }
 
 /// The NEAREST index of each lane (`filter_any`'s: ⌊reduce(s) · size⌋ wrapped), as floats.
 #[inline(always)]
 fn nearest_axis_four(s: Vec4, size: Vec4, wrap: Wrap) -> Option<Vec4> {
-    let f = floor_four(reduce_four(s, wrap)? * size)?;
+    Some(nearest_wrapped(
+        floor_four(reduce_four(s, wrap)? * size)?,
+        size,
+        wrap,
+    ))
+}
+
+/// A NEAREST index ⌊u · size⌋, `f`, wrapped into the level.
+#[inline(always)]
+fn nearest_wrapped(f: Vec4, size: Vec4, wrap: Wrap) -> Vec4 {
     let top = size - Vec4::ONE;
     // REPEAT's reduced u is in [0, size]: only `size` itself wraps (to 0).
     let f = if wrap == Wrap::Repeat {
@@ -367,7 +604,7 @@ fn nearest_axis_four(s: Vec4, size: Vec4, wrap: Wrap) -> Option<Vec4> {
     } else {
         f
     };
-    Some(f.clamp(Vec4::ZERO, top))
+    f.clamp(Vec4::ZERO, top)
 }
 
 /// ⌊x⌋ of each lane as `sampler::floor_index` gives it, for |x| < 2^22 (None otherwise):
@@ -378,8 +615,14 @@ fn floor_four(x: Vec4) -> Option<Vec4> {
     if !x.abs().cmplt(Vec4::splat(EXACT)).all() {
         return None;
     }
+    Some(floor_unchecked(x))
+}
+
+/// `floor_four` of lanes known to be below 2^22.
+#[inline(always)]
+fn floor_unchecked(x: Vec4) -> Vec4 {
     let n = (x + Vec4::splat(ROUND)) - Vec4::splat(ROUND);
-    Some(Vec4::select(n.cmpgt(x), n - Vec4::ONE, n))
+    Vec4::select(n.cmpgt(x), n - Vec4::ONE, n)
 }
 
 /// A `w` × `h` RGBA texture with its whole mipmap chain, each texel `texel()` (for tests).
@@ -458,7 +701,7 @@ mod tests {
             f32::NAN,
             f32::INFINITY,
         ];
-        let mut checked = 0;
+        let (mut checked, mut prepared_taken) = (0, 0);
         // (300 × 220 is past `image::UNORM_LIMIT`: its texels are read from their bytes.)
         for (w, h) in [(1, 1), (8, 2), (5, 3), (64, 64), (300, 220)] {
             for min in mins {
@@ -497,14 +740,19 @@ mod tests {
                                     [0, 1, 2, 3].map(|c| Vec4::from_array(coords.map(|v| v[c])));
                                 let four = tex.sample_four(by_component, lambdas, -0.5);
                                 // One λ for the four: levels chosen once give the same.
-                                let chosen = (case % 3 == 0).then(|| {
-                                    let levels = tex.choose(base, -0.5);
-                                    tex.sample_four_chosen(by_component, levels)
-                                });
+                                let levels = tex.choose(base, -0.5);
+                                let chosen = (case % 3 == 0)
+                                    .then(|| tex.sample_four_chosen(by_component, levels));
+                                // And chosen once, resolved once.
+                                let prepared = tex.prepare(levels).filter(|_| case % 3 == 0);
+                                prepared_taken += prepared.is_some() as usize;
+                                let prepared = prepared
+                                    .map(|p| tex.sample_four_prepared(by_component, &p, levels));
                                 for k in 0..4 {
                                     let one = tex.sample(coords[k].to_array(), lambdas[k], -0.5);
                                     let bits = |c: Vec4| c.to_array().map(f32::to_bits);
-                                    for got in [Some(four), chosen].into_iter().flatten() {
+                                    let all = [Some(four), chosen, prepared];
+                                    for got in all.into_iter().flatten() {
                                         assert_eq!(
                                             bits(got[k]),
                                             one.map(f32::to_bits),
@@ -522,6 +770,7 @@ mod tests {
             }
         }
         assert!(checked > 60_000);
+        assert!(prepared_taken > 4_000, "{prepared_taken} prepared");
     }
 
     /// One fragment with its axes and levels in lanes gives the colour of the level-by-level
