@@ -8,7 +8,7 @@
 use glam::Vec4;
 
 use super::{columns, AloneUnit, FragmentShader, OnRow, ShadedColors};
-use crate::raster::fragment::{pack_in_order, SpanColors};
+use crate::raster::fragment::{pack_in_order, MemoryOrder, SpanColors};
 use crate::raster::triangle::{sum_colors, Plane};
 
 /// A triangle's planes for `VertexTexturedRow`, where its shader is of that kind.
@@ -46,34 +46,78 @@ impl<'a> VertexTextured<'a> {
     }
 
     /// The colours of a span starting at column `fx` of row `fy`, `general` giving those
-    /// of single fragments and of gathered tails.
+    /// of single fragments and of short gathered tails.
     #[inline(always)]
     pub(super) fn on_row<'s, 'l>(
         &'s self,
         general: ShadedColors<'s, 'a, 'l>,
     ) -> VertexTexturedRow<'s, 'a, 'l> {
-        let fy = general.fy;
-        let q = OnRow::new(&self.q, fy);
         VertexTexturedRow {
             triangle: self,
-            q: (q.base.x, q.dx.x),
-            primary: OnRow::new(&self.primary, fy),
-            secondary: OnRow::new(&self.secondary, fy),
-            tex: OnRow::new(&self.alone.plane, fy).base.to_array(),
+            row: self.bases([general.fy; 4]),
             general,
         }
     }
+
+    /// The planes' values on rows `ys` (lane by lane), at column 0: `OnRow`'s bases.
+    #[inline(always)]
+    fn bases(&self, ys: [f32; 4]) -> LaneBases {
+        let on = |p: &Plane<Vec4>| ys.map(|fy| OnRow::new(p, fy).base);
+        let (q, tex) = (on(&self.q), on(&self.alone.plane));
+        LaneBases {
+            q: Vec4::from_array(q.map(|v| v.x)),
+            primary: on(&self.primary),
+            secondary: on(&self.secondary),
+            tex: std::array::from_fn(|c| Vec4::from_array(tex.map(|v| v[c]))),
+        }
+    }
+
+    /// The colours (in memory order) of four fragments at columns `xs` of the rows the
+    /// planes have the values `b` on: `FragmentShader::shade_four`'s. (Out of line: one copy
+    /// for every depth test and blend the span writer is compiled for.)
+    #[inline(never)]
+    fn shade(&self, b: &LaneBases, xs: [f32; 4], order: MemoryOrder) -> [Vec4; 4] {
+        let cols = Vec4::from_array(xs);
+        // `untextured_on`'s q, 1/q and colours, lane by lane.
+        let q = b.q + Vec4::splat(self.q.dx.x) * cols;
+        let inv_q = if self.perspective {
+            (Vec4::ONE / q).to_array()
+        } else {
+            [1.0; 4]
+        };
+        let at = |base: Vec4, p: &Plane<Vec4>, k: usize| (base + p.dx * xs[k]) * inv_q[k];
+        let mut primary = [Vec4::ZERO; 4];
+        for (k, p) in primary.iter_mut().enumerate() {
+            *p = at(b.primary[k], &self.primary, k);
+        }
+        // `AloneUnit::textured_four`'s coordinates.
+        let dx = self.alone.plane.dx.to_array();
+        let coords: [Vec4; 4] = std::array::from_fn(|c| b.tex[c] + Vec4::splat(dx[c]) * cols);
+        let textured = self.alone.textured_at(coords, primary);
+        if self.no_secondary && Vec4::from_array(inv_q).is_finite() {
+            return textured.map(|c| order.apply(c.clamp(Vec4::ZERO, Vec4::ONE)));
+        }
+        std::array::from_fn(|k| {
+            let s = at(b.secondary[k], &self.secondary, k);
+            order.apply(sum_colors(textured[k], s))
+        })
+    }
 }
 
-/// `VertexTextured` on one span's row: the planes' values there.
+/// Four fragments' rows' values of a triangle's planes (each lane its own row's): q's, the
+/// texture coordinates' by component, the colours' by fragment.
+struct LaneBases {
+    q: Vec4,
+    primary: [Vec4; 4],
+    secondary: [Vec4; 4],
+    tex: [Vec4; 4],
+}
+
+/// `VertexTextured` on one span's row.
 pub(super) struct VertexTexturedRow<'s, 'a, 'l> {
     triangle: &'s VertexTextured<'a>,
-    /// q's value on the row and its change per column.
-    q: (f32, f32),
-    primary: OnRow,
-    secondary: OnRow,
-    /// (s, t, r, q) on the row (the texture plane's `OnRow` base).
-    tex: [f32; 4],
+    /// The planes' values on the row.
+    row: LaneBases,
     general: ShadedColors<'s, 'a, 'l>,
 }
 
@@ -92,10 +136,10 @@ impl SpanColors for VertexTexturedRow<'_, '_, '_> {
     }
     #[inline(always)]
     fn colors_four(&mut self) -> [Vec4; 4] {
-        let c = self.shaded_four();
+        let xs = columns(self.general.fx);
         // (As `ShadedColors` steps.)
-        self.general.fx = columns(self.general.fx)[3] + 1.0;
-        c
+        self.general.fx = xs[3] + 1.0;
+        self.triangle.shade(&self.row, xs, self.general.order)
     }
     #[inline(always)]
     fn pixels_four(&mut self) -> [u32; 4] {
@@ -111,41 +155,12 @@ impl SpanColors for VertexTexturedRow<'_, '_, '_> {
     }
     #[inline(always)]
     fn colors_at(&self, xs: [f32; 4], ys: [f32; 4], n: usize) -> [Vec4; 4] {
-        self.general.colors_at(xs, ys, n)
-    }
-}
-
-impl VertexTexturedRow<'_, '_, '_> {
-    /// The colours of the four fragments from the current one (in memory order). (Out of
-    /// line: one copy for every depth test and blend the span writer is compiled for.)
-    #[inline(never)]
-    fn shaded_four(&self) -> [Vec4; 4] {
+        // (One or two fragments: one by one, as `ShadedColors` has them (cheaper: 61.4 M
+        // instructions a textured_mesh frame against 61.8 M with two in lanes).)
+        if n <= 2 {
+            return self.general.colors_at(xs, ys, n);
+        }
         let t = self.triangle;
-        let xs = columns(self.general.fx);
-        let cols = Vec4::from_array(xs);
-        // `untextured_on`'s q, 1/q and colours, lane by lane.
-        let q = Vec4::splat(self.q.0) + Vec4::splat(self.q.1) * cols;
-        let inv_q = if t.perspective {
-            (Vec4::ONE / q).to_array()
-        } else {
-            [1.0; 4]
-        };
-        let mut primary = [Vec4::ZERO; 4];
-        for k in 0..4 {
-            primary[k] = self.primary.at(xs[k]) * inv_q[k];
-        }
-        // `AloneUnit::textured_four`'s coordinates on one row.
-        let dx = t.alone.plane.dx.to_array();
-        let coords: [Vec4; 4] =
-            std::array::from_fn(|c| Vec4::splat(self.tex[c]) + Vec4::splat(dx[c]) * cols);
-        let textured = t.alone.textured_at(coords, primary);
-        let order = self.general.order;
-        if t.no_secondary && Vec4::from_array(inv_q).is_finite() {
-            return textured.map(|c| order.apply(c.clamp(Vec4::ZERO, Vec4::ONE)));
-        }
-        std::array::from_fn(|k| {
-            let s = self.secondary.at(xs[k]) * inv_q[k];
-            order.apply(sum_colors(textured[k], s))
-        })
+        t.shade(&t.bases(ys), xs, self.general.order)
     }
 }
