@@ -52,9 +52,15 @@ impl<'a> VertexTextured<'a> {
         &'s self,
         general: ShadedColors<'s, 'a, 'l>,
     ) -> VertexTexturedRow<'s, 'a, 'l> {
+        let fy = general.fy;
         VertexTexturedRow {
             triangle: self,
-            row: self.bases([general.fy; 4]),
+            row: OneRow {
+                q: OnRow::new(&self.q, fy).base.x,
+                primary: OnRow::new(&self.primary, fy).base,
+                secondary: OnRow::new(&self.secondary, fy).base,
+                tex: OnRow::new(&self.alone.plane, fy).base.to_array(),
+            },
             general,
         }
     }
@@ -72,14 +78,27 @@ impl<'a> VertexTextured<'a> {
         }
     }
 
-    /// The colours (in memory order) of four fragments at columns `xs` of the rows the
-    /// planes have the values `b` on: `FragmentShader::shade_four`'s. (Out of line: one copy
+    /// The colours (in memory order) of four fragments of the rows the planes have the
+    /// values `b` on: `FragmentShader::shade_four`'s. (Out of line: one copy
     /// for every depth test and blend the span writer is compiled for.)
+    /// The columns: `each`'s, or four from `fx` (a span's run). (A run's first column goes
+    /// alone, in a register: four stored one by one by the caller and loaded as one vector
+    /// here stalled that load, 1.27× the time of fill_textured.)
     #[inline(never)]
-    fn shade(&self, b: &LaneBases, xs: [f32; 4], order: MemoryOrder) -> [Vec4; 4] {
+    fn shade(
+        &self,
+        b: &impl RowValues,
+        fx: f32,
+        each: Option<&[f32; 4]>,
+        order: MemoryOrder,
+    ) -> [Vec4; 4] {
+        let xs = match each {
+            Some(&xs) => xs,
+            None => columns(fx),
+        };
         let cols = Vec4::from_array(xs);
         // `untextured_on`'s q, 1/q and colours, lane by lane.
-        let q = b.q + Vec4::splat(self.q.dx.x) * cols;
+        let q = b.q() + Vec4::splat(self.q.dx.x) * cols;
         let inv_q = if self.perspective {
             (Vec4::ONE / q).to_array()
         } else {
@@ -88,17 +107,17 @@ impl<'a> VertexTextured<'a> {
         let at = |base: Vec4, p: &Plane<Vec4>, k: usize| (base + p.dx * xs[k]) * inv_q[k];
         let mut primary = [Vec4::ZERO; 4];
         for (k, p) in primary.iter_mut().enumerate() {
-            *p = at(b.primary[k], &self.primary, k);
+            *p = at(b.primary(k), &self.primary, k);
         }
         // `AloneUnit::textured_four`'s coordinates.
         let dx = self.alone.plane.dx.to_array();
-        let coords: [Vec4; 4] = std::array::from_fn(|c| b.tex[c] + Vec4::splat(dx[c]) * cols);
+        let coords: [Vec4; 4] = std::array::from_fn(|c| b.tex(c) + Vec4::splat(dx[c]) * cols);
         let textured = self.alone.textured_at(coords, primary);
         if self.no_secondary && Vec4::from_array(inv_q).is_finite() {
             return textured.map(|c| order.apply(c.clamp(Vec4::ZERO, Vec4::ONE)));
         }
         std::array::from_fn(|k| {
-            let s = at(b.secondary[k], &self.secondary, k);
+            let s = at(b.secondary(k), &self.secondary, k);
             order.apply(sum_colors(textured[k], s))
         })
     }
@@ -113,11 +132,70 @@ struct LaneBases {
     tex: [Vec4; 4],
 }
 
+/// The planes' values at column 0 of four fragments' rows, which `shade` adds each
+/// fragment's column to: one row's for a span's runs of four (`OneRow`), each lane its own
+/// for gathered tails (`LaneBases`). (One `shade` for each: the runs' copy keeps one row's
+/// values in registers.)
+trait RowValues {
+    /// q's, by fragment.
+    fn q(&self) -> Vec4;
+    fn primary(&self, k: usize) -> Vec4;
+    fn secondary(&self, k: usize) -> Vec4;
+    /// Texture coordinate `c`'s, by fragment.
+    fn tex(&self, c: usize) -> Vec4;
+}
+
+/// One row's plane values (`OnRow` bases): q, the colours, (s, t, r, q).
+struct OneRow {
+    q: f32,
+    primary: Vec4,
+    secondary: Vec4,
+    tex: [f32; 4],
+}
+
+impl RowValues for OneRow {
+    #[inline(always)]
+    fn q(&self) -> Vec4 {
+        Vec4::splat(self.q)
+    }
+    #[inline(always)]
+    fn primary(&self, _: usize) -> Vec4 {
+        self.primary
+    }
+    #[inline(always)]
+    fn secondary(&self, _: usize) -> Vec4 {
+        self.secondary
+    }
+    #[inline(always)]
+    fn tex(&self, c: usize) -> Vec4 {
+        Vec4::splat(self.tex[c])
+    }
+}
+
+impl RowValues for LaneBases {
+    #[inline(always)]
+    fn q(&self) -> Vec4 {
+        self.q
+    }
+    #[inline(always)]
+    fn primary(&self, k: usize) -> Vec4 {
+        self.primary[k]
+    }
+    #[inline(always)]
+    fn secondary(&self, k: usize) -> Vec4 {
+        self.secondary[k]
+    }
+    #[inline(always)]
+    fn tex(&self, c: usize) -> Vec4 {
+        self.tex[c]
+    }
+}
+
 /// `VertexTextured` on one span's row.
 pub(super) struct VertexTexturedRow<'s, 'a, 'l> {
     triangle: &'s VertexTextured<'a>,
     /// The planes' values on the row.
-    row: LaneBases,
+    row: OneRow,
     general: ShadedColors<'s, 'a, 'l>,
 }
 
@@ -136,10 +214,10 @@ impl SpanColors for VertexTexturedRow<'_, '_, '_> {
     }
     #[inline(always)]
     fn colors_four(&mut self) -> [Vec4; 4] {
-        let xs = columns(self.general.fx);
+        let fx = self.general.fx;
         // (As `ShadedColors` steps.)
-        self.general.fx = xs[3] + 1.0;
-        self.triangle.shade(&self.row, xs, self.general.order)
+        self.general.fx = columns(fx)[3] + 1.0;
+        self.triangle.shade(&self.row, fx, None, self.general.order)
     }
     #[inline(always)]
     fn pixels_four(&mut self) -> [u32; 4] {
@@ -161,6 +239,6 @@ impl SpanColors for VertexTexturedRow<'_, '_, '_> {
             return self.general.colors_at(xs, ys, n);
         }
         let t = self.triangle;
-        t.shade(&t.bases(ys), xs, self.general.order)
+        t.shade(&t.bases(ys), 0.0, Some(&xs), self.general.order)
     }
 }
