@@ -160,63 +160,9 @@ impl CompleteTexture {
     /// with a border or coordinates beyond the lanes' range.
     #[inline(always)]
     fn filter_four(&self, img: &TexImage, linear: bool, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
-        if img.border != 0 || img.texels().len() > 1 << 23 {
-            return None;
-        }
-        match img.unorm_texels() {
-            Some(unorm) => self.filter_texels(img, linear, s, t, |o| unorm.get(o).copied()),
-            None => {
-                let texels = img.texels();
-                self.filter_texels(img, linear, s, t, |o| texels.get(o).map(|&t| unorm_vec(t)))
-            }
-        }
-    }
-
-    /// `filter_four` reading texel `o` (j·width + i) of `img` as `at(o)` gives it.
-    #[inline(always)]
-    fn filter_texels(
-        &self,
-        img: &TexImage,
-        linear: bool,
-        s: Vec4,
-        t: Vec4,
-        at: impl Fn(usize) -> Option<Vec4>,
-    ) -> Option<[Vec4; 4]> {
-        let (w, h) = (img.width, img.height);
-        // Texel offsets j·w + i, computed in the lanes: integers below 2^23, held exactly,
-        // and after adding 2^23 held in the mantissa's low bits.
-        let row = Vec4::splat(w as f32);
-        let offsets = |i: Vec4, j: Vec4| {
-            let o = (j * row + i) + Vec4::splat(MANTISSA);
-            o.to_array()
-                .map(|o| (o.to_bits() & ((1 << 23) - 1)) as usize)
-        };
         let [ws, wt, ..] = self.params.wrap;
-        let (sw, sh) = (Vec4::splat(w as f32), Vec4::splat(h as f32));
-        let mut out = [Vec4::ZERO; 4];
-        if linear {
-            let (a, i0, i1) = linear_axis_four(s, sw, ws)?;
-            let (b, j0, j1) = linear_axis_four(t, sh, wt)?;
-            let (na, nb) = (Vec4::ONE - a, Vec4::ONE - b);
-            let w00 = (na * nb).to_array();
-            let w10 = (a * nb).to_array();
-            let w01 = (na * b).to_array();
-            let w11 = (a * b).to_array();
-            let (o00, o10) = (offsets(i0, j0), offsets(i1, j0));
-            let (o01, o11) = (offsets(i0, j1), offsets(i1, j1));
-            for k in 0..4 {
-                let (t00, t10, t01, t11) = (at(o00[k])?, at(o10[k])?, at(o01[k])?, at(o11[k])?);
-                out[k] = t00 * w00[k] + t10 * w10[k] + t01 * w01[k] + t11 * w11[k];
-            }
-        } else {
-            let i = nearest_axis_four(s, sw, ws)?;
-            let j = nearest_axis_four(t, sh, wt)?;
-            let o = offsets(i, j);
-            for k in 0..4 {
-                out[k] = at(o[k])?;
-            }
-        }
-        Some(out)
+        let (us, ut) = (reduce_four(s, ws)?, reduce_four(t, wt)?);
+        LaneLevel::of(img)?.filter(linear, us, ut, [ws, wt])
     }
 }
 
@@ -232,8 +178,8 @@ pub struct PreparedLevels<'a> {
     wrap: [Wrap; 2],
 }
 
-/// One level of `PreparedLevels`: borderless, below 2^20 texels across and 2^23 in all
-/// (`filter_texels`' offsets in the mantissa), its texels as floats or bytes.
+/// One level as the lanes read it (`LaneLevel::of`): borderless, below 2^20 texels across
+/// and 2^23 in all, its texels as floats or bytes.
 #[derive(Clone, Copy)]
 struct LaneLevel<'a> {
     texels: LaneTexels<'a>,
@@ -248,9 +194,9 @@ enum LaneTexels<'a> {
     Bytes(&'a [super::image::Texel]),
 }
 
-/// `PreparedLevels`' limit on a level's width and height: any coordinate reduced, scaled to
-/// the level and less ½ is then below 2^22, where `floor_four` holds without its check.
-const PREPARED_SIZE: usize = 1 << 20;
+/// `LaneLevel`'s limit on a level's width and height: any coordinate reduced, scaled to the
+/// level and less ½ is then below 2^22, where `floor_four` holds without its check.
+const LANE_LEVEL_SIZE: usize = 1 << 20;
 
 impl CompleteTexture {
     /// `levels` resolved for `sample_four_prepared`: None where `chosen_four` would not
@@ -261,23 +207,7 @@ impl CompleteTexture {
         if !self.lanes || (self.fixed && pick.linear()) {
             return None;
         }
-        let level = |d: usize| {
-            let img = self.level(0, d);
-            let large = img.width > PREPARED_SIZE || img.height > PREPARED_SIZE;
-            if img.border != 0 || large || img.texels().len() > 1 << 23 {
-                return None;
-            }
-            let texels = match img.unorm_texels() {
-                Some(unorm) => LaneTexels::Unorm(unorm),
-                None => LaneTexels::Bytes(img.texels()),
-            };
-            let (w, h) = (img.width as f32, img.height as f32);
-            Some(LaneLevel {
-                texels,
-                width: img.width,
-                size: (Vec4::splat(w), Vec4::splat(h)),
-            })
-        };
+        let level = |d: usize| LaneLevel::of(self.level(0, d));
         let [ws, wt, ..] = self.params.wrap;
         let (lower, upper, linear) = match pick {
             Pick::One { level: d, linear } => (level(d)?, None, linear),
@@ -330,9 +260,31 @@ impl CompleteTexture {
     }
 }
 
-impl LaneLevel<'_> {
-    /// `filter_four` of this level at the reduced coordinates (us, ut): None where a texel
-    /// offset is beyond the texels (never, as the indices are wrapped into the level).
+impl<'a> LaneLevel<'a> {
+    /// `img` as `filter` reads it: None for a level with a border, over 2^23 texels (their
+    /// offsets would not fit the mantissa) or over `LANE_LEVEL_SIZE` across (no texture is:
+    /// GL_MAX_TEXTURE_SIZE is 4096).
+    #[inline(always)]
+    fn of(img: &'a TexImage) -> Option<Self> {
+        let large = img.width > LANE_LEVEL_SIZE || img.height > LANE_LEVEL_SIZE;
+        if img.border != 0 || large || img.texels().len() > 1 << 23 {
+            return None;
+        }
+        let texels = match img.unorm_texels() {
+            Some(unorm) => LaneTexels::Unorm(unorm),
+            None => LaneTexels::Bytes(img.texels()),
+        };
+        let (w, h) = (img.width as f32, img.height as f32);
+        Some(LaneLevel {
+            texels,
+            width: img.width,
+            size: (Vec4::splat(w), Vec4::splat(h)),
+        })
+    }
+
+    /// Four fragments filtered on this level at the reduced coordinates (us, ut) (the
+    /// sampler's `filter` in lanes): None where a texel offset is beyond the texels (never,
+    /// as the indices are wrapped into the level).
     #[inline(always)]
     fn filter(self, linear: bool, us: Vec4, ut: Vec4, wrap: [Wrap; 2]) -> Option<[Vec4; 4]> {
         match self.texels {
@@ -357,8 +309,9 @@ impl LaneLevel<'_> {
         }
     }
 
-    /// `filter_texels` at reduced coordinates, reading texel `o` as `at(o)` gives it and
-    /// texels `o` and `o + 1` as `pair(o)` does.
+    /// `filter` reading texel `o` as `at(o)` gives it and texels `o` and `o + 1` as
+    /// `pair(o)` does. Texel offsets j·w + i are computed in the lanes: integers below
+    /// 2^23, held exactly, and after adding 2^23 held in the mantissa's low bits.
     #[inline(always)]
     fn filter_with(
         self,
@@ -477,7 +430,7 @@ enum Taps {
 
 impl Taps {
     /// The filtered colour of `img` at these taps: None for an image with a border. (The
-    /// offsets are integers, not `filter_texels`' mantissa bits: no limit on the size.)
+    /// offsets are integers, not `LaneLevel::filter`'s mantissa bits: no limit on the size.)
     #[inline(always)]
     fn read(self, img: &TexImage) -> Option<[f32; 4]> {
         if img.border != 0 {

@@ -79,11 +79,11 @@ impl<'a> VertexTextured<'a> {
     }
 
     /// The colours (in memory order) of four fragments of the rows the planes have the
-    /// values `b` on: `FragmentShader::shade_four`'s. (Out of line: one copy
-    /// for every depth test and blend the span writer is compiled for.)
-    /// The columns: `each`'s, or four from `fx` (a span's run). (A run's first column goes
-    /// alone, in a register: four stored one by one by the caller and loaded as one vector
-    /// here stalled that load, 1.27× the time of fill_textured.)
+    /// values `b` on, `FragmentShader::shade_four`'s: at columns `each`, or at the four from
+    /// `fx` (a span's run). (Out of line: one copy for every depth test and blend the span
+    /// writer is compiled for. A run's first column comes alone, in a register: four stored
+    /// one by one by the caller and loaded as one vector here stalled that load, 1.27× the
+    /// time of fill_textured.)
     #[inline(never)]
     fn shade(
         &self,
