@@ -23,6 +23,13 @@ pub fn runs_of_four() -> bool {
     *ON.get_or_init(|| std::env::var("SOFTGL_SIMD").map_or(true, |v| v.trim() != "0"))
 }
 
+/// `array::map` of four, spelled out: in the span loops rustc left `map` an out-of-line call
+/// taking and returning its arrays through memory (6 % of a textured fill's time).
+#[inline(always)]
+pub fn map4<T: Copy, U>(a: [T; 4], mut f: impl FnMut(T) -> U) -> [U; 4] {
+    [f(a[0]), f(a[1]), f(a[2]), f(a[3])]
+}
+
 #[cfg(all(test, target_arch = "x86_64", target_feature = "sse2"))]
 use sse2::quantize_four;
 #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]

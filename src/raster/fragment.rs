@@ -11,7 +11,7 @@
 
 use glam::{Vec4, Vec4Swizzles};
 
-use super::four_lanes::{runs_of_four, Depths, Lanes, Mask, DEPTH_LANE_MAX};
+use super::four_lanes::{map4, runs_of_four, Depths, Lanes, Mask, DEPTH_LANE_MAX};
 use super::gathered::Gathered;
 use super::logic_op::logic_op_pixel;
 use super::over_fixed;
@@ -570,9 +570,9 @@ fn write_run<B: BlendOp>(
     passed: u32,
 ) {
     if passed == ALL_FOUR && !B::BLENDS {
-        *four = colors.pixels_four().map(u32::to_le_bytes);
+        *four = map4(colors.pixels_four(), u32::to_le_bytes);
     } else if passed == ALL_FOUR && B::IN_FOURS {
-        let src = colors.colors_four().map(|c| c.clamp(Vec4::ZERO, Vec4::ONE));
+        let src = map4(colors.colors_four(), |c| c.clamp(Vec4::ZERO, Vec4::ONE));
         *four = blend.blend_four(src, *four);
     } else {
         for (k, px) in four.iter_mut().enumerate() {

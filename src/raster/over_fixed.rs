@@ -12,6 +12,8 @@
 use glam::Vec4;
 use wide::{f32x4, i16x8, i32x4, i32x8, u16x8, u8x16};
 
+use super::four_lanes::map4;
+
 /// A clamped [0, 1] channel's byte: c·255 rounded (½ up, by truncating c·255 + ½).
 #[inline(always)]
 fn byte(c: f32) -> u16 {
@@ -29,7 +31,7 @@ fn div255(t: u16) -> u16 {
 #[inline(always)]
 pub fn over_pixel(src: Vec4, dst: [u8; 4]) -> [u8; 4] {
     let a = byte(src.w);
-    let s = src.to_array().map(byte);
+    let s = map4(src.to_array(), byte);
     std::array::from_fn(|k| {
         // (At most 255·255 + 128: no overflow.)
         div255(s[k] * a + u16::from(dst[k]) * (255 - a) + 128) as u8
@@ -47,15 +49,17 @@ pub fn over_four(src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
         let pair: i32x8 = bytemuck::cast([a, b]);
         bytemuck::cast::<i16x8, u16x8>(i16x8::from_i32x8_saturate(pair))
     };
-    let alpha = |v: Vec4| bytes(Vec4::splat(v.w));
     let s = [
         words(bytes(src[0]), bytes(src[1])),
         words(bytes(src[2]), bytes(src[3])),
     ];
-    let a = [
-        words(alpha(src[0]), alpha(src[1])),
-        words(alpha(src[2]), alpha(src[3])),
-    ];
+    // Each fragment's alpha byte (its fourth word) in its four words: a shuffle of the words
+    // (`byte` of the alpha, as each channel's is), not four more conversions.
+    let alpha = |w: u16x8| {
+        let w = w.to_array();
+        u16x8::from([w[3], w[3], w[3], w[3], w[7], w[7], w[7], w[7]])
+    };
+    let a = [alpha(s[0]), alpha(s[1])];
     let stored: u8x16 = bytemuck::cast(dst);
     let d = [
         u16x8::from_u8x16_low(stored),

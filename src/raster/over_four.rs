@@ -10,6 +10,8 @@
 
 use glam::{Mat4, UVec4, Vec4};
 
+use super::four_lanes::map4;
+
 /// Adding 2^23 to a value in [0, 255] leaves its rounding (ties to even) in the low mantissa
 /// bits, as `pack_in_order` and `to_unorm8` round.
 const MAGIC: f32 = 8388608.0;
@@ -20,7 +22,7 @@ const MAGIC: f32 = 8388608.0;
 pub fn over_four(src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
     // Columns in, rows out: row k holds channel k of the four fragments.
     let s = Mat4::from_cols(src[0], src[1], src[2], src[3]).transpose();
-    let stored = UVec4::from_array(dst.map(u32::from_le_bytes));
+    let stored = UVec4::from_array(map4(dst, u32::from_le_bytes));
     let alpha = s.w_axis;
     let channel = |s, shift: u32| channel_over(s, alpha, stored >> shift);
     let (r, g, b, a) = (
@@ -32,7 +34,7 @@ pub fn over_four(src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
     // Each lane of a channel is the f32 2^23 + byte: shifting it 8 or more to the left leaves
     // the byte alone (the exponent bits go out at the top); the red channel is masked.
     let packed: UVec4 = (r & UVec4::splat(0xff)) | g << 8u32 | b << 16u32 | a << 24u32;
-    packed.to_array().map(u32::to_le_bytes)
+    map4(packed.to_array(), u32::to_le_bytes)
 }
 
 /// One channel `s` of four fragments over that channel's stored bytes (the low byte of each
@@ -45,7 +47,7 @@ fn channel_over(s: Vec4, alpha: Vec4, dst: UVec4) -> UVec4 {
     // is 1 (1 − a is exact for a ≥ ½, and within 2^-25 of it below, which rounds away).
     // Then its rounding: the byte is the low 8 bits of the sum.
     let v = (s * alpha + d * (1.0 - alpha)) * 255.0 + Vec4::splat(MAGIC);
-    UVec4::from_array(v.to_array().map(f32::to_bits))
+    UVec4::from_array(map4(v.to_array(), f32::to_bits))
 }
 
 /// Four colours and four stored pixels a round, for the blends' tests: the colours from a

@@ -11,6 +11,7 @@ use std::cell::RefCell;
 use glam::{Vec3, Vec4};
 
 use super::clip::Clippable;
+use super::four_lanes::map4;
 use super::fragment::{pack_in_order, FragmentOps, FragmentProbe, MemoryOrder, SpanColors};
 use super::triangle::{
     depth_offset, fast_rows, perspective_q, sum_colors, DepthOffset, Plane, Planes, Snapped,
@@ -506,11 +507,11 @@ impl SpanColors for ShadedColors<'_, '_, '_> {
             .borrow_mut()
             .shade_four(xs, LaneRows::One(self.fy));
         self.fx = xs[3] + 1.0;
-        c.map(|c| self.order.apply(c))
+        map4(c, |c| self.order.apply(c))
     }
     #[inline(always)]
     fn pixels_four(&mut self) -> [u32; 4] {
-        self.colors_four().map(pack_in_order)
+        map4(self.colors_four(), pack_in_order)
     }
     #[inline(always)]
     fn gathers(&self) -> bool {
@@ -533,7 +534,7 @@ impl SpanColors for ShadedColors<'_, '_, '_> {
         } else {
             shader.shade_four(xs, LaneRows::Each(ys))
         };
-        c.map(|c| self.order.apply(c))
+        map4(c, |c| self.order.apply(c))
     }
 }
 

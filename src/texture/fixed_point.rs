@@ -24,7 +24,7 @@
 use glam::Vec4;
 use wide::{f32x4, f32x8, i32x4, i32x8, u16x8, u32x4, u8x16};
 
-use super::image::Texel;
+use super::image::{TexImage, Texel};
 use super::params::{MagFilter, MinFilter, Wrap};
 use super::sampler::{CompleteTexture, Pick};
 use super::target::Target;
@@ -136,21 +136,70 @@ impl CompleteTexture {
     /// The four fragments' colours on level `d`.
     #[inline(always)]
     fn level_four(&self, d: usize, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
-        let img = self.level(0, d);
         let [ws, wt, _] = self.params.wrap;
-        let (a, i0, i1) = wrapped_four(biased_four(s, img.width)?, img.width as i32, ws);
-        let (b, j0, j1) = wrapped_four(biased_four(t, img.height)?, img.height as i32, wt);
-        let w = i32x4::splat(img.width as i32);
+        FixedLevel::of(self.level(0, d)).four(s, t, [ws, wt])
+    }
+}
+
+/// One level as the fixed filter reads it: its texels and size (at most `MAX_SIZE` across,
+/// as `fixed_serves` requires of every level). What `level_four` looks up per four fragments,
+/// and what `CompleteTexture::prepare` resolves once per triangle.
+#[derive(Clone, Copy)]
+pub(super) struct FixedLevel<'a> {
+    texels: &'a [Texel],
+    width: usize,
+    height: usize,
+}
+
+impl<'a> FixedLevel<'a> {
+    #[inline(always)]
+    pub(super) fn of(img: &'a TexImage) -> Self {
+        FixedLevel {
+            texels: img.texels(),
+            width: img.width,
+            height: img.height,
+        }
+    }
+
+    /// `fixed_one`'s colours of four fragments at the quotients (s, t) on this level: None
+    /// where one is beyond the fixed range.
+    #[inline(always)]
+    pub(super) fn four(self, s: Vec4, t: Vec4, [ws, wt]: [Wrap; 2]) -> Option<[Vec4; 4]> {
+        let (w, h) = (self.width as i32, self.height as i32);
+        let (a, i0, i1) = wrapped_four(biased_four(s, self.width)?, w, ws);
+        let (b, j0, j1) = wrapped_four(biased_four(t, self.height)?, h, wt);
+        let w = i32x4::splat(w);
         let (row0, row1) = (j0 * w, j1 * w);
-        let offsets = [row0 + i0, row0 + i1, row1 + i0, row1 + i1];
         // `weights` in lanes: the same integer operations.
         let w11 = (a * b + i32x4::splat(128)) >> 8;
         let weights = [i32x4::splat(256) - a - b + w11, a - w11, b - w11, w11];
-        let texels = img.texels();
+        let texels = self.texels;
+        // Where every fragment's four texels are a 2×2 block (no wrap or clamp between them),
+        // two pairs of neighbours from its corner: two reads a fragment instead of four.
+        let one = i32x4::ONE;
+        if ((i1 - i0).simd_eq(one) & (j1 - j0).simd_eq(one)).all() {
+            let corner = (row0 + i0).to_array();
+            let pair = |o: usize| -> Option<u64> {
+                let p = texels.get(o..o + 2)?;
+                Some(bytemuck::cast([p[0], p[1]]))
+            };
+            let mut blocks = [[0u64; 2]; 4];
+            for (block, o) in blocks.iter_mut().zip(corner) {
+                // (Wrapped indices: never negative. As u32, an offset needs no sign checks.)
+                let o = o as u32 as usize;
+                *block = [pair(o)?, pair(o + self.width)?];
+            }
+            return Some(filtered_blocks(blocks, weights));
+        }
+        let offsets = [row0 + i0, row0 + i1, row1 + i0, row1 + i1];
         let mut corners = [u32x4::ZERO; 4];
         for (c, o) in corners.iter_mut().zip(offsets) {
             let o = o.to_array();
-            let at = |k: usize| texels.get(o[k] as usize).map(|&t| u32::from_le_bytes(t));
+            let at = |k: usize| {
+                texels
+                    .get(o[k] as u32 as usize)
+                    .map(|&t| u32::from_le_bytes(t))
+            };
             *c = u32x4::from([at(0)?, at(1)?, at(2)?, at(3)?]);
         }
         Some(filtered_four(corners, weights))
@@ -260,11 +309,45 @@ fn filtered_four(corners: [u32x4; 4], w: [i32x4; 4]) -> [Vec4; 4] {
         low += u16x8::from_u8x16_low(bytes) * spread(w[0], w[1]);
         high += u16x8::from_u8x16_high(bytes) * spread(w[2], w[3]);
     }
+    unit_colors(low, high)
+}
+
+/// Four fragments' colours from their sums over 65 280, two fragments a vector (`low`: the
+/// first two).
+#[inline(always)]
+fn unit_colors(low: u16x8, high: u16x8) -> [Vec4; 4] {
     let unit = f32x8::splat(UNIT);
     let low = (i32x8::from_u16x8(low).round_float() * unit).to_array();
     let high = (i32x8::from_u16x8(high).round_float() * unit).to_array();
     let at = |v: [f32; 8], k: usize| Vec4::new(v[k], v[k + 1], v[k + 2], v[k + 3]);
     [at(low, 0), at(low, 4), at(high, 0), at(high, 4)]
+}
+
+/// `filtered_four` of four fragments whose texels are 2×2 blocks, `blocks[k]` fragment k's
+/// (its pair i0j0, i1j0 and its pair i0j1, i1j1, each two texels in a u64): the same integer
+/// sums (added in another order, exact in 16 bits), so the same colours.
+#[inline(always)]
+fn filtered_blocks(blocks: [[u64; 2]; 4], w: [i32x4; 4]) -> [Vec4; 4] {
+    let [w00, w10, w01, w11] = w.map(|w| w.to_array());
+    let spread = |a: i32, b: i32| {
+        let (a, b) = (a as u16, b as u16);
+        u16x8::from([a, a, a, a, b, b, b, b])
+    };
+    // Fragment k's weighted texels: (i0 + i1 of row j0 + j1 lanes by lane) halves.
+    let mut halves = [[0u64; 2]; 4];
+    for (k, half) in halves.iter_mut().enumerate() {
+        let bytes: u8x16 = bytemuck::cast(blocks[k]);
+        let top = u16x8::from_u8x16_low(bytes) * spread(w00[k], w10[k]);
+        let bottom = u16x8::from_u8x16_high(bytes) * spread(w01[k], w11[k]);
+        *half = bytemuck::cast(top + bottom);
+    }
+    // Two fragments a vector: each one's left texels' half plus its right texels' half.
+    let sums = |k: usize| -> u16x8 {
+        let left: u16x8 = bytemuck::cast([halves[k][0], halves[k + 1][0]]);
+        let right: u16x8 = bytemuck::cast([halves[k][1], halves[k + 1][1]]);
+        left + right
+    };
+    unit_colors(sums(0), sums(2))
 }
 
 #[cfg(test)]

@@ -13,6 +13,7 @@
 
 use glam::Vec4;
 
+use super::fixed_point::FixedLevel;
 use super::image::TexImage;
 use super::params::Wrap;
 use super::sampler::{bilinear, unorm_vec, CompleteTexture, Pick, ROUND};
@@ -171,11 +172,75 @@ impl CompleteTexture {
 /// `chosen_four` looks up and checks per four fragments, looked up and checked once.
 #[derive(Clone, Copy)]
 pub struct PreparedLevels<'a> {
-    lower: LaneLevel<'a>,
-    /// The upper level and its weight (the *_MIPMAP_LINEAR filters).
-    upper: Option<(LaneLevel<'a>, f32)>,
-    linear: bool,
+    levels: Resolved<'a>,
     wrap: [Wrap; 2],
+}
+
+/// The chosen levels in the filter that reads them.
+#[derive(Clone, Copy)]
+enum Resolved<'a> {
+    /// `filter_four`'s, in float lanes, NEAREST or LINEAR.
+    Float(Mix<LaneLevel<'a>>, bool),
+    /// `fast`'s LINEAR in fixed point (`fixed_four`'s).
+    Fixed(Mix<FixedLevel<'a>>),
+}
+
+/// A lower level and, for the *_MIPMAP_LINEAR filters, the upper one and its weight.
+#[derive(Clone, Copy)]
+struct Mix<L> {
+    lower: L,
+    upper: Option<(L, f32)>,
+}
+
+/// A level as a `Resolved` filter reads it.
+trait ReadLevel: Copy {
+    /// Four fragments' colours at (s, t) as this filter takes them (reduced for the float
+    /// lanes, the quotients for fixed point): None where they go one by one.
+    fn four(self, linear: bool, s: Vec4, t: Vec4, wrap: [Wrap; 2]) -> Option<[Vec4; 4]>;
+}
+
+impl ReadLevel for LaneLevel<'_> {
+    #[inline(always)]
+    fn four(self, linear: bool, us: Vec4, ut: Vec4, wrap: [Wrap; 2]) -> Option<[Vec4; 4]> {
+        self.filter(linear, us, ut, wrap)
+    }
+}
+
+impl ReadLevel for FixedLevel<'_> {
+    #[inline(always)]
+    fn four(self, _: bool, s: Vec4, t: Vec4, wrap: [Wrap; 2]) -> Option<[Vec4; 4]> {
+        FixedLevel::four(self, s, t, wrap)
+    }
+}
+
+impl<L: ReadLevel> Mix<L> {
+    /// Level `d` and, with its weight `upper`, level d + 1, as `of` reads them.
+    #[inline(always)]
+    fn of(d: usize, upper: Option<f32>, of: impl Fn(usize) -> Option<L>) -> Option<Self> {
+        Some(Mix {
+            lower: of(d)?,
+            upper: match upper {
+                Some(f) => Some((of(d + 1)?, f)),
+                None => None,
+            },
+        })
+    }
+
+    /// The colours each level gives at (s, t), mixed as `picked` mixes them.
+    #[inline(always)]
+    fn filter(self, linear: bool, s: Vec4, t: Vec4, wrap: [Wrap; 2]) -> Option<[Vec4; 4]> {
+        let a = self.lower.four(linear, s, t, wrap)?;
+        match self.upper {
+            None => Some(a),
+            Some((upper, f)) => {
+                let b = upper.four(linear, s, t, wrap)?;
+                // (`picked`'s mix.)
+                Some(std::array::from_fn(|k| {
+                    Vec4::splat(1.0 - f) * a[k] + Vec4::splat(f) * b[k]
+                }))
+            }
+        }
+    }
 }
 
 /// One level as the lanes read it (`LaneLevel::of`): borderless, below 2^20 texels across
@@ -200,27 +265,29 @@ const LANE_LEVEL_SIZE: usize = 1 << 20;
 
 impl CompleteTexture {
     /// `levels` resolved for `sample_four_prepared`: None where `chosen_four` would not
-    /// take them in float lanes (a texture not in lanes, a fixed-point LINEAR filter, a
-    /// level with a border or too large).
+    /// take them in lanes (a texture not in lanes, a level with a border or too large).
     pub fn prepare(&self, levels: LevelChoice) -> Option<PreparedLevels<'_>> {
-        let pick = levels.pick;
-        if !self.lanes || (self.fixed && pick.linear()) {
+        if !self.lanes {
             return None;
         }
-        let level = |d: usize| LaneLevel::of(self.level(0, d));
         let [ws, wt, ..] = self.params.wrap;
-        let (lower, upper, linear) = match pick {
-            Pick::One { level: d, linear } => (level(d)?, None, linear),
-            Pick::Two {
-                level: d,
-                f,
+        let (d, upper, linear) = match levels.pick {
+            Pick::One { level, linear } => (level, None, linear),
+            Pick::Two { level, f, linear } => (level, Some(f), linear),
+        };
+        let levels = if self.fixed && linear {
+            // (`fixed_serves` checked every level once.)
+            Resolved::Fixed(Mix::of(d, upper, |d| {
+                Some(FixedLevel::of(self.level(0, d)))
+            })?)
+        } else {
+            Resolved::Float(
+                Mix::of(d, upper, |d| LaneLevel::of(self.level(0, d)))?,
                 linear,
-            } => (level(d)?, Some((level(d + 1)?, f)), linear),
+            )
         };
         Some(PreparedLevels {
-            lower,
-            upper,
-            linear,
+            levels,
             wrap: [ws, wt],
         })
     }
@@ -239,24 +306,23 @@ impl CompleteTexture {
         } else {
             quotients(coords)
         };
-        let filtered = (|| {
-            let [ws, wt] = prepared.wrap;
-            let (us, ut) = (reduce_prepared(s, ws)?, reduce_prepared(t, wt)?);
-            let a = prepared
-                .lower
-                .filter(prepared.linear, us, ut, prepared.wrap)?;
-            match prepared.upper {
-                None => Some(a),
-                Some((upper, f)) => {
-                    let b = upper.filter(prepared.linear, us, ut, prepared.wrap)?;
-                    // (`picked`'s mix.)
-                    Some(std::array::from_fn(|k| {
-                        Vec4::splat(1.0 - f) * a[k] + Vec4::splat(f) * b[k]
-                    }))
-                }
-            }
-        })();
+        let filtered = prepared.filter(s, t);
         filtered.unwrap_or_else(|| self.one_by_one(coords, [levels.lambda; 4], levels.bias))
+    }
+}
+
+impl PreparedLevels<'_> {
+    /// The four fragments' colours at the quotients (s, t): None where they go one by one.
+    #[inline(always)]
+    fn filter(&self, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
+        let wrap = self.wrap;
+        match self.levels {
+            Resolved::Float(mix, linear) => {
+                let (us, ut) = (reduce_prepared(s, wrap[0])?, reduce_prepared(t, wrap[1])?);
+                mix.filter(linear, us, ut, wrap)
+            }
+            Resolved::Fixed(mix) => mix.filter(true, s, t, wrap),
+        }
     }
 }
 
@@ -623,7 +689,8 @@ mod tests {
         })
     }
 
-    /// Four fragments sampled at once give `sample`'s colours bit for bit: every filter pair,
+    /// Four fragments sampled at once give `sample`'s colours bit for bit (exact and in `fast`'s
+    /// fixed point): every filter pair,
     /// REPEAT and CLAMP_TO_EDGE (and CLAMP, which goes one by one) on each axis, square,
     /// oblong and 1-texel images, coordinates near texel centres and edges, far outside,
     /// negative, tiny, huge, NaN and infinite, q of 1, −2, 0.5 and 0, and λ alike or not
@@ -655,6 +722,7 @@ mod tests {
             f32::INFINITY,
         ];
         let (mut checked, mut prepared_taken) = (0, 0);
+        let (mut case_fast, mut fixed_taken) = (0, 0);
         // (300 × 220 is past `image::UNORM_LIMIT`: its texels are read from their bytes.)
         for (w, h) in [(1, 1), (8, 2), (5, 3), (64, 64), (300, 220)] {
             for min in mins {
@@ -669,6 +737,12 @@ mod tests {
                                 ..TexParams::default()
                             };
                             let tex = texture(w, h, params, &mut next);
+                            // (And as `fast` samples it: LINEAR in fixed point where it
+                            // serves, prepared as `Resolved::Fixed`.)
+                            let fast = case_fast % 2 == 1;
+                            case_fast += 1;
+                            fixed_taken += (fast && tex.fixed_serves()) as usize;
+                            let tex = if fast { tex.fixed_point() } else { tex };
                             for case in 0..60 {
                                 let mut coord = |k: u64| -> f32 {
                                     let r = next();
@@ -724,6 +798,7 @@ mod tests {
         }
         assert!(checked > 60_000);
         assert!(prepared_taken > 4_000, "{prepared_taken} prepared");
+        assert!(fixed_taken > 20, "{fixed_taken} textures in fixed point");
     }
 
     /// One fragment with its axes and levels in lanes gives the colour of the level-by-level

@@ -8,6 +8,7 @@
 use glam::Vec4;
 
 use super::{columns, AloneUnit, FragmentShader, OnRow, ShadedColors};
+use crate::raster::four_lanes::map4;
 use crate::raster::fragment::{pack_in_order, MemoryOrder, SpanColors};
 use crate::raster::triangle::{sum_colors, Plane};
 
@@ -114,7 +115,12 @@ impl<'a> VertexTextured<'a> {
         let coords: [Vec4; 4] = std::array::from_fn(|c| b.tex(c) + Vec4::splat(dx[c]) * cols);
         let textured = self.alone.textured_at(coords, primary);
         if self.no_secondary && Vec4::from_array(inv_q).is_finite() {
-            return textured.map(|c| order.apply(c.clamp(Vec4::ZERO, Vec4::ONE)));
+            // (A loop: `map` stayed an out-of-line call, 6 % of fast's fill_textured.)
+            let mut out = textured;
+            for c in &mut out {
+                *c = order.apply(c.clamp(Vec4::ZERO, Vec4::ONE));
+            }
+            return out;
         }
         std::array::from_fn(|k| {
             let s = at(b.secondary(k), &self.secondary, k);
@@ -221,7 +227,7 @@ impl SpanColors for VertexTexturedRow<'_, '_, '_> {
     }
     #[inline(always)]
     fn pixels_four(&mut self) -> [u32; 4] {
-        self.colors_four().map(pack_in_order)
+        map4(self.colors_four(), pack_in_order)
     }
     #[inline(always)]
     fn gathers(&self) -> bool {
