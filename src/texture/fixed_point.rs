@@ -27,6 +27,7 @@ use wide::{f32x4, f32x8, i32x4, i32x8, u16x8, u32x4, u8x16};
 use super::image::{TexImage, Texel};
 use super::params::{MagFilter, MinFilter, Wrap};
 use super::sampler::{CompleteTexture, Pick};
+use super::sampler_four::mix_four;
 use super::target::Target;
 
 /// What the fixed filter adds to u before truncating: 2^22 (see the module comment).
@@ -125,9 +126,7 @@ impl CompleteTexture {
             } => {
                 let c0 = self.level_four(level, s, t)?;
                 let c1 = self.level_four(level + 1, s, t)?;
-                Some(std::array::from_fn(|k| {
-                    Vec4::splat(1.0 - f[k]) * c0[k] + Vec4::splat(f[k]) * c1[k]
-                }))
+                Some(mix_four(c0, c1, f))
             }
             _ => None,
         }

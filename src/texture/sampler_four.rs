@@ -149,10 +149,7 @@ impl CompleteTexture {
             Pick::Two { level, linear, .. } => {
                 let a = self.filter_four(self.level(0, level), linear, s, t)?;
                 let b = self.filter_four(self.level(0, level + 1), linear, s, t)?;
-                // (`sample`'s mix, component by component: (1 − f)·a + f·b.)
-                Some(std::array::from_fn(|k| {
-                    Vec4::splat(1.0 - f[k]) * a[k] + Vec4::splat(f[k]) * b[k]
-                }))
+                Some(mix_four(a, b, f))
             }
         }
     }
@@ -234,10 +231,7 @@ impl<L: ReadLevel> Mix<L> {
             None => Some(a),
             Some((upper, f)) => {
                 let b = upper.four(linear, s, t, wrap)?;
-                // (`picked`'s mix.)
-                Some(std::array::from_fn(|k| {
-                    Vec4::splat(1.0 - f) * a[k] + Vec4::splat(f) * b[k]
-                }))
+                Some(mix_four(a, b, [f; 4]))
             }
         }
     }
@@ -518,6 +512,15 @@ impl Taps {
             Taps::Linear(offsets, weights) => bilinear(offsets, weights, at),
         }
     }
+}
+
+/// `sample`'s mix of two levels' colours for four fragments, component by component:
+/// (1 − f)·a + f·b, the upper level weighted `f[k]` at fragment k. (Spelled out: `from_fn`
+/// stayed an out-of-line call.)
+#[inline(always)]
+pub(super) fn mix_four(a: [Vec4; 4], b: [Vec4; 4], f: [f32; 4]) -> [Vec4; 4] {
+    let mix = |k: usize| Vec4::splat(1.0 - f[k]) * a[k] + Vec4::splat(f[k]) * b[k];
+    [mix(0), mix(1), mix(2), mix(3)]
 }
 
 /// The weight of the upper level in a pick (0 for one level).
