@@ -163,8 +163,8 @@ pub struct FastSpans {
     /// with a swizzle (or not at all) instead of indexing by a runtime layout.
     pub order: MemoryOrder,
     /// `fast` quality: GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA blends in integers
-    /// (`BlendOverFixed`).
-    pub fixed_blend: bool,
+    /// (`BlendOverFixed`), smooth linear colours stepped in fixed point (`FixedColors`).
+    pub fixed_point: bool,
 }
 
 /// The channel of each byte of a stored pixel (`lanes[byte] = channel`, see `memory_lanes`).
@@ -239,6 +239,20 @@ pub trait BlendOp: Copy {
     fn blend_four(self, src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
         [0, 1, 2, 3].map(|i| self.blend_pixel(src[i], dst[i]))
     }
+
+    /// `blend_four` of four colours that are bytes (`SpanColors::BYTES`; in memory order),
+    /// each the colour `byte_color` makes of it.
+    #[inline(always)]
+    fn blend_bytes_four(self, src: [[u8; 4]; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
+        self.blend_four(map4(src, byte_color), dst)
+    }
+}
+
+/// The colour of a pixel's bytes, k · (1/255) each: what a blend reads of colours that are
+/// bytes (`SpanColors::BYTES`). Each converts back to its byte (`over_fixed`'s rounding).
+#[inline(always)]
+pub fn byte_color(p: [u8; 4]) -> Vec4 {
+    Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, p[3] as f32) * (1.0 / 255.0)
 }
 
 /// GL_BLEND off.
@@ -293,6 +307,11 @@ impl BlendOp for BlendOverFixed {
     fn blend_four(self, src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
         over_fixed::over_four(src, dst)
     }
+    #[inline(always)]
+    fn blend_bytes_four(self, src: [[u8; 4]; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
+        // (`over_four` of `byte_color`s: their bytes are `src`.)
+        over_fixed::over_bytes_four(src, dst)
+    }
 }
 
 impl BlendOp for SpanBlend {
@@ -321,6 +340,10 @@ pub fn unpack_pixel(p: [u8; 4]) -> Vec4 {
 
 /// The colours of a span's fragments, left to right, for `SpanTarget::fill_span`.
 pub trait SpanColors {
+    /// Whether the colours are bytes (`FixedColors`): `color` is `byte_color` of `pixel`, and
+    /// blended runs of four go through `BlendOp::blend_bytes_four` with `pixels_four`.
+    const BYTES: bool = false;
+
     /// The current fragment's packed pixel (asked only for fragments that pass the depth
     /// test, as `fragment_at` evaluates its colour).
     fn pixel(&self) -> u32;
@@ -563,14 +586,17 @@ fn write_one<B: BlendOp>(blend: B, colors: &impl SpanColors, px: &mut [u8; 4]) {
 /// set (`Mask::bits`): their colours written (stepping over each), four at once when all
 /// four pass.
 #[inline(always)]
-fn write_run<B: BlendOp>(
+fn write_run<B: BlendOp, C: SpanColors>(
     blend: B,
-    colors: &mut impl SpanColors,
+    colors: &mut C,
     four: &mut [[u8; 4]; 4],
     passed: u32,
 ) {
     if passed == ALL_FOUR && !B::BLENDS {
         *four = map4(colors.pixels_four(), u32::to_le_bytes);
+    } else if passed == ALL_FOUR && B::IN_FOURS && C::BYTES {
+        let src = map4(colors.pixels_four(), u32::to_le_bytes);
+        *four = blend.blend_bytes_four(src, *four);
     } else if passed == ALL_FOUR && B::IN_FOURS {
         let src = map4(colors.colors_four(), |c| c.clamp(Vec4::ZERO, Vec4::ONE));
         *four = blend.blend_four(src, *four);
@@ -617,7 +643,7 @@ impl FastSpans {
     pub fn run(self, l: impl FastLoop) {
         match self.blend {
             None => self.run_blending(l, NoBlend),
-            Some(b) if b.is_over() && self.fixed_blend => self.run_blending(l, BlendOverFixed),
+            Some(b) if b.is_over() && self.fixed_point => self.run_blending(l, BlendOverFixed),
             Some(b) if b.is_over() => self.run_blending(l, BlendOver),
             Some(b) => self.run_blending(l, b),
         }
@@ -826,7 +852,8 @@ impl<'a, P: FragmentProbe> FragmentOps<'a, P> {
                     depth: self.depth_test,
                     blend,
                     order,
-                    fixed_blend: s.fixed_blend,
+                    // (`fixed_blend` is set for `fast` quality.)
+                    fixed_point: s.fixed_blend,
                 })
             }),
             _ => None,

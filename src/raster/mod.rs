@@ -5,6 +5,7 @@ pub mod antialias;
 pub mod bitmap;
 pub mod clip;
 pub mod coverage;
+pub mod fixed_colors;
 pub mod four_lanes;
 pub mod fragment;
 pub mod gathered;

@@ -53,6 +53,21 @@ pub fn over_four(src: [Vec4; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
         words(bytes(src[0]), bytes(src[1])),
         words(bytes(src[2]), bytes(src[3])),
     ];
+    over_words(s, dst)
+}
+
+/// `over_four` of colours whose bytes are `src` (each colour k/255 rounds back to k).
+#[inline(always)]
+pub fn over_bytes_four(src: [[u8; 4]; 4], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
+    let bytes: u8x16 = bytemuck::cast(src);
+    let s = [u16x8::from_u8x16_low(bytes), u16x8::from_u8x16_high(bytes)];
+    over_words(s, dst)
+}
+
+/// The blend of four fragments' bytes, two fragments' channels a vector of words (`s`), over
+/// the stored pixels `dst`.
+#[inline(always)]
+fn over_words(s: [u16x8; 2], dst: [[u8; 4]; 4]) -> [[u8; 4]; 4] {
     // Each fragment's alpha byte (its fourth word) in its four words: a shuffle of the words
     // (`byte` of the alpha, as each channel's is), not four more conversions.
     let alpha = |w: u16x8| {
@@ -116,6 +131,33 @@ mod tests {
         }
         // Not the float blend under another name.
         assert_eq!(worst, MAX_OFF);
+    }
+
+    /// Colours that are bytes (`FixedColors`'): blended from their bytes, four at once, what
+    /// `over_four` and `over_pixel` make of their colours (`byte_color`), every byte and
+    /// every stored byte alike.
+    #[test]
+    fn bytes_blend_as_their_colours() {
+        use crate::raster::fragment::byte_color;
+        let mut next = crate::test_rng::xorshift32(0x00b1_e4d5);
+        for round in 0..20_000u32 {
+            let mut px = || {
+                let r = next().to_le_bytes();
+                // (Every byte value as a source alpha and as a stored channel.)
+                [r[0], r[1], r[2], (round % 256) as u8]
+            };
+            let src = [px(), px(), px(), px()];
+            let dst = [px(), px(), px(), px()];
+            let four = over_bytes_four(src, dst);
+            assert_eq!(
+                four,
+                over_four(src.map(byte_color), dst),
+                "{src:?} over {dst:?}"
+            );
+            for k in 0..4 {
+                assert_eq!(four[k], over_pixel(byte_color(src[k]), dst[k]));
+            }
+        }
     }
 
     /// Opaque and clear fragments: the colour's bytes, and the stored pixel, exactly.

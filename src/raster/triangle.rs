@@ -7,6 +7,7 @@
 
 use glam::{Vec4, Vec4Swizzles};
 
+use super::fixed_colors::FixedColors;
 use super::four_lanes::pack_four;
 use super::fragment::{
     pack_in_order, BlendOp, DepthCompare, FastLoop, FastSpans, FragmentOps, FragmentProbe,
@@ -494,6 +495,13 @@ pub fn rasterize_triangle(
                     dq: qp.dx,
                 })
             }
+            // (Fixed point pays for its set-up per row on spans of a few fragments or more.)
+            TriangleShading::Smooth { .. } if fast.fixed_point && px1 - px0 >= FIXED_WIDTH => {
+                let cp = in_order();
+                fast_rows(&rows, ops, fast, |fyf, fxf| {
+                    FixedColors::new(cp.at0 + cp.dy * fyf + cp.dx * fxf, cp.dx)
+                })
+            }
             TriangleShading::Smooth { .. } => {
                 let cp = in_order();
                 fast_rows(&rows, ops, fast, |fyf, fxf| LinearColors {
@@ -672,6 +680,11 @@ pub(super) struct Rows {
     pub(super) by0: i64,
     pub(super) z: Plane<f64>,
 }
+
+/// The least width of a triangle's bounding box (less one) whose `fast` smooth colours go in
+/// fixed point (`FixedColors`): narrower ones' spans are too short for it to pay (three
+/// spheres of small triangles: 9 % more instructions a frame, all in fixed point).
+const FIXED_WIDTH: i64 = 8;
 
 /// Flat shading: one packed pixel for the whole triangle, and its colour.
 struct FlatColors(u32, Vec4);
