@@ -250,6 +250,8 @@ pub trait BlendOp: Copy {
 
 /// The colour of a pixel's bytes, k · (1/255) each: what a blend reads of colours that are
 /// bytes (`SpanColors::BYTES`). Each converts back to its byte (`over_fixed`'s rounding).
+/// (`unpack_pixel`'s k / 255 is another float for half the bytes: it changed a `fast`
+/// picture, misc_rect_clip_blend, for no gain.)
 #[inline(always)]
 pub fn byte_color(p: [u8; 4]) -> Vec4 {
     Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, p[3] as f32) * (1.0 / 255.0)

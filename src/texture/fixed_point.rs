@@ -7,7 +7,7 @@
 //! REPEAT over a power-of-two size or CLAMP_TO_EDGE, at most 2^13 texels across
 //! (`CompleteTexture::fixed_serves`, decided once per snapshot). A fragment whose
 //! coordinates are beyond the fixed range (|256·size·s| ≥ 2^22, NaN) is filtered exactly.
-//! One fragment (`fixed_one`) and four (`fixed_four`) do the same integer operations on the
+//! One fragment (`fixed_one`) and four (`FixedLevel::four`) do the same integer operations on the
 //! same float-derived inputs, so a picture does not depend on which took a fragment; a run of
 //! four with one fragment out of range goes one by one, as `sample_four` does.
 //!
@@ -27,7 +27,6 @@ use wide::{f32x4, f32x8, i32x4, i32x8, u16x8, u32x4, u8x16};
 use super::image::{TexImage, Texel};
 use super::params::{MagFilter, MinFilter, Wrap};
 use super::sampler::{CompleteTexture, Pick};
-use super::sampler_four::mix_four;
 use super::target::Target;
 
 /// What the fixed filter adds to u before truncating: 2^22 (see the module comment).
@@ -102,47 +101,11 @@ impl CompleteTexture {
             _ => None,
         }
     }
-
-    /// `fixed_one` of four fragments at the quotients (s, t), their axes in lanes, the upper
-    /// level weighted `f`: None where any of the four is not `fixed_one`'s (then each goes
-    /// through `sample` one by one).
-    #[inline(always)]
-    pub(super) fn fixed_four(
-        &self,
-        pick: Pick,
-        f: [f32; 4],
-        s: Vec4,
-        t: Vec4,
-    ) -> Option<[Vec4; 4]> {
-        match pick {
-            Pick::One {
-                level,
-                linear: true,
-            } => self.level_four(level, s, t),
-            Pick::Two {
-                level,
-                linear: true,
-                ..
-            } => {
-                let c0 = self.level_four(level, s, t)?;
-                let c1 = self.level_four(level + 1, s, t)?;
-                Some(mix_four(c0, c1, f))
-            }
-            _ => None,
-        }
-    }
-
-    /// The four fragments' colours on level `d`.
-    #[inline(always)]
-    fn level_four(&self, d: usize, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
-        let [ws, wt, _] = self.params.wrap;
-        FixedLevel::of(self.level(0, d)).four(s, t, [ws, wt])
-    }
 }
 
 /// One level as the fixed filter reads it: its texels and size (at most `MAX_SIZE` across,
-/// as `fixed_serves` requires of every level). What `level_four` looks up per four fragments,
-/// and what `CompleteTexture::prepare` resolves once per triangle.
+/// as `fixed_serves` requires of every level), as `CompleteTexture::resolve` finds it: per four
+/// fragments (`picked`), or once per triangle (`prepare`).
 #[derive(Clone, Copy)]
 pub(super) struct FixedLevel<'a> {
     texels: &'a [Texel],
@@ -435,7 +398,7 @@ mod tests {
     fn four_in_lanes_are_each_one() {
         let mut rnd = crate::test_rng::xorshift32(0x1234_5679);
         for wrap in [Wrap::Repeat, Wrap::ClampToEdge] {
-            let tex = texture(32, 16, wrap, 3);
+            let tex = texture(32, 16, wrap, 3).fixed_point();
             for round in 0..5_000 {
                 let mut coords = || {
                     let mut c = || unit(&mut rnd) * 40.0 - 20.0;
@@ -456,14 +419,14 @@ mod tests {
                         linear: true,
                     },
                 };
-                let four = tex.fixed_four(pick(0.0), f, s, t).expect("in range");
+                let four = tex.picked(pick(0.0), f, s, t).expect("in range");
                 for k in 0..4 {
                     let one = tex.fixed_one(s[k], t[k], pick(f[k]));
                     assert_eq!(Some(four[k].to_array()), one, "{s} {t} lane {k}");
                 }
             }
             let s = Vec4::new(0.5, 0.5, f32::NAN, 0.5);
-            assert!(tex.fixed_four(BASE, [0.0; 4], s, Vec4::ZERO).is_none());
+            assert!(tex.picked(BASE, [0.0; 4], s, Vec4::ZERO).is_none());
         }
     }
 }

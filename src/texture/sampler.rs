@@ -25,15 +25,6 @@ pub(super) enum Pick {
     Two { level: usize, f: f32, linear: bool },
 }
 
-impl Pick {
-    /// Whether the pick filters LINEAR.
-    pub(super) fn linear(self) -> bool {
-        match self {
-            Pick::One { linear, .. } | Pick::Two { linear, .. } => linear,
-        }
-    }
-}
-
 /// A complete texture as a unit samples it: levels base … q of each face, its parameters.
 #[derive(Clone, Debug)]
 pub struct CompleteTexture {

@@ -136,31 +136,39 @@ impl CompleteTexture {
         self.picked(picks[0], picks.map(pick_weight), s, t)
     }
 
-    /// The filtered colours of levels `pick` (the upper one weighted `f` per fragment).
+    /// The filtered colours of levels `pick` (the upper one weighted `f` per fragment): None
+    /// where the lanes do not take them (then each of the four goes through `sample`).
     #[inline(always)]
-    fn picked(&self, pick: Pick, f: [f32; 4], s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
-        if self.fixed && pick.linear() {
-            // (None where one of the four is out of the fixed range: one by one then, each
-            // as `sample` filters it.)
-            return self.fixed_four(pick, f, s, t);
-        }
-        match pick {
-            Pick::One { level, linear } => self.filter_four(self.level(0, level), linear, s, t),
-            Pick::Two { level, linear, .. } => {
-                let a = self.filter_four(self.level(0, level), linear, s, t)?;
-                let b = self.filter_four(self.level(0, level + 1), linear, s, t)?;
-                Some(mix_four(a, b, f))
+    pub(super) fn picked(&self, pick: Pick, f: [f32; 4], s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
+        let [ws, wt, ..] = self.params.wrap;
+        match self.resolve(pick)? {
+            // (None where one of the four is out of the fixed range.)
+            Resolved::Fixed(mix) => mix.filter(true, s, t, [ws, wt], f),
+            Resolved::Float(mix, linear) => {
+                let (us, ut) = (reduce_four(s, ws)?, reduce_four(t, wt)?);
+                mix.filter(linear, us, ut, [ws, wt], f)
             }
         }
     }
 
-    /// `filter` of four fragments on one level at the quotients (s, t): None for a level
-    /// with a border or coordinates beyond the lanes' range.
+    /// The levels `pick` names in the filter that reads them in lanes: `fast`'s fixed point
+    /// for a LINEAR pick where it serves, the float lanes otherwise; None for a level they
+    /// do not take (`LaneLevel::of`).
     #[inline(always)]
-    fn filter_four(&self, img: &TexImage, linear: bool, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
-        let [ws, wt, ..] = self.params.wrap;
-        let (us, ut) = (reduce_four(s, ws)?, reduce_four(t, wt)?);
-        LaneLevel::of(img)?.filter(linear, us, ut, [ws, wt])
+    fn resolve(&self, pick: Pick) -> Option<Resolved<'_>> {
+        let (d, two, linear) = match pick {
+            Pick::One { level, linear } => (level, false, linear),
+            Pick::Two { level, linear, .. } => (level, true, linear),
+        };
+        Some(if self.fixed && linear {
+            // (`fixed_serves` checked every level once.)
+            Resolved::Fixed(Mix::of(d, two, |d| Some(FixedLevel::of(self.level(0, d))))?)
+        } else {
+            Resolved::Float(
+                Mix::of(d, two, |d| LaneLevel::of(self.level(0, d)))?,
+                linear,
+            )
+        })
     }
 }
 
@@ -171,22 +179,24 @@ impl CompleteTexture {
 pub struct PreparedLevels<'a> {
     levels: Resolved<'a>,
     wrap: [Wrap; 2],
+    /// The upper level's weight (`pick_weight`).
+    weight: f32,
 }
 
 /// The chosen levels in the filter that reads them.
 #[derive(Clone, Copy)]
 enum Resolved<'a> {
-    /// `filter_four`'s, in float lanes, NEAREST or LINEAR.
+    /// In float lanes, NEAREST or LINEAR (`LaneLevel::filter`).
     Float(Mix<LaneLevel<'a>>, bool),
-    /// `fast`'s LINEAR in fixed point (`fixed_four`'s).
+    /// `fast`'s LINEAR in fixed point (`FixedLevel::four`).
     Fixed(Mix<FixedLevel<'a>>),
 }
 
-/// A lower level and, for the *_MIPMAP_LINEAR filters, the upper one and its weight.
+/// A lower level and, for the *_MIPMAP_LINEAR filters, the upper one.
 #[derive(Clone, Copy)]
 struct Mix<L> {
     lower: L,
-    upper: Option<(L, f32)>,
+    upper: Option<L>,
 }
 
 /// A level as a `Resolved` filter reads it.
@@ -211,28 +221,33 @@ impl ReadLevel for FixedLevel<'_> {
 }
 
 impl<L: ReadLevel> Mix<L> {
-    /// Level `d` and, with its weight `upper`, level d + 1, as `of` reads them.
+    /// Level `d` and, if `two`, level d + 1, as `of` reads them.
     #[inline(always)]
-    fn of(d: usize, upper: Option<f32>, of: impl Fn(usize) -> Option<L>) -> Option<Self> {
+    fn of(d: usize, two: bool, of: impl Fn(usize) -> Option<L>) -> Option<Self> {
         Some(Mix {
             lower: of(d)?,
-            upper: match upper {
-                Some(f) => Some((of(d + 1)?, f)),
-                None => None,
+            upper: match two {
+                true => Some(of(d + 1)?),
+                false => None,
             },
         })
     }
 
-    /// The colours each level gives at (s, t), mixed as `picked` mixes them.
+    /// The colours each level gives at (s, t), mixed (`mix_four`) with the upper level
+    /// weighted `f` per fragment.
     #[inline(always)]
-    fn filter(self, linear: bool, s: Vec4, t: Vec4, wrap: [Wrap; 2]) -> Option<[Vec4; 4]> {
+    fn filter(
+        self,
+        linear: bool,
+        s: Vec4,
+        t: Vec4,
+        wrap: [Wrap; 2],
+        f: [f32; 4],
+    ) -> Option<[Vec4; 4]> {
         let a = self.lower.four(linear, s, t, wrap)?;
         match self.upper {
             None => Some(a),
-            Some((upper, f)) => {
-                let b = upper.four(linear, s, t, wrap)?;
-                Some(mix_four(a, b, [f; 4]))
-            }
+            Some(upper) => Some(mix_four(a, upper.four(linear, s, t, wrap)?, f)),
         }
     }
 }
@@ -265,24 +280,10 @@ impl CompleteTexture {
             return None;
         }
         let [ws, wt, ..] = self.params.wrap;
-        let (d, upper, linear) = match levels.pick {
-            Pick::One { level, linear } => (level, None, linear),
-            Pick::Two { level, f, linear } => (level, Some(f), linear),
-        };
-        let levels = if self.fixed && linear {
-            // (`fixed_serves` checked every level once.)
-            Resolved::Fixed(Mix::of(d, upper, |d| {
-                Some(FixedLevel::of(self.level(0, d)))
-            })?)
-        } else {
-            Resolved::Float(
-                Mix::of(d, upper, |d| LaneLevel::of(self.level(0, d)))?,
-                linear,
-            )
-        };
         Some(PreparedLevels {
-            levels,
+            levels: self.resolve(levels.pick)?,
             wrap: [ws, wt],
+            weight: pick_weight(levels.pick),
         })
     }
 
@@ -309,13 +310,13 @@ impl PreparedLevels<'_> {
     /// The four fragments' colours at the quotients (s, t): None where they go one by one.
     #[inline(always)]
     fn filter(&self, s: Vec4, t: Vec4) -> Option<[Vec4; 4]> {
-        let wrap = self.wrap;
+        let (wrap, f) = (self.wrap, [self.weight; 4]);
         match self.levels {
             Resolved::Float(mix, linear) => {
                 let (us, ut) = (reduce_prepared(s, wrap[0])?, reduce_prepared(t, wrap[1])?);
-                mix.filter(linear, us, ut, wrap)
+                mix.filter(linear, us, ut, wrap, f)
             }
-            Resolved::Fixed(mix) => mix.filter(true, s, t, wrap),
+            Resolved::Fixed(mix) => mix.filter(true, s, t, wrap, f),
         }
     }
 }
